@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(FetalPrint VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(FETALPRINT_WERROR "Treat warnings as errors" OFF)
+option(FETALPRINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FETALPRINT_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(FETALPRINT_BUILD_TESTS "Build the tests" ON)
+option(FETALPRINT_BUILD_BENCHMARKS "Build the Google Benchmark benchmarks" ON)
+option(FETALPRINT_BUILD_APP "Build the Qt desktop application" ON)
+option(FETALPRINT_BUILD_GL "Build the OpenGL compute-shader extractor (needs OSMesa)" ON)
+
+add_library(fetalprint_warnings INTERFACE)
+target_compile_options(fetalprint_warnings INTERFACE -Wall -Wextra -Wshadow $<$<BOOL:${FETALPRINT_WERROR}>:-Werror>)
+
+if(FETALPRINT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(src/core)
+add_subdirectory(src/cli)
+add_subdirectory(src/tools)
+
+if(FETALPRINT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(FETALPRINT_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,7 @@
+# The core library: Qt-free, GL-free. Sources listed explicitly.
+add_library(fetalprint_core STATIC
+  error.cpp
+  volume.cpp
+)
+target_include_directories(fetalprint_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fetalprint_core PUBLIC Threads::Threads PRIVATE ZLIB::ZLIB fetalprint_warnings)

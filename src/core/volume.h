@@ -1,0 +1,44 @@
+#pragma once
+// The one volume type every reader produces and every stage consumes: uint8 voxels, x fastest.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace fp {
+
+/// How the file's sample values were mapped to uint8: stored = clamp(round((source - offset) * scale)).
+/// For uint8 input the mapping is the identity (scale 1, offset 0).
+struct IntensityMapping {
+    std::string source_type = "uint8";  ///< e.g. "uint8", "int16", "uint16 big endian", "float32"
+    double offset = 0.0;                ///< source value that maps to 0
+    double scale = 1.0;                 ///< uint8 steps per source unit
+    bool identity() const { return offset == 0.0 && scale == 1.0; }
+    /// The source value that maps to the given uint8 value (for translating thresholds).
+    double toSource(double stored) const { return stored / scale + offset; }
+};
+
+/// A 3-D scalar volume in patient/scanner space. Voxel (i, j, k) sits at
+/// origin + direction * (spacing ∘ (i, j, k)) millimetres, where direction's columns are the axis directions.
+struct Volume {
+    std::array<int64_t, 3> dims{0, 0, 0};
+    std::array<double, 3> spacing{1.0, 1.0, 1.0};  ///< mm, each > 0
+    std::array<double, 3> origin{0.0, 0.0, 0.0};   ///< mm
+    std::array<double, 9> direction{1, 0, 0, 0, 1, 0, 0, 0, 1};  ///< row-major 3×3; column a = axis a
+    std::vector<uint8_t> voxels;  ///< dims[0] * dims[1] * dims[2] values, x fastest, then y, then z
+    IntensityMapping mapping;
+
+    int64_t voxelCount() const { return dims[0] * dims[1] * dims[2]; }
+    size_t index(int64_t x, int64_t y, int64_t z) const
+    {
+        return static_cast<size_t>((z * dims[1] + y) * dims[0] + x);
+    }
+    uint8_t at(int64_t x, int64_t y, int64_t z) const { return voxels[index(x, y, z)]; }
+    /// Position in mm of a (possibly fractional) voxel index.
+    std::array<double, 3> toPhysical(double i, double j, double k) const;
+    /// True when the direction matrix (times spacing signs) mirrors space (negative determinant).
+    bool mirrored() const;
+};
+
+}  // namespace fp

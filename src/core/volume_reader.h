@@ -1,0 +1,34 @@
+#pragma once
+// Reading a volume from any supported file: dispatch by extension (and magic bytes) to one reader per format.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+
+#include "core/progress.h"
+#include "core/volume.h"
+
+namespace fp {
+
+/// Default cap on the voxel count a header may claim: 2^31 (2 GiB of uint8), well above 1024³.
+inline constexpr int64_t kDefaultMaxVoxels = int64_t{1} << 31;
+
+struct ReadOptions {
+    /// For headerless .raw files: the dimensions (required) and spacing in mm. Sample type is uint8.
+    std::optional<std::array<int64_t, 3>> raw_dims;
+    std::array<double, 3> raw_spacing{1.0, 1.0, 1.0};
+    /// Headers that claim more voxels (or more decompressed bytes) than this are refused before allocating.
+    int64_t max_voxels = kDefaultMaxVoxels;
+    /// Output voxel size for formats that must be scan-converted (Kretz .vol), in mm.
+    double scan_conversion_spacing_mm = 0.5;
+};
+
+/// Reads a volume (.mha, .mhd, .nrrd, .nhdr, .nii, .nii.gz, .hdr/.img, .raw, .vol), converting samples to uint8.
+/// Throws InputError naming the file, the field and the problem for anything unreadable; never allocates
+/// more than the header's (capped) claim; CancelledError if progress is cancelled.
+Volume readVolume(const std::filesystem::path& path, const ReadOptions& options = {}, const Progress& progress = {});
+
+/// File-dialog filter patterns for every format readVolume() accepts, e.g. "*.mha *.mhd *.nrrd ...".
+const char* volumeFilePatterns();
+
+}  // namespace fp
