@@ -1,7 +1,16 @@
 # The core library: Qt-free, GL-free. Sources listed explicitly.
 add_library(fetalprint_core STATIC
   error.cpp
+  metaimage_writer.cpp
   volume.cpp
+  threshold.cpp
+  connected_components.cpp
+  marching_tetrahedra.cpp
+  mesh_check.cpp
+  smoothing.cpp
+  atomic_file.cpp
+  stl.cpp
+  pipeline.cpp
 )
 target_include_directories(fetalprint_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fetalprint_core PUBLIC Threads::Threads PRIVATE ZLIB::ZLIB fetalprint_warnings)

@@ -1,0 +1,38 @@
+#pragma once
+// Atomic file replacement: write a temporary file in the target's folder, then rename it over the target.
+// An interrupted or failed write never leaves a partial file and never touches an existing one.
+#include <cstdio>
+#include <filesystem>
+
+namespace fp {
+
+class AtomicFile {
+public:
+    /// Creates the temporary file next to target. Throws OutputError when the folder is missing or not writable.
+    explicit AtomicFile(std::filesystem::path target);
+    /// Removes the temporary file unless commit() succeeded.
+    ~AtomicFile();
+    AtomicFile(const AtomicFile&) = delete;
+    AtomicFile& operator=(const AtomicFile&) = delete;
+
+    std::FILE* stream() { return m_stream; }
+    const std::filesystem::path& target() const { return m_target; }
+    const std::filesystem::path& tempPath() const { return m_temp; }
+
+    /// Writes bytes; throws OutputError (e.g. disk full) naming the target.
+    void write(const void* data, size_t size);
+    /// Flushes, syncs and closes the temporary file; throws OutputError on any failure (disk full shows here).
+    void finishWriting();
+    /// Renames the finished temporary file over the target (finishWriting() first if needed). Throws OutputError.
+    void commit();
+
+private:
+    [[noreturn]] void fail(const char* what, int error_number);
+
+    std::filesystem::path m_target;
+    std::filesystem::path m_temp;
+    std::FILE* m_stream = nullptr;
+    bool m_committed = false;
+};
+
+}  // namespace fp
