@@ -29,6 +29,10 @@ find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(src/core)
+add_subdirectory(src/phantom)
+if(FETALPRINT_BUILD_GL)
+  add_subdirectory(src/gl)
+endif()
 add_subdirectory(src/cli)
 add_subdirectory(src/tools)
 

@@ -3,7 +3,7 @@ set(FETALPRINT_TEST_DEFS
   FETALPRINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FETALPRINT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
-add_library(fetalprint_test_support STATIC support/test_support.cpp support/mask_shapes.cpp)
+add_library(fetalprint_test_support STATIC support/test_support.cpp support/mask_shapes.cpp support/kretz_writer.cpp)
 target_link_libraries(fetalprint_test_support PUBLIC fetalprint_core)
 target_include_directories(fetalprint_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fetalprint_test_support PRIVATE ${FETALPRINT_TEST_DEFS})
@@ -18,8 +18,68 @@ add_executable(fetalprint_core_tests
   core/smoothing_test.cpp
   core/stl_test.cpp
   core/pipeline_test.cpp
+  core/atomic_file_test.cpp
   core/metaimage_writer_test.cpp
+  core/kretz_reader_test.cpp
+  core/header_text_test.cpp
+  core/data_file_test.cpp
+  core/inflate_test.cpp
+  core/sample_conversion_test.cpp
+  core/metaimage_reader_test.cpp
+  core/nrrd_reader_test.cpp
+  core/nifti_reader_test.cpp
+  core/raw_reader_test.cpp
+  core/volume_reader_test.cpp
 )
 target_link_libraries(fetalprint_core_tests PRIVATE fetalprint_core fetalprint_test_support GTest::gtest_main ZLIB::ZLIB fetalprint_warnings)
 target_compile_definitions(fetalprint_core_tests PRIVATE ${FETALPRINT_TEST_DEFS})
 gtest_discover_tests(fetalprint_core_tests PROPERTIES LABELS core TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+
+add_executable(fetalprint_cli_tests cli/cli_options_test.cpp)
+target_link_libraries(fetalprint_cli_tests PRIVATE fetalprint_cli_options GTest::gtest_main fetalprint_warnings)
+gtest_discover_tests(fetalprint_cli_tests PROPERTIES LABELS core TIMEOUT 60 DISCOVERY_TIMEOUT 60)
+
+add_executable(fetalprint_e2e_tests e2e/cli_e2e_test.cpp e2e/phantom_e2e_test.cpp)
+target_link_libraries(fetalprint_e2e_tests PRIVATE fetalprint_core fetalprint_phantom fetalprint_test_support GTest::gtest_main fetalprint_warnings)
+target_compile_definitions(fetalprint_e2e_tests PRIVATE ${FETALPRINT_TEST_DEFS} FETALPRINT_CLI_PATH="$<TARGET_FILE:fetalprint-cli>")
+add_dependencies(fetalprint_e2e_tests fetalprint-cli)
+gtest_discover_tests(fetalprint_e2e_tests PROPERTIES LABELS e2e TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+
+add_executable(fetalprint_phantom_tests
+  phantom/fetal_phantom_test.cpp
+  phantom/phantom_grid_test.cpp
+  tools/phantom_main_test.cpp
+)
+target_link_libraries(fetalprint_phantom_tests PRIVATE fetalprint_phantom fetalprint_core fetalprint_test_support GTest::gtest_main fetalprint_warnings)
+target_compile_definitions(fetalprint_phantom_tests PRIVATE ${FETALPRINT_TEST_DEFS}
+  FETALPRINT_PHANTOM_TOOL_PATH="$<TARGET_FILE:fetalprint-phantom>")
+add_dependencies(fetalprint_phantom_tests fetalprint-phantom)
+gtest_discover_tests(fetalprint_phantom_tests PROPERTIES LABELS core TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+
+if(TARGET fetalprint_gl)
+  # GL tests run headless through OSMesa (llvmpipe); they fail, not skip, when no GL 4.3 context can be made.
+  set(FETALPRINT_GL_TEST_SOURCES
+    gl/gl_test_context.cpp
+    gl/mesh_compare.cpp
+    gl/blobby_mask.cpp
+    gl/gl_functions_test.cpp
+    gl/gl_buffer_test.cpp
+    gl/shader_program_test.cpp
+    gl/shader_sources_test.cpp
+    gl/osmesa_context_test.cpp
+    gl/gpu_marching_tetrahedra_test.cpp
+    gl/gpu_backend_test.cpp
+  )
+  if(TARGET fetalprint_egl)
+    list(APPEND FETALPRINT_GL_TEST_SOURCES gl/egl_context_test.cpp)
+  endif()
+  add_executable(fetalprint_gl_tests ${FETALPRINT_GL_TEST_SOURCES})
+  target_link_libraries(fetalprint_gl_tests PRIVATE fetalprint_gl fetalprint_osmesa fetalprint_gpu_backend
+    $<TARGET_NAME_IF_EXISTS:fetalprint_egl> fetalprint_test_support GTest::gtest_main fetalprint_warnings)
+  target_compile_definitions(fetalprint_gl_tests PRIVATE ${FETALPRINT_TEST_DEFS})
+  if(TARGET fetalprint_phantom)
+    target_link_libraries(fetalprint_gl_tests PRIVATE fetalprint_phantom)
+    target_compile_definitions(fetalprint_gl_tests PRIVATE FETALPRINT_HAVE_PHANTOM)
+  endif()
+  gtest_discover_tests(fetalprint_gl_tests PROPERTIES LABELS gl TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+endif()

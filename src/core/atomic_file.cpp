@@ -21,19 +21,28 @@ AtomicFile::AtomicFile(std::filesystem::path target) : m_target(std::move(target
         throw OutputError(m_target.string(), "", "the folder " + folder.string() + " does not exist");
     if (std::filesystem::is_directory(m_target, ec))
         throw OutputError(m_target.string(), "", "is a folder, not a file name");
-    std::string pattern = (folder / ("." + m_target.filename().string() + ".tmp-XXXXXX")).string();
-    const int fd = ::mkstemp(pattern.data());
-    if (fd < 0) {
-        const int error_number = errno;
-        throw OutputError(m_target.string(), "",
-                          "cannot create a file in " + folder.string() + ": " + std::strerror(error_number));
+    // Preferably an unnamed file (O_TMPFILE): if the process is killed mid-write it vanishes with the process.
+    int fd = ::open(folder.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
+    if (fd >= 0) {
+        m_unnamed = true;
+        m_temp = "/proc/self/fd/" + std::to_string(fd);
+    } else {
+        std::string pattern = (folder / ("." + m_target.filename().string() + ".tmp-XXXXXX")).string();
+        fd = ::mkstemp(pattern.data());
+        if (fd < 0) {
+            const int error_number = errno;
+            throw OutputError(m_target.string(), "",
+                              "cannot create a file in " + folder.string() + ": " + std::strerror(error_number));
+        }
+        ::fchmod(fd, 0644);
+        m_temp = pattern;
     }
-    ::fchmod(fd, 0644);
-    m_temp = pattern;
+    m_fd = fd;
     m_stream = ::fdopen(fd, "wb");
     if (m_stream == nullptr) {
         const int error_number = errno;
         ::close(fd);
+        m_fd = -1;
         fail("cannot open the temporary file", error_number);
     }
 }
@@ -41,7 +50,8 @@ AtomicFile::AtomicFile(std::filesystem::path target) : m_target(std::move(target
 AtomicFile::~AtomicFile()
 {
     if (m_stream != nullptr) std::fclose(m_stream);
-    if (!m_committed && !m_temp.empty()) {
+    else if (m_fd >= 0) ::close(m_fd);
+    if (!m_committed && !m_unnamed && !m_temp.empty()) {
         std::error_code ec;
         std::filesystem::remove(m_temp, ec);
     }
@@ -63,26 +73,42 @@ void AtomicFile::finishWriting()
     if (m_stream == nullptr) return;
     std::FILE* stream = m_stream;
     m_stream = nullptr;
-    if (std::fflush(stream) != 0) {
-        const int error_number = errno;
-        std::fclose(stream);
-        fail("write failed", error_number);
-    }
-    if (::fsync(::fileno(stream)) != 0 && errno != EINVAL) {
-        const int error_number = errno;
-        std::fclose(stream);
-        fail("write failed", error_number);
-    }
-    if (std::fclose(stream) != 0) fail("write failed", errno);
+    int error_number = 0;
+    if (std::fflush(stream) != 0) error_number = errno;
+    else if (::fsync(::fileno(stream)) != 0 && errno != EINVAL) error_number = errno;
+    // The descriptor stays open (m_fd) so an unnamed file can still be read back and linked into place.
+    const int fd = ::dup(::fileno(stream));
+    if (std::fclose(stream) != 0 && error_number == 0) error_number = errno;
+    m_fd = fd;
+    if (error_number != 0) fail("write failed", error_number);
+    if (m_fd < 0) fail("cannot keep the temporary file open", errno);
+    if (m_unnamed) m_temp = "/proc/self/fd/" + std::to_string(m_fd);
 }
 
 void AtomicFile::commit()
 {
     finishWriting();
+    std::filesystem::path named = m_temp;
+    if (m_unnamed) {
+        // Give the unnamed file a unique temporary name, then rename it over the target atomically.
+        std::filesystem::path folder = m_target.parent_path();
+        if (folder.empty()) folder = ".";
+        for (int attempt = 0;; ++attempt) {
+            named = folder / ("." + m_target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+                              std::to_string(attempt));
+            if (::linkat(AT_FDCWD, m_temp.c_str(), AT_FDCWD, named.c_str(), AT_SYMLINK_FOLLOW) == 0) break;
+            if (errno != EEXIST || attempt > 100) fail("cannot name the finished file", errno);
+        }
+    }
     std::error_code ec;
-    std::filesystem::rename(m_temp, m_target, ec);
-    if (ec) throw OutputError(m_target.string(), "", "cannot rename the finished file into place: " + ec.message());
+    std::filesystem::rename(named, m_target, ec);
+    if (ec) {
+        std::error_code ignored;
+        if (m_unnamed) std::filesystem::remove(named, ignored);
+        throw OutputError(m_target.string(), "", "cannot rename the finished file into place: " + ec.message());
+    }
     m_committed = true;
+    if (!m_unnamed) m_temp = m_target;
 }
 
 }  // namespace fp

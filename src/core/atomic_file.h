@@ -17,6 +17,7 @@ public:
 
     std::FILE* stream() { return m_stream; }
     const std::filesystem::path& target() const { return m_target; }
+    /// A path that reads the temporary file (a /proc/self/fd path when the file is unnamed).
     const std::filesystem::path& tempPath() const { return m_temp; }
 
     /// Writes bytes; throws OutputError (e.g. disk full) naming the target.
@@ -32,6 +33,8 @@ private:
     std::filesystem::path m_target;
     std::filesystem::path m_temp;
     std::FILE* m_stream = nullptr;
+    int m_fd = -1;
+    bool m_unnamed = false;  ///< O_TMPFILE: no name until commit, so a killed process leaves nothing behind
     bool m_committed = false;
 };
 

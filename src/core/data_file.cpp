@@ -65,9 +65,9 @@ std::vector<uint8_t> readCompressed(std::ifstream& in, const DataFile& data, uin
     const uint64_t limit = data.compressed_size ? std::min(*data.compressed_size, available) : available;
     in.seekg(static_cast<std::streamoff>(offset));
     const auto format = data.encoding == DataEncoding::Gzip ? CompressedFormat::Gzip : CompressedFormat::Zlib;
-    if (data.decoded_skip == 0) return inflateExactly(in, limit, size, format, file, data.field, progress);
+    if (data.byte_skip == 0) return inflateExactly(in, limit, size, format, file, data.field, progress);
     Inflater inflater(in, limit, format, file, data.field);
-    inflater.skip(data.decoded_skip);
+    inflater.skip(data.byte_skip);
     std::vector<uint8_t> bytes(size);
     progress.report("read", 0.0);
     inflater.read(bytes.data(), size);
@@ -113,7 +113,7 @@ std::vector<uint8_t> readDataFile(const DataFile& data, size_t size, const Progr
     }
     const uint64_t offset = skipLines(in, data, static_cast<uint64_t>(data.offset));
     in.clear();
-    if (data.encoding == DataEncoding::Raw) return readRaw(in, data, offset, file_size, size, progress);
+    if (data.encoding == DataEncoding::Raw) return readRaw(in, data, offset + data.byte_skip, file_size, size, progress);
     return readCompressed(in, data, offset, file_size, size, progress);
 }
 

@@ -22,7 +22,7 @@ struct DataFile {
     int64_t line_skip = 0;       ///< text lines to skip at `offset` before the data (NRRD "line skip")
     DataEncoding encoding = DataEncoding::Raw;
     std::optional<uint64_t> compressed_size;  ///< compressed bytes when the header says; else up to the end of the file
-    uint64_t decoded_skip = 0;                ///< decompressed bytes to discard before the samples
+    uint64_t byte_skip = 0;  ///< bytes to skip after the line skip; for compressed data, decompressed bytes to discard
 };
 
 /// The size in bytes of a regular file.
@@ -34,7 +34,7 @@ uint64_t regularFileSize(const std::filesystem::path& path, const std::string& f
 std::ifstream openRegularFile(const std::filesystem::path& path, const std::string& field);
 
 /// Reads exactly `size` sample bytes from where `data` says, decompressing if needed; reports "read" from 0 to 0.5.
-/// Precondition: offset >= -1, line_skip >= 0; offset -1 only with Raw.
+/// Precondition: offset >= -1, line_skip >= 0; offset -1 only with Raw (line_skip and byte_skip then unused).
 /// Throws InputError(data.path, data.field, ...) if the file is missing or too short, a line skip runs past its end,
 /// or the compressed stream is corrupt, short or longer than `size`; CancelledError if cancelled.
 /// Never allocates more than `size` bytes plus fixed-size buffers.

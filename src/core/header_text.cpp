@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "core/data_file.h"
@@ -155,6 +156,16 @@ int64_t checkedVoxelCount(const std::array<int64_t, 3>& dims, int64_t max_voxels
                                  std::to_string(max_voxels));
     }
     return count;
+}
+
+size_t checkedByteCount(int64_t voxels, size_t sample_size, const std::string& file, const std::string& field)
+{
+    size_t bytes = 0;
+    if (voxels < 0 || __builtin_mul_overflow(static_cast<uint64_t>(voxels), sample_size, &bytes) ||
+        bytes > static_cast<size_t>(PTRDIFF_MAX))
+        throw InputError(file, field, std::to_string(voxels) + " samples of " + std::to_string(sample_size) +
+                                          " bytes do not fit in memory");
+    return bytes;
 }
 
 void checkSpacing(const std::array<double, 3>& spacing, const std::string& file, const std::string& field)

@@ -62,6 +62,10 @@ std::string readHeaderText(const std::filesystem::path& path);
 int64_t checkedVoxelCount(const std::array<int64_t, 3>& dims, int64_t max_voxels, const std::string& file,
                           const std::string& field);
 
+/// The byte count of `voxels` samples of `sample_size` bytes, overflow-safe.
+/// Throws InputError(file, field, ...) if it does not fit in memory's address range.
+size_t checkedByteCount(int64_t voxels, size_t sample_size, const std::string& file, const std::string& field);
+
 /// Checks spacing values are finite and non-zero (negative is allowed: normalizeAxes() turns it into a flip).
 /// Throws InputError(file, field, ...) naming the axis otherwise.
 void checkSpacing(const std::array<double, 3>& spacing, const std::string& file, const std::string& field);

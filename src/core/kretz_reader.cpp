@@ -79,7 +79,8 @@ public:
 
     RawHeader scan()
     {
-        if (m_size < kMagic.size()) fail("magic", "file is " + std::to_string(m_size) + " bytes, too short for a Kretz file");
+        if (m_size < kMagic.size())
+            fail("magic", "file is " + std::to_string(m_size) + " bytes, too short for a Kretz file");
         if (read(kMagic.size()) != std::vector<uint8_t>(kMagic.begin(), kMagic.end()))
             fail("magic", "not a Kretz file (does not start with \"KRETZFILE 1.0\")");
         RawHeader header;
@@ -170,7 +171,8 @@ private:
     {
         std::vector<uint8_t> bytes(count);
         m_in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(count));
-        if (static_cast<uint64_t>(m_in.gcount()) != count) fail("", "cannot read " + std::to_string(count) + " bytes (the file changed or is unreadable)");
+        if (static_cast<uint64_t>(m_in.gcount()) != count)
+            fail("", "cannot read " + std::to_string(count) + " bytes (the file changed or is unreadable)");
         return bytes;
     }
 
@@ -185,6 +187,23 @@ private:
     std::ifstream m_in;
     uint64_t m_size = 0;
 };
+
+/// The sweep half of the inverse map: φ and r·cos θ from (y, z), on the branch |φ| < π/2, r·cos θ > 0.
+/// With u = r·cos θ − D: z − D = u·cos φ and −y = u·sin φ, so φ = atan(−y / (z − D)) and u = sign(z − D)·|(z − D, y)|;
+/// the other branch (−u, φ ± π) has |φ| > π/2. Then (x, r·cos θ) gives r = |(x, r·cos θ)| and θ = atan(x / r·cos θ).
+struct Sweep {
+    double phi;
+    double fan_z;  ///< r·cos θ
+};
+
+std::optional<Sweep> invertSweep(double y, double z, double axis_mm)
+{
+    const double w = z - axis_mm;
+    if (w == 0.0) return std::nullopt;  // φ = ±π/2
+    const double fan_z = std::copysign(std::hypot(w, y), w) + axis_mm;
+    if (!(fan_z > 0.0)) return std::nullopt;  // |θ| >= π/2: behind the probe
+    return Sweep{std::atan(-y / w), fan_z};
+}
 
 /// Fractional position of value in a strictly monotonic table (either direction), or −1 outside its range.
 double fractionalIndex(std::span<const double> table, double value)
@@ -364,7 +383,8 @@ void convertSlice(const KretzGeometry& g, const ThetaLookup& lookup, std::span<c
                   uint8_t* slice)
 {
     const auto [ni, nj, nk] = g.sample_dims;
-    const auto [nx, ny, nz] = g.output_dims;
+    const int64_t nx = g.output_dims[0];
+    const int64_t ny = g.output_dims[1];
     const double h = g.output_spacing_mm;
     const double d = g.axisDistanceMm();
     const double inv_r = 1.0 / g.resolution_mm;
@@ -372,15 +392,13 @@ void convertSlice(const KretzGeometry& g, const ThetaLookup& lookup, std::span<c
     const float max_j = static_cast<float>(nj - 1);
     const size_t stride_j = static_cast<size_t>(ni);
     const size_t stride_k = static_cast<size_t>(ni * nj);
-    const double w = g.output_origin[2] + static_cast<double>(kz) * h - d;
-    if (w == 0.0) return;
+    const double z = g.output_origin[2] + static_cast<double>(kz) * h;
     for (int64_t ky = 0; ky < ny; ++ky) {
-        const double v = -(g.output_origin[1] + static_cast<double>(ky) * h);
-        // Branch with |φ| < π/2: φ = atan(v / w), signed sweep radius u = sign(w)·|(w, v)|.
-        const double fk = fractionalIndex(g.phi, std::atan(v / w));
+        const auto sweep = invertSweep(g.output_origin[1] + static_cast<double>(ky) * h, z, d);
+        if (!sweep) continue;
+        const double fk = fractionalIndex(g.phi, sweep->phi);
         if (fk < 0.0) continue;
-        const double c = std::copysign(std::hypot(w, v), w) + d;  // r cos θ
-        if (c <= 0.0) continue;
+        const double c = sweep->fan_z;
         const int64_t k0 = std::min<int64_t>(static_cast<int64_t>(fk), nk - 2);
         const float tk = static_cast<float>(fk - static_cast<double>(k0));
         const uint8_t* plane = samples.data() + static_cast<size_t>(k0) * stride_k;
@@ -428,13 +446,9 @@ std::array<double, 3> kretzToCartesian(const KretzPolar& polar, double axis_mm)
 
 std::optional<KretzPolar> kretzFromCartesian(const std::array<double, 3>& xyz, double axis_mm)
 {
-    const double w = xyz[2] - axis_mm;  // = u cos φ, whose sign is u's on the |φ| < π/2 branch
-    const double v = -xyz[1];           // = u sin φ
-    if (w == 0.0) return std::nullopt;
-    const double u = std::copysign(std::hypot(w, v), w);
-    const double fan_z = u + axis_mm;  // r cos θ, positive on the |θ| < π/2 branch
-    if (!(fan_z > 0.0)) return std::nullopt;
-    return KretzPolar{std::hypot(xyz[0], fan_z), std::atan(xyz[0] / fan_z), std::atan(v / w)};
+    const auto sweep = invertSweep(xyz[1], xyz[2], axis_mm);
+    if (!sweep) return std::nullopt;
+    return KretzPolar{std::hypot(xyz[0], sweep->fan_z), std::atan(xyz[0] / sweep->fan_z), sweep->phi};
 }
 
 KretzGeometry readKretzGeometry(const std::filesystem::path& path, const ReadOptions& options)
@@ -476,7 +490,8 @@ Volume scanConvertKretz(const KretzGeometry& geometry, std::span<const uint8_t> 
                 while (!stop.stop_requested() && !progress.cancelled() && convertNext()) {
                 }
             });
-        while (convertNext()) progress.report("scan conversion", static_cast<double>(done) / static_cast<double>(slices));
+        while (convertNext())
+            progress.report("scan conversion", static_cast<double>(done) / static_cast<double>(slices));
     }  // joins the workers, also when report() throws
     progress.report("scan conversion", 1.0);
     return volume;

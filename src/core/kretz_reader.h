@@ -26,7 +26,7 @@ namespace fp {
 struct KretzGeometry {
     std::array<int64_t, 3> sample_dims{0, 0, 0};  ///< I radial samples, J θ lines, K φ planes (I fastest)
     bool cartesian = false;             ///< true: the file holds a Cartesian volume (0010,0022), no angles
-    double cartesian_spacing_mm = 0.0;  ///< isotropic spacing of a Cartesian file
+    double cartesian_spacing_mm = 0.0;  ///< 0010,0022: read as metres when below 0.01, else as mm
     double resolution_mm = 0.0;         ///< R, the radial sample step
     double offset1 = 0.0;               ///< first sample radius, in units of R
     double offset2 = 0.0;               ///< minus the rotation-axis distance, in units of R

@@ -1,21 +1,16 @@
 #include "core/metaimage_writer.h"
 
-#include <fcntl.h>
-#include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cassert>
-#include <cerrno>
 #include <charconv>
-#include <cstdio>
-#include <cstring>
+#include <stdexcept>
 #include <string>
-#include <string_view>
 #include <type_traits>
 #include <vector>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace fp {
@@ -98,67 +93,27 @@ std::vector<uint8_t> deflateVoxels(const std::vector<uint8_t>& voxels)
     return out;
 }
 
-std::string systemReason(std::string_view what, int error_number)
-{
-    return std::string(what) + ": " + std::strerror(error_number);
-}
-
-// Writes all bytes, retrying short writes; returns 0 or the errno of the failure.
-int writeAll(int fd, const uint8_t* data, size_t size)
-{
-    while (size > 0) {
-        const ssize_t written = ::write(fd, data, std::min(size, size_t{1} << 30));
-        if (written < 0) {
-            if (errno == EINTR) continue;
-            return errno;
-        }
-        data += written;
-        size -= static_cast<size_t>(written);
-    }
-    return 0;
-}
-
-std::filesystem::path temporaryPathFor(const std::filesystem::path& path)
-{
-    static std::atomic<unsigned> counter{0};
-    const std::string suffix = ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-    return path.parent_path() / ("." + path.filename().string() + suffix);
-}
-
 }  // namespace
 
 void writeMetaImage(const std::filesystem::path& path, const Volume& volume, bool compress)
 {
     assert(volume.dims[0] > 0 && volume.dims[1] > 0 && volume.dims[2] > 0);
     assert(volume.voxels.size() == static_cast<size_t>(volume.voxelCount()));
-    const std::string file = path.string();
-
     std::vector<uint8_t> compressed;
     if (compress) {
         try {
             compressed = deflateVoxels(volume.voxels);
         } catch (const std::exception& error) {
-            throw OutputError(file, "", error.what());
+            throw OutputError(path.string(), "", error.what());
         }
     }
     const std::string header = makeHeader(volume, compress ? &compressed : nullptr);
     const std::vector<uint8_t>& payload = compress ? compressed : volume.voxels;
 
-    const std::filesystem::path temporary = temporaryPathFor(path);
-    const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0) throw OutputError(file, "", systemReason("cannot create " + temporary.string(), errno));
-
-    int error_number = writeAll(fd, reinterpret_cast<const uint8_t*>(header.data()), header.size());
-    if (error_number == 0) error_number = writeAll(fd, payload.data(), payload.size());
-    std::string reason = error_number != 0 ? systemReason("write failed", error_number) : "";
-    if (reason.empty() && ::fsync(fd) != 0) reason = systemReason("fsync failed", errno);
-    if (::close(fd) != 0 && reason.empty()) reason = systemReason("close failed", errno);
-    if (reason.empty() && std::rename(temporary.c_str(), path.c_str()) != 0)
-        reason = systemReason("cannot rename " + temporary.string() + " to " + file, errno);
-    if (!reason.empty()) {
-        ::unlink(temporary.c_str());
-        throw OutputError(file, "", reason);
-    }
+    AtomicFile out(path);
+    out.write(header.data(), header.size());
+    out.write(payload.data(), payload.size());
+    out.commit();
 }
 
 }  // namespace fp

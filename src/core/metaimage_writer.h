@@ -11,8 +11,9 @@ namespace fp {
 /// (the direction of axis 0, then of axis 1, then of axis 2, i.e. the columns of Volume::direction in turn).
 /// compress: store the voxels as one zlib stream (CompressedData True, CompressedDataSize in bytes).
 /// Precondition: every dim > 0 and volume.voxels.size() == volume.voxelCount().
-/// Atomic: writes a temporary file in the same folder and renames it over path; on any failure the temporary
-/// file is removed, path is left as it was, and OutputError(path, "", reason) is thrown.
+/// Atomic (through AtomicFile): a temporary file in the same folder is renamed over path once complete; on any
+/// failure (folder missing, disk full, rename refused) path is left as it was, no temporary file remains, and
+/// OutputError(path, "", reason) is thrown.
 void writeMetaImage(const std::filesystem::path& path, const Volume& volume, bool compress);
 
 }  // namespace fp

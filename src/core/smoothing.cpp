@@ -68,19 +68,41 @@ Vec3 normalOf(const std::array<float, 3>& p, const std::array<float, 3>& q, cons
 
 double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-// Marks vertices of triangles that smoothing made (nearly) degenerate or flipped, and vertices that share
-// their exact float32 position with another vertex. Returns how many vertices were marked.
-int64_t markUnsafeVertices(const TriangleMesh& original, const TriangleMesh& smoothed, std::vector<char>& bad)
+// Per-triangle normals (unnormalised) and, per triangle, the summed normals of the triangles around it.
+void surfaceNormals(const TriangleMesh& mesh, std::vector<Vec3>& normals, std::vector<Vec3>& around)
+{
+    normals.resize(mesh.triangles.size());
+    around.resize(mesh.triangles.size());
+    std::vector<Vec3> vertex_normals(mesh.vertices.size(), Vec3{0, 0, 0});
+    for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+        const auto& t = mesh.triangles[f];
+        normals[f] = normalOf(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+        for (uint32_t v : t)
+            for (int a = 0; a < 3; ++a) vertex_normals[v][a] += normals[f][a];
+    }
+    for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+        around[f] = {0, 0, 0};
+        for (uint32_t v : mesh.triangles[f])
+            for (int a = 0; a < 3; ++a) around[f][a] += vertex_normals[v][a] - normals[f][a];
+    }
+}
+
+// Marks vertices of triangles that smoothing collapsed (area below 1/1000 of the unsmoothed triangle's) or
+// folded over (normal against the surrounding surface's, where the unsmoothed triangle was not), and vertices
+// that share their exact float32 position with another vertex. The unsmoothed mesh itself marks nothing, so
+// pulling vertices back always ends. Returns how many vertices were marked.
+int64_t markUnsafeVertices(const TriangleMesh& smoothed, const std::vector<Vec3>& original_normals,
+                           const std::vector<char>& original_folded, std::vector<char>& bad)
 {
     bad.assign(smoothed.vertices.size(), 0);
+    std::vector<Vec3> normals;
+    std::vector<Vec3> around;
+    surfaceNormals(smoothed, normals, around);
     for (size_t f = 0; f < smoothed.triangles.size(); ++f) {
         const auto& t = smoothed.triangles[f];
-        const Vec3 before = normalOf(original.vertices[t[0]], original.vertices[t[1]], original.vertices[t[2]]);
-        const Vec3 after = normalOf(smoothed.vertices[t[0]], smoothed.vertices[t[1]], smoothed.vertices[t[2]]);
-        // A triangle must keep at least 1/1000 of its area and must not turn by 90 degrees or more.
-        const double before_sq = dot(before, before);
-        const double after_sq = dot(after, after);
-        if (after_sq <= 1e-6 * before_sq || dot(before, after) <= 0.0) bad[t[0]] = bad[t[1]] = bad[t[2]] = 1;
+        const bool collapsed = dot(normals[f], normals[f]) <= 1e-6 * dot(original_normals[f], original_normals[f]);
+        const bool folded = !original_folded[f] && dot(normals[f], around[f]) <= 0.0;
+        if (collapsed || folded) bad[t[0]] = bad[t[1]] = bad[t[2]] = 1;
     }
     std::vector<uint32_t> order(smoothed.vertices.size());
     std::iota(order.begin(), order.end(), 0u);
@@ -99,18 +121,27 @@ SmoothingReport makePrintSafe(TriangleMesh& mesh, const TriangleMesh& original, 
                               const Adjacency& adjacency, const Progress& progress)
 {
     SmoothingReport report;
+    std::vector<Vec3> original_normals;
+    std::vector<Vec3> original_around;
+    surfaceNormals(original, original_normals, original_around);
+    std::vector<char> original_folded(original.triangles.size());
+    for (size_t f = 0; f < original_folded.size(); ++f)
+        original_folded[f] = dot(original_normals[f], original_around[f]) <= 0.0;
+
     std::vector<float> weight(mesh.vertices.size(), 1.0f);
     std::vector<char> bad;
+    std::vector<char> touched;
     std::vector<char> restored(mesh.vertices.size(), 0);
     constexpr int kHalvingRounds = 6;
+    constexpr int kMaxRounds = 64;
     for (int round = 0;; ++round) {
         progress.report("smoothing", 1.0);
-        if (markUnsafeVertices(original, mesh, bad) == 0) break;
+        if (markUnsafeVertices(mesh, original_normals, original_folded, bad) == 0) break;
         report.safety_rounds = round + 1;
         // Pull back each unsafe vertex and its one-ring: halve the smoothing weight, then drop it altogether.
-        std::vector<char> touched(bad.size(), 0);
+        touched.assign(bad.size(), 0);
         for (size_t v = 0; v < bad.size(); ++v) {
-            if (!bad[v]) continue;
+            if (!bad[v] && round < kMaxRounds) continue;
             touched[v] = 1;
             for (uint32_t k = adjacency.start[v]; k < adjacency.start[v + 1]; ++k) touched[adjacency.neighbours[k]] = 1;
         }

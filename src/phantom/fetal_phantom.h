@@ -1,7 +1,7 @@
 #pragma once
 // A synthetic fetal 3-D ultrasound volume with a known answer, for tests, benchmarks and the bundled sample.
 //
-// The scene, in millimetres, in a 150 mm cube (x: the fetus's right is +x; y: depth, the beam runs along +y
+// The scene, in millimetres, in a 150 mm cube (x: towards the fetus's left; y: depth, the beam runs along +y
 // from a probe above y = 0; z: towards the fetal head). Voxel centres sit at (i + 0.5) * spacing, so the
 // volume's origin is spacing / 2 and physical coordinates equal scene coordinates.
 //  - Near the probe, a curved band of maternal tissue (abdominal and uterine wall in layers), whose lower
@@ -10,10 +10,12 @@
 //  - The fetus facing the probe: a head (skull shell, darker brain, two fluid-filled lateral ventricles) with
 //    ears and a face in profile: forehead, two eye sockets (depressions), nose, upper and lower lip with the
 //    mouth between them, chin; a neck; a trunk with a bright spine and a fluid-filled stomach, which leaves
-//    the volume through the z = 0 face. The right arm bends at the elbow and brings the hand up beside the
+//    the volume through the z = 0 face. The left arm bends at the elbow and brings the hand up beside the
 //    face, palm towards the probe, with four separate fingers and a thumb when the voxels are fine enough
-//    (spacing <= 1.25 mm, i.e. size >= 120), else a mitten; the left arm lies along the trunk.
-//  - A placenta on the far (posterior) wall behind the head, as bright as fetal tissue but with fluid between.
+//    (spacing <= 1.25 mm, i.e. size >= 120), else a mitten; the right arm lies along the trunk.
+//  - A placenta on the far (posterior) wall behind the head: intensities overlap the fetus's, but at least
+//    ~10 mm of fluid lies between them (as between the fetus and the wall), so threshold plus largest
+//    6-connected component isolates the fetus, which is the largest bright piece.
 //  - Floating debris: small bright blobs in the fluid, clear of everything else.
 //  - Spatially correlated speckle (smoothed multiplicative noise, longer laterally than along the beam), a
 //    slight blur of all edges, and an acoustic shadow behind the arm and hand (darker along +y).

@@ -73,42 +73,50 @@ std::vector<float> correlatedNoise(const Dims& dims, uint64_t seed)
 
 namespace {
 
-// Depth-first fill from the seeds on the stack (already marked) through open, unmarked voxels.
-// Returns how many voxels it took off the stack: the seeds plus every voxel it marked.
-size_t fill(const std::vector<uint8_t>& open, const Dims& dims, std::vector<uint32_t>& stack,
-          std::vector<uint8_t>& marked)
+struct Seed {
+    int64_t x, y, z;
+};
+
+// Scanline flood fill from the seeds through open, unmarked voxels: each popped seed grows into a run along
+// x, and the runs' neighbours in the four adjacent rows become seeds. Returns how many voxels it marked.
+size_t fill(const std::vector<uint8_t>& open, const Dims& dims, std::vector<Seed>& stack, std::vector<uint8_t>& marked)
 {
     const int64_t nx = dims[0], ny = dims[1], nz = dims[2];
-    const int64_t plane = nx * ny;
-    const auto visit = [&](int64_t index) {
-        if (open[index] != 0 && marked[index] == 0) {
-            marked[index] = 1;
-            stack.push_back(static_cast<uint32_t>(index));
-        }
-    };
-    size_t taken = 0;
+    const auto free = [&](int64_t i) { return open[i] != 0 && marked[i] == 0; };
+    size_t count = 0;
     while (!stack.empty()) {
-        ++taken;
-        const int64_t index = stack.back();
+        const Seed seed = stack.back();
         stack.pop_back();
-        const int64_t x = index % nx, y = (index / nx) % ny, z = index / plane;
-        if (x > 0) visit(index - 1);
-        if (x + 1 < nx) visit(index + 1);
-        if (y > 0) visit(index - nx);
-        if (y + 1 < ny) visit(index + nx);
-        if (z > 0) visit(index - plane);
-        if (z + 1 < nz) visit(index + plane);
+        const int64_t row = (seed.z * ny + seed.y) * nx;
+        if (!free(row + seed.x)) continue;
+        int64_t lo = seed.x, hi = seed.x;
+        while (lo > 0 && free(row + lo - 1)) --lo;
+        while (hi + 1 < nx && free(row + hi + 1)) ++hi;
+        std::fill(marked.begin() + row + lo, marked.begin() + row + hi + 1, uint8_t{1});
+        count += static_cast<size_t>(hi - lo + 1);
+        const Seed neighbours[4] = {{0, seed.y - 1, seed.z}, {0, seed.y + 1, seed.z}, {0, seed.y, seed.z - 1},
+                                    {0, seed.y, seed.z + 1}};
+        for (const Seed& n : neighbours) {
+            if (n.y < 0 || n.y >= ny || n.z < 0 || n.z >= nz) continue;
+            const int64_t next_row = (n.z * ny + n.y) * nx;
+            bool in_run = false;
+            for (int64_t x = lo; x <= hi; ++x) {
+                const bool here = free(next_row + x);
+                if (here && !in_run) stack.push_back({x, n.y, n.z});
+                in_run = here;
+            }
+        }
     }
-    return taken;
+    return count;
 }
 
 }  // namespace
 
 std::vector<uint8_t> floodFromBorder(const std::vector<uint8_t>& open, const Dims& dims)
 {
-    assert(open.size() == cellCount(dims) && open.size() < (size_t{1} << 32));
+    assert(open.size() == cellCount(dims));
     std::vector<uint8_t> marked(open.size(), 0);
-    std::vector<uint32_t> stack;
+    std::vector<Seed> stack;
     const int64_t nx = dims[0], ny = dims[1], nz = dims[2];
     for (int64_t z = 0; z < nz; ++z)
         for (int64_t y = 0; y < ny; ++y)
@@ -120,8 +128,7 @@ std::vector<uint8_t> floodFromBorder(const std::vector<uint8_t>& open, const Dim
                 }
                 const size_t index = static_cast<size_t>((z * ny + y) * nx + x);
                 if (open[index] != 0 && marked[index] == 0) {
-                    marked[index] = 1;
-                    stack.push_back(static_cast<uint32_t>(index));
+                    stack.push_back({x, y, z});
                     fill(open, dims, stack, marked);
                 }
             }
@@ -130,15 +137,18 @@ std::vector<uint8_t> floodFromBorder(const std::vector<uint8_t>& open, const Dim
 
 std::vector<uint8_t> largestComponent(const std::vector<uint8_t>& member, const Dims& dims)
 {
-    assert(member.size() == cellCount(dims) && member.size() < (size_t{1} << 32));
+    assert(member.size() == cellCount(dims));
     std::vector<uint8_t> marked(member.size(), 0);
-    std::vector<uint32_t> stack;
+    std::vector<Seed> stack;
+    const auto seedAt = [&](size_t i) {
+        const auto index = static_cast<int64_t>(i);
+        return Seed{index % dims[0], (index / dims[0]) % dims[1], index / (dims[0] * dims[1])};
+    };
     size_t best_seed = member.size();
     size_t best_size = 0;
     for (size_t i = 0; i < member.size(); ++i) {
         if (member[i] == 0 || marked[i] != 0) continue;
-        marked[i] = 1;
-        stack.push_back(static_cast<uint32_t>(i));
+        stack.push_back(seedAt(i));
         const size_t size = fill(member, dims, stack, marked);
         if (size > best_size) {
             best_size = size;
@@ -147,8 +157,7 @@ std::vector<uint8_t> largestComponent(const std::vector<uint8_t>& member, const 
     }
     std::fill(marked.begin(), marked.end(), 0);
     if (best_seed < member.size()) {
-        marked[best_seed] = 1;
-        stack.push_back(static_cast<uint32_t>(best_seed));
+        stack.push_back(seedAt(best_seed));
         fill(member, dims, stack, marked);
     }
     return marked;

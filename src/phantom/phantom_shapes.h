@@ -1,5 +1,6 @@
 #pragma once
-// The solids the phantom scene is drawn with: ellipsoids and round cones, each with its bounding box.
+// The solids the phantom scene is drawn with: ellipsoids and round cones, each with an inside test, an
+// approximate signed distance (for smooth blending) and a bounding box.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,8 +15,6 @@ inline Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}
 inline Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 inline Vec3 operator*(double s, Vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
 inline double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline Vec3 cross(Vec3 a, Vec3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-inline Vec3 normalized(Vec3 a) { return (1.0 / std::sqrt(dot(a, a))) * a; }
 
 struct Box {
     Vec3 lo, hi;
@@ -39,6 +38,20 @@ struct Ellipsoid {
         return sum;
     }
     bool contains(Vec3 p) const { return level(p) <= 1.0; }
+    /// Approximate signed distance in mm (exact sign, close to exact near the surface).
+    double distance(Vec3 p) const
+    {
+        const Vec3 d = p - center;
+        double k0 = 0, k1 = 0;
+        for (int i = 0; i < 3; ++i) {
+            const double t = dot(d, axes[i]);
+            k0 += (t / radii[i]) * (t / radii[i]);
+            k1 += (t / (radii[i] * radii[i])) * (t / (radii[i] * radii[i]));
+        }
+        if (k1 < 1e-18) return -std::min({radii[0], radii[1], radii[2]});
+        k0 = std::sqrt(k0);
+        return k0 * (k0 - 1.0) / std::sqrt(k1);
+    }
     Box bounds() const
     {
         // Half-extent along world axis w: sqrt(sum_i (radii_i * axes_i[w])²).
@@ -52,32 +65,33 @@ struct Ellipsoid {
     }
 };
 
+/// Smooth union of two signed distances: min(a, b) with a fillet of about k mm where they meet (k = 0: min).
+inline double smoothUnion(double a, double b, double k)
+{
+    if (k <= 0) return std::min(a, b);
+    const double h = std::max(k - std::abs(a - b), 0.0) / k;
+    return std::min(a, b) - h * h * k * 0.25;
+}
+
+/// Smooth subtraction of the solid with distance b from the one with distance a.
+inline double smoothSubtract(double a, double b, double k) { return -smoothUnion(-a, b, k); }
+
 /// An axis-aligned ellipsoid.
 inline Ellipsoid ellipsoid(Vec3 center, double rx, double ry, double rz) { return {center, {rx, ry, rz}}; }
-
-/// An ellipsoid whose first axis points along `along` (radius r_along) and whose second lies in the plane
-/// of `along` and `toward` (radius r_toward); the third radius is r_third.
-inline Ellipsoid orientedEllipsoid(Vec3 center, Vec3 along, Vec3 toward, double r_along, double r_toward,
-                                   double r_third)
-{
-    const Vec3 a = normalized(along);
-    const Vec3 c = normalized(cross(a, toward));
-    const Vec3 b = cross(c, a);
-    return {center, {r_along, r_toward, r_third}, {a, b, c}};
-}
 
 /// A tapered capsule from a (radius ra) to b (radius rb); the radius varies linearly along the segment.
 struct RoundCone {
     Vec3 a, b;
     double ra = 1, rb = 1;
 
-    bool contains(Vec3 p) const
+    bool contains(Vec3 p) const { return distance(p) <= 0.0; }
+    /// Approximate signed distance in mm: to the axis point nearest p, minus the radius there.
+    double distance(Vec3 p) const
     {
         const Vec3 ab = b - a;
         const double t = std::clamp(dot(p - a, ab) / dot(ab, ab), 0.0, 1.0);
         const Vec3 d = p - (a + t * ab);
-        const double r = ra + t * (rb - ra);
-        return dot(d, d) <= r * r;
+        return std::sqrt(dot(d, d)) - (ra + t * (rb - ra));
     }
     Box bounds() const
     {

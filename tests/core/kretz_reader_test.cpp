@@ -9,6 +9,7 @@
 #include <random>
 
 #include "core/error.h"
+#include "core/volume_reader.h"
 #include "support/kretz_writer.h"
 #include "support/test_support.h"
 
@@ -21,9 +22,18 @@ using Point = std::array<double, 3>;
 constexpr double kSpacing = 0.5;  // mm, the reader's default output spacing
 
 // Axis behind the probe (D < 0), as in a public reader's test file (offset2 > 0).
-KretzFan negativeAxisFan() { return fp::test::uniformKretzFan({160, 121, 121}, 0.25, 30.0, -15.0, 0.45, 0.35); }
+KretzFan negativeAxisFan() { return fp::test::uniformKretzFan({160, 121, 111}, 0.25, 30.0, -15.0, 0.45, 0.35); }
 // Axis in front of the probe (D > 0).
 KretzFan positiveAxisFan() { return fp::test::uniformKretzFan({160, 121, 121}, 0.25, 30.0, 10.0, 0.45, 0.5); }
+// Angle tables not centred on π/2: θ from −0.2 to +0.4, φ from −0.1 to +0.3 (centred values).
+KretzFan offCentreFan()
+{
+    KretzFan fan = fp::test::uniformKretzFan({160, 61, 81}, 0.25, 30.0, -15.0, 0.3, 0.2);
+    for (double& angle : fan.theta_table) angle += 0.1;
+    for (double& angle : fan.phi_table) angle += 0.1;
+    return fan;
+}
+
 // A tiny valid fan for the error tests.
 KretzFan tinyFan() { return fp::test::uniformKretzFan({6, 5, 4}, 0.5, 20.0, -5.0, 0.3, 0.2); }
 
@@ -33,6 +43,11 @@ std::vector<KretzItem> tinyItems()
     std::vector<uint8_t> samples(size_t{6} * 5 * 4);
     for (size_t n = 0; n < samples.size(); ++n) samples[n] = static_cast<uint8_t>(n);
     return fp::test::kretzFanItems(fan, samples);
+}
+
+Point physical(const fp::Volume& volume, int64_t x, int64_t y, int64_t z)
+{
+    return volume.toPhysical(static_cast<double>(x), static_cast<double>(y), static_cast<double>(z));
 }
 
 double distance(const Point& a, const Point& b) { return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]); }
@@ -91,7 +106,7 @@ Blob brightVoxels(const fp::Volume& volume, int threshold, const Point& centre =
         for (int64_t y = 0; y < volume.dims[1]; ++y)
             for (int64_t x = 0; x < volume.dims[0]; ++x) {
                 if (volume.at(x, y, z) < threshold) continue;
-                const Point p = volume.toPhysical(static_cast<double>(x), static_cast<double>(y), static_cast<double>(z));
+                const Point p = physical(volume, x, y, z);
                 if (distance(p, centre) > radius_mm) continue;
                 ++blob.count;
                 for (int a = 0; a < 3; ++a) blob.centroid[a] += p[a];
@@ -168,7 +183,7 @@ TEST(KretzReader, ForwardMapMatchesTheTestWriter)
         const double step = fan.resolution_m * 1000.0;
         for (int i : {0, 57, 159})
             for (int j : {0, 60, 120})
-                for (int k : {0, 33, 120}) {
+                for (int k : {0, 33, 110}) {
                     const fp::KretzPolar polar{(fan.offset1 + i) * step, fan.theta_table[j] - std::numbers::pi / 2,
                                                fan.phi_table[k] - std::numbers::pi / 2};
                     const Point expected = fp::test::kretzSamplePosition(fan, i, j, k);
@@ -179,10 +194,9 @@ TEST(KretzReader, ForwardMapMatchesTheTestWriter)
 
 // ---- scan conversion ----
 
-void checkSpheres(const KretzFan& fan)
+void checkSpheres(const KretzFan& fan, const std::vector<fp::KretzPolar>& centres)
 {
     constexpr double kRadius = 6.0;
-    const fp::KretzPolar centres[] = {{50, 0, 0}, {42, 0.2, 0.15}, {55, -0.2, -0.2}, {40, 0.1, -0.1}};
     fp::test::TempDir dir;
     for (const auto& polar : centres) {
         const Point c = fp::kretzToCartesian(polar, fan.axisMm());
@@ -197,8 +211,68 @@ void checkSpheres(const KretzFan& fan)
     }
 }
 
-TEST(KretzReader, SpheresComeBackRoundWithAxisBehind) { checkSpheres(negativeAxisFan()); }
-TEST(KretzReader, SpheresComeBackRoundWithAxisInFront) { checkSpheres(positiveAxisFan()); }
+const std::vector<fp::KretzPolar> kSphereCentres = {{50, 0, 0}, {42, 0.2, 0.15}, {55, -0.2, -0.2}, {40, 0.1, -0.1}};
+
+TEST(KretzReader, SpheresComeBackRoundWithAxisBehind) { checkSpheres(negativeAxisFan(), kSphereCentres); }
+TEST(KretzReader, SpheresComeBackRoundWithAxisInFront) { checkSpheres(positiveAxisFan(), kSphereCentres); }
+TEST(KretzReader, SpheresComeBackInPlaceInAnOffCentreFan)
+{
+    checkSpheres(offCentreFan(), {{50, 0.2, 0.1}, {45, 0.05, 0.15}});
+}
+
+// Angles are centred on π/2 (straight ahead), not on the middle of the table: an off-centre fan stays off-centre.
+TEST(KretzReader, AnglesAreCentredOnHalfPi)
+{
+    fp::test::TempDir dir;
+    fp::test::writeKretz(dir / "fan.vol", fp::test::kretzFanItems(offCentreFan(), std::vector<uint8_t>(160 * 61 * 81)));
+    const fp::KretzGeometry g = fp::readKretzGeometry(dir / "fan.vol");
+    EXPECT_NEAR(g.theta_range[0], -0.2, 1e-12);
+    EXPECT_NEAR(g.theta_range[1], 0.4, 1e-12);
+    EXPECT_NEAR(g.phi_range[0], -0.1, 1e-12);
+    EXPECT_NEAR(g.phi_range[1], 0.3, 1e-12);
+    const double far = 30.0 + 159 * 0.25;
+    const double x_max = g.output_origin[0] + static_cast<double>(g.output_dims[0] - 1) * g.output_spacing_mm;
+    const double y_max = g.output_origin[1] + static_cast<double>(g.output_dims[1] - 1) * g.output_spacing_mm;
+    EXPECT_NEAR(g.output_origin[0], -far * std::sin(0.2), 1e-9);
+    EXPECT_NEAR(x_max, far * std::sin(0.4), kSpacing);
+    EXPECT_NEAR(g.output_origin[1], -(far + 15.0) * std::sin(0.3), 0.05);
+    EXPECT_NEAR(y_max, (far + 15.0) * std::sin(0.1), kSpacing);
+}
+
+// A smooth scene comes back as itself wherever the fan covers it: the interpolation is trilinear in the samples.
+TEST(KretzReader, SmoothSceneIsInterpolatedFaithfully)
+{
+    auto field = [](double x, double y, double z) {
+        return 128.0 + 100.0 * std::sin(2 * std::numbers::pi * z / 8) * std::cos(2 * std::numbers::pi * x / 10) *
+                           std::cos(2 * std::numbers::pi * y / 12);
+    };
+    for (const KretzFan& fan : {negativeAxisFan(), positiveAxisFan()}) {
+        SCOPED_TRACE(testing::Message() << "D = " << fan.axisMm());
+        fp::test::TempDir dir;
+        const fp::Volume volume = readScene(
+            dir, fan, [&](double x, double y, double z) { return static_cast<uint8_t>(std::lround(field(x, y, z))); });
+        const double r_lo = 30.0 + 1.0, r_hi = 30.0 + 159 * 0.25 - 1.0;
+        const double theta_edge = 0.45 - 0.02, phi_edge = std::abs(fan.phi_table[0] - std::numbers::pi / 2) - 0.02;
+        double sum = 0.0, worst = 0.0;
+        int64_t count = 0;
+        for (int64_t z = 0; z < volume.dims[2]; ++z)
+            for (int64_t y = 0; y < volume.dims[1]; ++y)
+                for (int64_t x = 0; x < volume.dims[0]; ++x) {
+                    const Point p = physical(volume, x, y, z);
+                    const auto polar = fp::kretzFromCartesian(p, fan.axisMm());
+                    if (!polar || polar->r < r_lo || polar->r > r_hi || std::abs(polar->theta) > theta_edge ||
+                        std::abs(polar->phi) > phi_edge)
+                        continue;
+                    const double error = std::abs(volume.at(x, y, z) - field(p[0], p[1], p[2]));
+                    sum += error;
+                    worst = std::max(worst, error);
+                    ++count;
+                }
+        ASSERT_GT(count, 100000);
+        EXPECT_LT(sum / static_cast<double>(count), 0.6);
+        EXPECT_LT(worst, 4.5);
+    }
+}
 
 // A corner with three arms of different lengths along +x, +y and +z: any mirroring moves one arm.
 void checkCorner(const KretzFan& fan, const Point& c)
@@ -263,13 +337,17 @@ TEST(KretzReader, OriginIsTheFanBoundingBoxCorner)
 {
     const KretzFan fan = negativeAxisFan();
     fp::test::TempDir dir;
-    fp::test::writeKretz(dir / "fan.vol", fp::test::kretzFanItems(fan, std::vector<uint8_t>(160 * 121 * 121, 255)));
+    fp::test::writeKretz(dir / "fan.vol", fp::test::kretzFanItems(fan, std::vector<uint8_t>(160 * 121 * 111, 255)));
     const fp::KretzGeometry geometry = fp::readKretzGeometry(dir / "fan.vol");
-    // Corners of the fan: the far arc's lateral corner sets x, the far φ corner at θ = 0 sets y.
+    // The far lateral corner sets x, the far φ edge at θ = 0 sets y, the near corners set z (D = −15 mm).
     const double far = 30.0 + 159 * 0.25;
     EXPECT_NEAR(geometry.output_origin[0], -far * std::sin(0.45), 1e-9);
     EXPECT_NEAR(geometry.output_origin[1], -(far + 15.0) * std::sin(0.35), 0.05);
-    EXPECT_NEAR(geometry.output_origin[2], 30.0 * std::cos(0.45), 0.05);
+    EXPECT_NEAR(geometry.output_origin[2], -15.0 + (30.0 * std::cos(0.45) + 15.0) * std::cos(0.35), 0.05);
+    // The far arc at θ = φ = 0 sets the largest z; the last voxel lies within one voxel of it.
+    const double z_max = geometry.output_origin[2] + static_cast<double>(geometry.output_dims[2] - 1) * kSpacing;
+    EXPECT_LE(z_max, far + 1e-9);
+    EXPECT_GT(z_max, far - kSpacing);
     const fp::Volume volume = fp::readKretz(dir / "fan.vol");
     EXPECT_EQ(volume.dims, geometry.output_dims);
     EXPECT_EQ(volume.origin, geometry.output_origin);
@@ -368,6 +446,17 @@ TEST(KretzReader, ReportsProgressAndCancels)
                             },
                             &cancel};
     EXPECT_THROW(fp::readKretz(dir / "tiny.vol", options, cancelling), fp::CancelledError);
+}
+
+TEST(KretzReader, ReadVolumeDispatchesDotVolHere)
+{
+    fp::test::TempDir dir;
+    fp::test::writeKretz(dir / "scan.vol", tinyItems());
+    fp::ReadOptions options;
+    options.scan_conversion_spacing_mm = 0.3;
+    const fp::Volume volume = fp::readVolume(dir / "scan.vol", options);
+    EXPECT_EQ(volume.dims, fp::readKretzGeometry(dir / "scan.vol", options).output_dims);
+    EXPECT_EQ(volume.voxels, fp::readKretz(dir / "scan.vol", options).voxels);
 }
 
 // ---- already-Cartesian files ----

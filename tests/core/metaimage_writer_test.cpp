@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/metaimage_reader.h"
 #include "support/test_support.h"
 
 namespace {
@@ -139,7 +140,7 @@ TEST(MetaImageWriter, MissingFolderThrowsOutputErrorNamingFile)
     }
 }
 
-TEST(MetaImageWriter, FailedRenameRemovesTemporaryAndKeepsTarget)
+TEST(MetaImageWriter, FolderInTheWayThrowsAndLeavesNothingBehind)
 {
     const fp::test::TempDir dir;
     std::filesystem::create_directories(dir / "v.mha" / "occupied");  // a non-empty folder cannot be replaced
@@ -148,6 +149,26 @@ TEST(MetaImageWriter, FailedRenameRemovesTemporaryAndKeepsTarget)
     for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path())) ++entries;
     EXPECT_EQ(entries, 1);
     EXPECT_TRUE(std::filesystem::is_directory(dir / "v.mha" / "occupied"));
+}
+
+TEST(MetaImageWriter, RoundTripsThroughReaderWithAndWithoutCompression)
+{
+    const fp::test::TempDir dir;
+    fp::Volume volume = makeVolume();
+    volume.spacing = {150.0 / 128.0, 0.3, 1.0 / 3.0};
+    volume.origin = {0.5859375, -12.25, 1e-3};
+    volume.direction = {0, -1, 0, 1, 0, 0, 0, 0, 1};
+    for (const bool compress : {false, true}) {
+        const auto path = dir / (compress ? "z.mha" : "raw.mha");
+        writeMetaImage(path, volume, compress);
+        const fp::Volume back = fp::readMetaImage(path);
+        EXPECT_EQ(back.dims, volume.dims);
+        EXPECT_EQ(back.spacing, volume.spacing);
+        EXPECT_EQ(back.origin, volume.origin);
+        EXPECT_EQ(back.direction, volume.direction);
+        EXPECT_EQ(back.voxels, volume.voxels);
+        EXPECT_TRUE(back.mapping.identity());
+    }
 }
 
 }  // namespace

@@ -103,7 +103,8 @@ std::vector<KretzItem> kretzFanItems(const KretzFan& fan, const std::vector<uint
             kretzBytesItem(0xD000, 0x0001, samples)};
 }
 
-std::vector<KretzItem> kretzCartesianItems(std::array<uint16_t, 3> dims, double spacing, const std::vector<uint8_t>& voxels)
+std::vector<KretzItem> kretzCartesianItems(std::array<uint16_t, 3> dims, double spacing,
+                                           const std::vector<uint8_t>& voxels)
 {
     return {kretzU16Item(0xC000, 0x0001, dims[0]), kretzU16Item(0xC000, 0x0002, dims[1]),
             kretzU16Item(0xC000, 0x0003, dims[2]), kretzDoubleItem(0x0010, 0x0022, spacing),

@@ -47,7 +47,8 @@ KretzItem kretzBytesItem(uint16_t group, uint16_t element, std::vector<uint8_t> 
 /// The grey-volume items of a toroidal file (dims, resolution, offsets, tables), voxels last.
 std::vector<KretzItem> kretzFanItems(const KretzFan& fan, const std::vector<uint8_t>& samples);
 /// The items of an already-Cartesian file: dims, spacing tag 0010,0022 (as given), voxels last.
-std::vector<KretzItem> kretzCartesianItems(std::array<uint16_t, 3> dims, double spacing, const std::vector<uint8_t>& voxels);
+std::vector<KretzItem> kretzCartesianItems(std::array<uint16_t, 3> dims, double spacing,
+                                           const std::vector<uint8_t>& voxels);
 
 /// Removes every item with this tag.
 void eraseKretzItem(std::vector<KretzItem>& items, uint16_t group, uint16_t element);

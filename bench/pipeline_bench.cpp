@@ -1,0 +1,141 @@
+// Per-stage benchmarks of the core pipeline on the synthetic 300³ fetal phantom (and 128³ for scale).
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <map>
+
+#include "core/connected_components.h"
+#include "core/marching_tetrahedra.h"
+#include "core/mesh_check.h"
+#include "core/pipeline.h"
+#include "core/smoothing.h"
+#include "core/stl.h"
+#include "core/threshold.h"
+#include "phantom/fetal_phantom.h"
+
+namespace {
+
+const fp::Phantom& phantom(int64_t size)
+{
+    static std::map<int64_t, fp::Phantom> cache;
+    auto it = cache.find(size);
+    if (it == cache.end()) it = cache.emplace(size, fp::makeFetalPhantom({size, 1})).first;
+    return it->second;
+}
+
+const fp::SegmentationResult& segmentation(int64_t size)
+{
+    static std::map<int64_t, fp::SegmentationResult> cache;
+    auto it = cache.find(size);
+    if (it == cache.end()) {
+        fp::PipelineOptions options;
+        options.threshold = phantom(size).suggested_threshold;
+        it = cache.emplace(size, fp::segmentPrintMask(phantom(size).volume, options)).first;
+    }
+    return it->second;
+}
+
+const fp::TriangleMesh& surface(int64_t size)
+{
+    static std::map<int64_t, fp::TriangleMesh> cache;
+    auto it = cache.find(size);
+    if (it == cache.end()) {
+        fp::TriangleMesh mesh = fp::extractMarchingTetrahedra(segmentation(size).mask);
+        fp::transformToPhysical(mesh, phantom(size).volume);
+        it = cache.emplace(size, std::move(mesh)).first;
+    }
+    return it->second;
+}
+
+void BM_Threshold(benchmark::State& state)
+{
+    const auto& p = phantom(state.range(0));
+    for (auto _ : state) benchmark::DoNotOptimize(fp::thresholdVolume(p.volume, p.suggested_threshold).data.data());
+}
+
+// range(1): 0 = the suggested threshold; 1 = a low threshold inside the speckle (hundreds of thousands of parts).
+void BM_Components(benchmark::State& state)
+{
+    const auto& p = phantom(state.range(0));
+    const uint8_t threshold = state.range(1) == 0 ? p.suggested_threshold : static_cast<uint8_t>(p.suggested_threshold / 3);
+    const fp::BinaryMask mask = fp::thresholdVolume(p.volume, threshold);
+    int64_t components = 0;
+    for (auto _ : state) {
+        state.PauseTiming();
+        fp::BinaryMask work = mask;
+        state.ResumeTiming();
+        components = fp::keepLargestComponent(work, fp::Connectivity::Six).component_count;
+    }
+    state.counters["components"] = static_cast<double>(components);
+}
+
+void BM_FillCavities(benchmark::State& state)
+{
+    const auto& p = phantom(state.range(0));
+    fp::BinaryMask mask = fp::thresholdVolume(p.volume, p.suggested_threshold);
+    fp::keepLargestComponent(mask, fp::Connectivity::Six);
+    for (auto _ : state) {
+        state.PauseTiming();
+        fp::BinaryMask work = mask;
+        state.ResumeTiming();
+        benchmark::DoNotOptimize(fp::fillCavities(work));
+    }
+}
+
+void BM_MarchingTetrahedra(benchmark::State& state)
+{
+    const auto& mask = segmentation(state.range(0)).mask;
+    size_t triangles = 0;
+    for (auto _ : state) triangles = fp::extractMarchingTetrahedra(mask).triangles.size();
+    state.counters["triangles"] = static_cast<double>(triangles);
+}
+
+void BM_Smoothing(benchmark::State& state)
+{
+    const auto method = static_cast<fp::SmoothingMethod>(state.range(1));
+    const auto& mesh = surface(state.range(0));
+    for (auto _ : state) {
+        state.PauseTiming();
+        fp::TriangleMesh work = mesh;
+        state.ResumeTiming();
+        fp::smoothMesh(work, fp::defaultSmoothing(method));
+    }
+}
+
+void BM_MeshCheck(benchmark::State& state)
+{
+    const auto& mesh = surface(state.range(0));
+    for (auto _ : state) benchmark::DoNotOptimize(fp::checkMesh(mesh).euler_characteristic);
+}
+
+void BM_ExportVerified(benchmark::State& state)
+{
+    const auto& mesh = surface(state.range(0));
+    const auto path = std::filesystem::temp_directory_path() / "fetalprint-bench.stl";
+    for (auto _ : state) fp::exportPrintableStl(path, mesh, "bench");
+    std::filesystem::remove(path);
+}
+
+void BM_WholePipeline(benchmark::State& state)
+{
+    const auto& p = phantom(state.range(0));
+    fp::PipelineOptions options;
+    options.threshold = p.suggested_threshold;
+    for (auto _ : state) benchmark::DoNotOptimize(fp::buildPrintMesh(p.volume, options).mesh.triangles.size());
+}
+
+constexpr auto kLaplacian = static_cast<int64_t>(fp::SmoothingMethod::Laplacian);
+constexpr auto kTaubin = static_cast<int64_t>(fp::SmoothingMethod::Taubin);
+
+BENCHMARK(BM_Threshold)->Arg(128)->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Components)->Args({128, 0})->Args({300, 0})->Args({300, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FillCavities)->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MarchingTetrahedra)->Arg(128)->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Smoothing)->Args({300, kLaplacian})->Args({300, kTaubin})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MeshCheck)->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ExportVerified)->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WholePipeline)->Arg(128)->Arg(300)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

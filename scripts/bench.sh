@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Builds the benchmarks and prints a table of medians (5 repetitions) for every stage on the phantom.
+# Extra arguments go to the benchmark binaries (e.g. --benchmark_filter=Components).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh >/dev/null
+BUILD_DIR=build-bench BUILD_TYPE=Release scripts/build.sh -DFETALPRINT_BUILD_APP=OFF -DFETALPRINT_BUILD_TESTS=OFF
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
+for bench in build-bench/bench/fetalprint_bench_*; do
+  [ -x "$bench" ] || continue
+  echo "== $(basename "$bench")"
+  "$bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true "$@" 2>/dev/null |
+    awk '/_median/ || /^Benchmark/ || /^---/'
+done

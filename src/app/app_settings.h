@@ -1,0 +1,27 @@
+#pragma once
+// What the application remembers between runs (QSettings): pipeline choices, the last folder, recent files.
+#include <QString>
+#include <QStringList>
+
+#include "core/connected_components.h"
+#include "core/smoothing.h"
+
+namespace fp::app {
+
+struct AppSettings {
+    static constexpr int kMaxRecentFiles = 8;
+
+    fp::SmoothingMethod smoothing_method = fp::SmoothingMethod::Laplacian;
+    int smoothing_iterations = fp::defaultSmoothing(fp::SmoothingMethod::Laplacian).iterations;
+    fp::Connectivity connectivity = fp::Connectivity::Six;
+    QString last_folder;
+    QStringList recent_files;  ///< most recent first, at most kMaxRecentFiles
+
+    /// Reads the settings; values that are missing or out of range fall back to the thesis defaults.
+    static AppSettings load();
+    void save() const;
+    /// Puts path first in recent_files (removing an older entry for it) and trims the list.
+    void addRecentFile(const QString& path);
+};
+
+}  // namespace fp::app

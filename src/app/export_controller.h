@@ -1,0 +1,82 @@
+#pragma once
+// The export: fp::buildPrintMesh then fp::exportPrintableStl on a worker thread, with per-stage progress and
+// Cancel. The STL goes into folder() under a name from the volume that is not taken yet (scan.stl, scan-2.stl);
+// a cancelled export leaves no file. When writing fails (folder not writable, disk full) the mesh is kept so
+// the front end can offer Save As and write it elsewhere without recomputing.
+#include <QObject>
+#include <QString>
+
+#include <memory>
+#include <vector>
+
+#include "app/background_task.h"
+#include "app/surface_extractor_factory.h"
+#include "core/pipeline.h"
+
+namespace fp::app {
+
+class ScanDocument;
+
+struct ExportOutcome {
+    QString path;                 ///< the STL written
+    QString volume_path;
+    std::shared_ptr<const fp::TriangleMesh> mesh;
+    fp::SegmentationResult segmentation;  ///< mask released; reports only
+    fp::MeshCheck check;          ///< of the file as a slicer reads it
+    ExtractorRun extractor;
+    std::vector<fp::StageTiming> timings;  ///< every stage, write and verify included
+
+    /// Several lines for the result message: path, triangles, print size, mesh check, extractor, stage times.
+    QString describe() const;
+    /// One line for the status bar.
+    QString statusLine() const;
+};
+
+class ExportController : public QObject {
+    Q_OBJECT
+public:
+    ExportController(ScanDocument* document, QObject* parent = nullptr);
+
+    /// Where exports go; starts as defaultExportFolder().
+    QString folder() const { return m_folder; }
+    void setFolder(const QString& folder) { m_folder = folder; }
+    /// The path the next export into folder() would get (for Save As suggestions).
+    QString nextPath() const;
+
+    bool running() const { return m_task.running(); }
+    /// Exports the document's volume with its current options: into folder() under a new name, or, given
+    /// explicit_path (a Save As choice), exactly there. Precondition: !running() and a volume is loaded.
+    void start(const QString& explicit_path = {});
+    /// Writes the mesh kept from the last failed write to path. Precondition: canRetryWrite().
+    void retryWrite(const QString& path);
+    bool canRetryWrite() const { return m_pending != nullptr; }
+    void cancel() { m_task.cancel(); }
+    /// The extractor choice (tests force the CPU path through $FETALPRINT_EXTRACTOR before construction).
+    const SurfaceExtractorFactory& extractors() const { return m_extractors; }
+
+signals:
+    void progressed(const QString& stage, double fraction);
+    void finished(const fp::app::ExportOutcome& outcome);
+    /// The pipeline refused (nothing above the threshold, the mesh failed its check) or a worker error.
+    void failed(const QString& message);
+    /// The mesh is ready but could not be written to path; canRetryWrite() is true.
+    void writeFailed(const QString& path, const QString& message);
+    void cancelled();
+
+public:
+    struct Job;  // one export's inputs and outputs, shared with its worker
+
+private:
+    void onSucceeded();
+
+    ScanDocument* m_document;
+    QString m_folder;
+    SurfaceExtractorFactory m_extractors;
+    std::shared_ptr<Job> m_job;      // the running job
+    std::shared_ptr<Job> m_pending;  // a built mesh whose write failed
+    BackgroundTask m_task;           // last: destroyed first, so the worker never outlives what it uses
+};
+
+}  // namespace fp::app
+
+Q_DECLARE_METATYPE(fp::app::ExportOutcome)

@@ -1,0 +1,19 @@
+#pragma once
+// Where an export goes and what it is called: next to the program, named after the volume, never overwriting.
+#include <QString>
+
+namespace fp::app {
+
+/// The folder exports go to: $FETALPRINT_EXPORT_DIR when set, else the program's own folder.
+QString defaultExportFolder();
+
+/// The volume's file name without its volume extension(s): "scan.nii.gz" -> "scan", "a.b.mha" -> "a.b".
+QString exportBaseName(const QString& volume_path);
+
+/// The first of folder/base.stl, folder/base-2.stl, folder/base-3.stl, ... that does not exist yet.
+QString uniqueExportPath(const QString& folder, const QString& base_name);
+
+/// True when a file can be created in folder (it exists, is a folder and is writable).
+bool folderIsWritable(const QString& folder);
+
+}  // namespace fp::app

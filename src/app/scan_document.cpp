@@ -1,0 +1,111 @@
+#include "app/scan_document.h"
+
+#include <algorithm>
+
+namespace fp::app {
+
+ScanDocument::ScanDocument(QObject* parent) : QObject(parent) { qRegisterMetaType<fp::app::Voxel>(); }
+
+fp::PipelineOptions ScanDocument::pipelineOptions() const
+{
+    fp::PipelineOptions options = m_options;
+    options.threshold = m_threshold;
+    return options;
+}
+
+int ScanDocument::sliceCount(SliceAxis axis) const
+{
+    return m_volume ? static_cast<int>(m_volume->dims[static_cast<int>(axis)]) : 0;
+}
+
+void ScanDocument::setVolume(const QString& path, std::shared_ptr<const fp::Volume> volume)
+{
+    Q_ASSERT(volume && volume->voxelCount() > 0);
+    m_volume = std::move(volume);
+    ++m_volume_generation;
+    m_path = path;
+    m_histogram = fp::computeHistogram(*m_volume);
+    m_suggested_threshold = fp::suggestThreshold(m_histogram);
+    m_threshold = m_suggested_threshold;
+    for (int a = 0; a < 3; ++a) m_cursor[a] = static_cast<int>(m_volume->dims[a] / 2);
+    dropPrintMask();
+    m_mesh.reset();
+    emit volumeChanged();
+    emit thresholdChanged(m_threshold);
+    emit cursorChanged(m_cursor);
+    emit printMaskChanged();
+    emit meshChanged();
+}
+
+void ScanDocument::setThreshold(int threshold)
+{
+    threshold = std::clamp(threshold, 0, 255);
+    if (threshold == m_threshold) return;
+    m_threshold = threshold;
+    dropPrintMask();
+    emit thresholdChanged(m_threshold);
+    emit printMaskChanged();
+}
+
+void ScanDocument::setConnectivity(fp::Connectivity connectivity)
+{
+    if (connectivity == m_options.connectivity) return;
+    m_options.connectivity = connectivity;
+    dropPrintMask();
+    emit optionsChanged();
+    emit printMaskChanged();
+}
+
+void ScanDocument::setSmoothing(const fp::SmoothingOptions& smoothing)
+{
+    const fp::SmoothingOptions& s = m_options.smoothing;
+    if (smoothing.method == s.method && smoothing.iterations == s.iterations && smoothing.lambda == s.lambda &&
+        smoothing.mu == s.mu)
+        return;
+    m_options.smoothing = smoothing;
+    emit optionsChanged();
+}
+
+void ScanDocument::setCursor(const Voxel& cursor)
+{
+    if (!m_volume) return;
+    Voxel clamped;
+    for (int a = 0; a < 3; ++a) clamped[a] = std::clamp(cursor[a], 0, static_cast<int>(m_volume->dims[a]) - 1);
+    if (clamped == m_cursor) return;
+    m_cursor = clamped;
+    emit cursorChanged(m_cursor);
+}
+
+void ScanDocument::setSlice(SliceAxis axis, int index)
+{
+    Voxel cursor = m_cursor;
+    cursor[static_cast<int>(axis)] = index;
+    setCursor(cursor);
+}
+
+void ScanDocument::setPrintMask(std::shared_ptr<const fp::BinaryMask> mask, const PrintMaskSummary& summary)
+{
+    if (!m_volume || summary.volume_generation != m_volume_generation || summary.threshold != m_threshold ||
+        summary.connectivity != m_options.connectivity)
+        return;
+    if (!mask || mask->dims != m_volume->dims) return;
+    m_print_mask = std::move(mask);
+    m_print_mask_summary = summary;
+    ++m_print_mask_generation;
+    emit printMaskChanged();
+}
+
+void ScanDocument::setMesh(std::shared_ptr<const fp::TriangleMesh> mesh)
+{
+    m_mesh = std::move(mesh);
+    emit meshChanged();
+}
+
+void ScanDocument::dropPrintMask()
+{
+    if (m_print_mask) ++m_print_mask_generation;
+    m_print_mask.reset();
+    m_print_mask_summary = {};
+}
+
+}  // namespace fp::app

@@ -1,0 +1,115 @@
+#pragma once
+// The document: the loaded volume and everything the views and the export agree on (threshold, pipeline
+// options, the cursor that links the three slice views, the print mask once computed, the last exported mesh).
+// Views read it and call its setters; it never touches GL or widgets.
+#include <QObject>
+#include <QString>
+
+#include <array>
+#include <memory>
+
+#include "core/binary_mask.h"
+#include "core/pipeline.h"
+#include "core/threshold.h"
+#include "core/triangle_mesh.h"
+#include "core/volume.h"
+
+namespace fp::app {
+
+/// A voxel index (x, y, z).
+using Voxel = std::array<int, 3>;
+
+/// The slice views by the axis their slices are normal to: sagittal slices have constant x, coronal constant y,
+/// axial constant z (voxel-grid axes; the direction matrix does not rotate the display).
+enum class SliceAxis { Sagittal = 0, Coronal = 1, Axial = 2 };
+
+/// What the print-mask preview computed and for which inputs (so a late result for old inputs is ignored).
+struct PrintMaskSummary {
+    quint64 volume_generation = 0;
+    int threshold = 0;
+    fp::Connectivity connectivity = fp::Connectivity::Six;
+    int64_t kept_voxels = 0;
+    int64_t component_count = 0;
+    int64_t discarded_voxels = 0;
+    int64_t cavity_voxels_filled = 0;
+};
+
+class ScanDocument : public QObject {
+    Q_OBJECT
+public:
+    explicit ScanDocument(QObject* parent = nullptr);
+
+    bool hasVolume() const { return m_volume != nullptr; }
+    /// The loaded volume (shared with workers, which keep it alive while they run); null before the first load.
+    std::shared_ptr<const fp::Volume> volume() const { return m_volume; }
+    /// Increases with every setVolume(): the views re-upload their 3-D texture only when it changes.
+    quint64 volumeGeneration() const { return m_volume_generation; }
+    QString path() const { return m_path; }
+    const fp::Histogram& histogram() const { return m_histogram; }
+    int suggestedThreshold() const { return m_suggested_threshold; }
+
+    int threshold() const { return m_threshold; }
+    fp::Connectivity connectivity() const { return m_options.connectivity; }
+    fp::SmoothingOptions smoothing() const { return m_options.smoothing; }
+    /// The options an export runs with: the current threshold, connectivity and smoothing.
+    fp::PipelineOptions pipelineOptions() const;
+
+    /// The voxel the three views meet at; each view shows the slice through it.
+    Voxel cursor() const { return m_cursor; }
+    int slice(SliceAxis axis) const { return m_cursor[static_cast<int>(axis)]; }
+    int sliceCount(SliceAxis axis) const;
+
+    /// What will print under the current threshold and connectivity; null while (re)computing.
+    std::shared_ptr<const fp::BinaryMask> printMask() const { return m_print_mask; }
+    quint64 printMaskGeneration() const { return m_print_mask_generation; }
+    const PrintMaskSummary& printMaskSummary() const { return m_print_mask_summary; }
+
+    /// The mesh of the last export (millimetres), empty before one; the 3D preview draws it.
+    std::shared_ptr<const fp::TriangleMesh> mesh() const { return m_mesh; }
+
+public slots:
+    /// Replaces the volume: resets the threshold to the suggested one, the cursor to the centre, drops mask and mesh.
+    /// Precondition: volume is non-null with every dimension > 0.
+    void setVolume(const QString& path, std::shared_ptr<const fp::Volume> volume);
+    /// Clamped to 0..255.
+    void setThreshold(int threshold);
+    void setConnectivity(fp::Connectivity connectivity);
+    void setSmoothing(const fp::SmoothingOptions& smoothing);
+    /// Clamped into the volume; ignored without one.
+    void setCursor(const Voxel& cursor);
+    void setSlice(SliceAxis axis, int index);
+    /// Installs the print mask computed for summary's inputs; ignored if the volume, threshold or connectivity
+    /// has changed since.
+    void setPrintMask(std::shared_ptr<const fp::BinaryMask> mask, const PrintMaskSummary& summary);
+    void setMesh(std::shared_ptr<const fp::TriangleMesh> mesh);
+
+signals:
+    void volumeChanged();
+    void thresholdChanged(int threshold);
+    /// Connectivity or smoothing changed.
+    void optionsChanged();
+    void cursorChanged(const fp::app::Voxel& cursor);
+    /// The print mask was installed or dropped (printMask() may now be null).
+    void printMaskChanged();
+    void meshChanged();
+
+private:
+    void dropPrintMask();
+
+    std::shared_ptr<const fp::Volume> m_volume;
+    quint64 m_volume_generation = 0;
+    QString m_path;
+    fp::Histogram m_histogram{};
+    int m_suggested_threshold = 128;
+    int m_threshold = 128;
+    fp::PipelineOptions m_options;
+    Voxel m_cursor{0, 0, 0};
+    std::shared_ptr<const fp::BinaryMask> m_print_mask;
+    quint64 m_print_mask_generation = 0;
+    PrintMaskSummary m_print_mask_summary;
+    std::shared_ptr<const fp::TriangleMesh> m_mesh;
+};
+
+}  // namespace fp::app
+
+Q_DECLARE_METATYPE(fp::app::Voxel)

@@ -1,0 +1,179 @@
+#include "cli/cli_options.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace fp::cli {
+namespace {
+
+long parseInteger(const std::string& option, const std::string& text, long lo, long hi)
+{
+    long value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size() || value < lo || value > hi)
+        throw UsageError(option + ": expected an integer " + std::to_string(lo) + ".." + std::to_string(hi) +
+                         ", got \"" + text + "\"");
+    return value;
+}
+
+double parseNumber(const std::string& option, const std::string& text)
+{
+    size_t used = 0;
+    double value = 0.0;
+    try {
+        value = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || text.empty() || !std::isfinite(value))
+        throw UsageError(option + ": expected a number, got \"" + text + "\"");
+    return value;
+}
+
+class ArgumentCursor {
+public:
+    explicit ArgumentCursor(const std::vector<std::string>& args) : m_args(args) {}
+    bool done() const { return m_next >= m_args.size(); }
+    const std::string& take() { return m_args[m_next++]; }
+    const std::string& value(const std::string& option)
+    {
+        if (done()) throw UsageError(option + ": missing value");
+        return take();
+    }
+
+private:
+    const std::vector<std::string>& m_args;
+    size_t m_next = 0;
+};
+
+}  // namespace
+
+const char* usageText()
+{
+    return "usage: fetalprint-cli convert INPUT [-t T|auto] [--connectivity 6|18|26] [--no-fill-cavities]\n"
+           "                      [--smoothing laplacian|taubin|none] [--iterations N] [--lambda L] [--mu M]\n"
+           "                      [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM] [-o OUT.stl] [-q]\n"
+           "                      [--backend auto|cpu|gpu]\n"
+           "       fetalprint-cli info INPUT [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM]\n"
+           "\n"
+           "convert  threshold the volume, keep the largest connected part (the fetus), fill enclosed cavities,\n"
+           "         extract a closed surface (marching tetrahedra), smooth it, check it and write a binary STL.\n"
+           "         Defaults: -t auto (Otsu), --connectivity 6, --smoothing laplacian (40 iterations, lambda 0.5;\n"
+           "         taubin: 50 iterations, lambda 0.5, mu -0.53), output INPUT-NAME.stl in the current folder.\n"
+           "         --backend: where the surface is extracted. gpu: an OpenGL 4.3 compute shader on a headless\n"
+           "         context (EGL on a GPU, else OSMesa on the CPU); auto (default): the GPU only when it is real\n"
+           "         hardware; cpu: the CPU reference. All give identical meshes; any GPU failure falls back to the CPU.\n"
+           "info     print dimensions, spacing, intensity mapping, histogram percentiles, suggested threshold.\n"
+           "\n"
+           "Inputs: .mha .mhd .nrrd .nhdr .nii .nii.gz .hdr/.img .vol (GE Kretz) .raw (needs --raw-dims).\n"
+           "Exit codes: 0 ok, 2 usage, 3 input error, 4 output error, 5 mesh check failed, 130 cancelled.\n";
+}
+
+CliOptions parseCommandLine(const std::vector<std::string>& args)
+{
+    CliOptions options;
+    if (args.empty() || args[0] == "-h" || args[0] == "--help" || args[0] == "help") return options;
+    if (args[0] == "convert") options.command = Command::Convert;
+    else if (args[0] == "info") options.command = Command::Info;
+    else throw UsageError("unknown command \"" + args[0] + "\" (expected convert or info)");
+
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    ArgumentCursor cursor(rest);
+    bool smoothing_set = false;
+    std::optional<int> iterations;
+    std::optional<double> lambda;
+    std::optional<double> mu;
+    while (!cursor.done()) {
+        const std::string arg = cursor.take();
+        if (arg == "-h" || arg == "--help") {
+            options.command = Command::Help;
+            return options;
+        } else if (arg == "-t" || arg == "--threshold") {
+            const std::string& v = cursor.value(arg);
+            if (v == "auto") options.pipeline.threshold.reset();
+            else options.pipeline.threshold = static_cast<int>(parseInteger(arg, v, 0, 255));
+        } else if (arg == "--connectivity") {
+            const long c = parseInteger(arg, cursor.value(arg), 6, 26);
+            if (c != 6 && c != 18 && c != 26) throw UsageError("--connectivity: expected 6, 18 or 26");
+            options.pipeline.connectivity = static_cast<Connectivity>(c);
+        } else if (arg == "--no-fill-cavities") {
+            options.pipeline.fill_cavities = false;
+        } else if (arg == "--smoothing") {
+            SmoothingMethod method{};
+            const std::string& v = cursor.value(arg);
+            if (!parseSmoothingMethod(v, method))
+                throw UsageError("--smoothing: expected laplacian, taubin or none, got \"" + v + "\"");
+            options.pipeline.smoothing = defaultSmoothing(method);
+            smoothing_set = true;
+        } else if (arg == "--iterations") {
+            iterations = static_cast<int>(parseInteger(arg, cursor.value(arg), 0, 10000));
+        } else if (arg == "--lambda") {
+            lambda = parseNumber(arg, cursor.value(arg));
+            if (*lambda <= 0.0 || *lambda > 1.0) throw UsageError("--lambda: must be in (0, 1]");
+        } else if (arg == "--mu") {
+            mu = parseNumber(arg, cursor.value(arg));
+            if (*mu >= 0.0 || *mu < -1.0) throw UsageError("--mu: must be in [-1, 0)");
+        } else if (arg == "--raw-dims") {
+            std::array<int64_t, 3> dims{};
+            for (auto& d : dims) d = parseInteger(arg, cursor.value(arg), 1, 1 << 20);
+            options.read.raw_dims = dims;
+        } else if (arg == "--raw-spacing") {
+            for (auto& s : options.read.raw_spacing) {
+                s = parseNumber(arg, cursor.value(arg));
+                if (s <= 0.0) throw UsageError("--raw-spacing: each spacing must be > 0 mm");
+            }
+        } else if (arg == "--spacing") {
+            options.read.scan_conversion_spacing_mm = parseNumber(arg, cursor.value(arg));
+            if (options.read.scan_conversion_spacing_mm < 0.05 || options.read.scan_conversion_spacing_mm > 10.0)
+                throw UsageError("--spacing: must be 0.05..10 mm");
+        } else if (arg == "-o" || arg == "--output") {
+            options.output = cursor.value(arg);
+        } else if (arg == "--backend") {
+            const std::string& v = cursor.value(arg);
+            if (v == "auto") options.backend = SurfaceBackend::Auto;
+            else if (v == "cpu") options.backend = SurfaceBackend::Cpu;
+            else if (v == "gpu") options.backend = SurfaceBackend::Gpu;
+            else throw UsageError("--backend: expected auto, cpu or gpu, got \"" + v + "\"");
+        } else if (arg == "-q" || arg == "--quiet") {
+            options.quiet = true;
+        } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
+            throw UsageError("unknown option \"" + arg + "\"");
+        } else if (options.input.empty()) {
+            options.input = arg;
+        } else {
+            throw UsageError("more than one input given (\"" + options.input.string() + "\" and \"" + arg + "\")");
+        }
+    }
+    if (options.input.empty()) throw UsageError("no INPUT volume given");
+    if (options.command == Command::Info && options.output) throw UsageError("info does not write a file (-o)");
+    SmoothingOptions& smoothing = options.pipeline.smoothing;
+    if ((iterations || lambda || mu) && smoothing_set && smoothing.method == SmoothingMethod::None)
+        throw UsageError("--iterations/--lambda/--mu given with --smoothing none");
+    if (mu && smoothing.method != SmoothingMethod::Taubin) throw UsageError("--mu applies to --smoothing taubin only");
+    if (iterations) smoothing.iterations = *iterations;
+    if (lambda) smoothing.lambda = *lambda;
+    if (mu) smoothing.mu = *mu;
+    if (smoothing.method == SmoothingMethod::Taubin && -smoothing.mu <= smoothing.lambda)
+        throw UsageError("--mu: Taubin needs |mu| > lambda to avoid shrinking");
+    return options;
+}
+
+std::filesystem::path defaultOutputPath(const std::filesystem::path& input)
+{
+    std::string name = input.filename().string();
+    for (const char* ext : {".nii.gz", ".img.gz", ".mha", ".mhd", ".nrrd", ".nhdr", ".nii", ".hdr", ".img", ".vol",
+                            ".raw"}) {
+        const std::string e = ext;
+        if (name.size() > e.size()) {
+            std::string tail = name.substr(name.size() - e.size());
+            for (char& c : tail) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+            if (tail == e) {
+                name.resize(name.size() - e.size());
+                break;
+            }
+        }
+    }
+    return std::filesystem::path(name + ".stl");
+}
+
+}  // namespace fp::cli

@@ -1,0 +1,85 @@
+#include "cli/cli_options.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using fp::cli::parseCommandLine;
+using fp::cli::UsageError;
+
+TEST(CliOptions, ConvertDefaultsFollowTheThesis)
+{
+    const auto options = parseCommandLine({"convert", "scan.mha"});
+    EXPECT_EQ(options.command, fp::cli::Command::Convert);
+    EXPECT_EQ(options.input, "scan.mha");
+    EXPECT_FALSE(options.pipeline.threshold.has_value());
+    EXPECT_EQ(options.pipeline.connectivity, fp::Connectivity::Six);
+    EXPECT_TRUE(options.pipeline.fill_cavities);
+    EXPECT_EQ(options.pipeline.smoothing.method, fp::SmoothingMethod::Laplacian);
+    EXPECT_EQ(options.pipeline.smoothing.iterations, 40);
+    EXPECT_FALSE(options.output.has_value());
+}
+
+TEST(CliOptions, ParsesEveryConvertOption)
+{
+    const auto options = parseCommandLine({"convert", "a.nrrd", "-t", "90", "--connectivity", "26",
+                                           "--no-fill-cavities", "--smoothing", "taubin", "--iterations", "12",
+                                           "--lambda", "0.4", "--mu", "-0.45", "-o", "out.stl", "-q"});
+    EXPECT_EQ(options.pipeline.threshold, 90);
+    EXPECT_EQ(options.pipeline.connectivity, fp::Connectivity::TwentySix);
+    EXPECT_FALSE(options.pipeline.fill_cavities);
+    EXPECT_EQ(options.pipeline.smoothing.method, fp::SmoothingMethod::Taubin);
+    EXPECT_EQ(options.pipeline.smoothing.iterations, 12);
+    EXPECT_DOUBLE_EQ(options.pipeline.smoothing.lambda, 0.4);
+    EXPECT_DOUBLE_EQ(options.pipeline.smoothing.mu, -0.45);
+    EXPECT_EQ(*options.output, "out.stl");
+    EXPECT_TRUE(options.quiet);
+}
+
+TEST(CliOptions, TaubinDefaultsAreFiftyPairs)
+{
+    const auto options = parseCommandLine({"convert", "a.mha", "--smoothing", "taubin"});
+    EXPECT_EQ(options.pipeline.smoothing.iterations, 50);
+    EXPECT_DOUBLE_EQ(options.pipeline.smoothing.lambda, 0.5);
+    EXPECT_DOUBLE_EQ(options.pipeline.smoothing.mu, -0.53);
+}
+
+TEST(CliOptions, RawDimsAndSpacing)
+{
+    const auto options = parseCommandLine({"info", "a.raw", "--raw-dims", "10", "20", "30", "--raw-spacing", "0.5",
+                                           "0.5", "1"});
+    ASSERT_TRUE(options.read.raw_dims.has_value());
+    EXPECT_EQ((*options.read.raw_dims)[2], 30);
+    EXPECT_DOUBLE_EQ(options.read.raw_spacing[2], 1.0);
+}
+
+TEST(CliOptions, BadValuesAreUsageErrors)
+{
+    for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+             {"convert"},
+             {"convert", "a.mha", "-t", "256"},
+             {"convert", "a.mha", "-t", "12x"},
+             {"convert", "a.mha", "--connectivity", "8"},
+             {"convert", "a.mha", "--smoothing", "gauss"},
+             {"convert", "a.mha", "--mu", "-0.6"},
+             {"convert", "a.mha", "--smoothing", "taubin", "--mu", "-0.4"},
+             {"convert", "a.mha", "--lambda", "0"},
+             {"convert", "a.mha", "--raw-dims", "1", "2"},
+             {"convert", "a.mha", "--raw-spacing", "1", "0", "1"},
+             {"convert", "a.mha", "b.mha"},
+             {"convert", "a.mha", "--frobnicate"},
+             {"info", "a.mha", "-o", "x.stl"},
+             {"render", "a.mha"},
+         })
+        EXPECT_THROW(parseCommandLine(args), UsageError) << args.back();
+}
+
+TEST(CliOptions, DefaultOutputReplacesVolumeExtensions)
+{
+    EXPECT_EQ(fp::cli::defaultOutputPath("/data/scan.nii.gz"), "scan.stl");
+    EXPECT_EQ(fp::cli::defaultOutputPath("dir/Fetus.MHA"), "Fetus.stl");
+    EXPECT_EQ(fp::cli::defaultOutputPath("x.vol"), "x.stl");
+    EXPECT_EQ(fp::cli::defaultOutputPath("noext"), "noext.stl");
+}
+
+}  // namespace
