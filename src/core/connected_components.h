@@ -21,12 +21,13 @@ struct ComponentReport {
 };
 
 /// Keeps only the largest connected component of the mask (ties: the first in x-fastest order).
-/// Precondition: mask.voxelCount() < 2^32. An empty mask stays empty (component_count 0).
+/// Precondition: (dims[0] + 2) * (dims[1] + 2) * (dims[2] + 2) < 2^32. An empty mask stays empty (component_count 0).
 /// Throws CancelledError if progress is cancelled.
 ComponentReport keepLargestComponent(BinaryMask& mask, Connectivity connectivity, const Progress& progress = {});
 
 /// Sets every background voxel that is not 6-connected to the volume border, so the solid has no enclosed
 /// cavities (one closed shell). Returns the number of voxels filled. Throws CancelledError if cancelled.
+/// Precondition: as for keepLargestComponent().
 int64_t fillCavities(BinaryMask& mask, const Progress& progress = {});
 
 }  // namespace fp

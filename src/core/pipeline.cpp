@@ -32,6 +32,8 @@ SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions&
     SegmentationResult result;
     StageTimer timer(result.timings);
     if (volume.voxelCount() == 0) throw Error("", "volume", "the volume is empty");
+    if ((volume.dims[0] + 2) * (volume.dims[1] + 2) * (volume.dims[2] + 2) > int64_t{UINT32_MAX})
+        throw Error("", "volume", "more than 4 billion voxels; crop or downsample the volume first");
     if (options.threshold) {
         if (*options.threshold < 0 || *options.threshold > 255)
             throw Error("", "threshold", "must be 0..255, got " + std::to_string(*options.threshold));

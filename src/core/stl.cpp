@@ -1,5 +1,6 @@
 #include "core/stl.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -109,15 +110,20 @@ TriangleMesh readStl(const std::filesystem::path& path, std::string* header)
     TriangleMesh mesh;
     mesh.vertices.reserve(size_t{count} * 3);
     mesh.triangles.reserve(count);
-    std::vector<uint8_t> facet(kFacetBytes);
-    for (uint32_t f = 0; f < count; ++f) {
-        in.read(reinterpret_cast<char*>(facet.data()), kFacetBytes);
+    constexpr uint32_t kFacetsPerChunk = 8192;
+    std::vector<uint8_t> chunk(size_t{kFacetsPerChunk} * kFacetBytes);
+    for (uint32_t first = 0; first < count; first += kFacetsPerChunk) {
+        const uint32_t n = std::min(kFacetsPerChunk, count - first);
+        in.read(reinterpret_cast<char*>(chunk.data()), static_cast<std::streamsize>(size_t{n} * kFacetBytes));
         if (!in) throw InputError(path.string(), "facets", "file ended early");
-        const auto base = static_cast<uint32_t>(mesh.vertices.size());
-        for (int v = 0; v < 3; ++v)
-            mesh.vertices.push_back({getFloat(&facet[12 + 12 * v]), getFloat(&facet[16 + 12 * v]),
-                                     getFloat(&facet[20 + 12 * v])});
-        mesh.triangles.push_back({base, base + 1, base + 2});
+        for (uint32_t f = 0; f < n; ++f) {
+            const uint8_t* facet = chunk.data() + size_t{f} * kFacetBytes;
+            const auto base = static_cast<uint32_t>(mesh.vertices.size());
+            for (int v = 0; v < 3; ++v)
+                mesh.vertices.push_back({getFloat(facet + 12 + 12 * v), getFloat(facet + 16 + 12 * v),
+                                         getFloat(facet + 20 + 12 * v)});
+            mesh.triangles.push_back({base, base + 1, base + 2});
+        }
     }
     return mesh;
 }
