@@ -53,11 +53,12 @@ void BM_Threshold(benchmark::State& state)
     for (auto _ : state) benchmark::DoNotOptimize(fp::thresholdVolume(p.volume, p.suggested_threshold).data.data());
 }
 
-// range(1): 0 = the suggested threshold; 1 = a low threshold inside the speckle (hundreds of thousands of parts).
+// range(1): the threshold, 0 = the suggested one. 32 sits inside the fluid's speckle on the 300³ phantom and
+// leaves ~10^5 components (the case where VTK's connectivity filter is 66 times slower than at a normal one).
 void BM_Components(benchmark::State& state)
 {
     const auto& p = phantom(state.range(0));
-    const uint8_t threshold = state.range(1) == 0 ? p.suggested_threshold : static_cast<uint8_t>(p.suggested_threshold / 3);
+    const uint8_t threshold = state.range(1) == 0 ? p.suggested_threshold : static_cast<uint8_t>(state.range(1));
     const fp::BinaryMask mask = fp::thresholdVolume(p.volume, threshold);
     int64_t components = 0;
     for (auto _ : state) {
@@ -128,7 +129,7 @@ constexpr auto kLaplacian = static_cast<int64_t>(fp::SmoothingMethod::Laplacian)
 constexpr auto kTaubin = static_cast<int64_t>(fp::SmoothingMethod::Taubin);
 
 BENCHMARK(BM_Threshold)->Arg(128)->Arg(300)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Components)->Args({128, 0})->Args({300, 0})->Args({300, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Components)->Args({128, 0})->Args({300, 0})->Args({300, 32})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FillCavities)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MarchingTetrahedra)->Arg(128)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Smoothing)->Args({300, kLaplacian})->Args({300, kTaubin})->Unit(benchmark::kMillisecond);

@@ -11,7 +11,6 @@ namespace {
 struct PaddedMask {
     std::array<int64_t, 3> dims;
     std::vector<uint8_t> data;
-    std::array<int64_t, 8> corner_offset;  // linear offset of cube corner c from corner 0
 };
 
 PaddedMask padMask(const BinaryMask& mask)
@@ -27,15 +26,22 @@ PaddedMask padMask(const BinaryMask& mask)
             uint8_t* dst = padded.data.data() + (z + 1) * slice + (y + 1) * nx + 1;
             std::copy(src, src + mask.dims[0], dst);
         }
-    for (int c = 0; c < 8; ++c) padded.corner_offset[c] = (c & 1) + ((c >> 1) & 1) * nx + ((c >> 2) & 1) * slice;
     return padded;
 }
 
-int cubeCode(const uint8_t* corner0, const std::array<int64_t, 8>& corner_offset)
+// Cube codes (bit c = corner c inside) of one row of cells, x = 0 .. count-1. Moving one cell along x, the
+// corners with x-bit 0 are the previous cube's corners with x-bit 1, so each cell loads only four values.
+void rowCodes(const uint8_t* row, int64_t count, int64_t px, int64_t slice, uint8_t* codes)
 {
-    int code = 0;
-    for (int c = 0; c < 8; ++c) code |= corner0[corner_offset[c]] << c;
-    return code;
+    auto high = [&](int64_t x) {
+        const uint8_t* p = row + x;
+        return (p[0] << 1) | (p[px] << 3) | (p[slice] << 5) | (p[px + slice] << 7);
+    };
+    int code = high(0);  // as if the previous cube's x-bit-1 corners were the row's first points
+    for (int64_t x = 0; x < count; ++x) {
+        code = ((code >> 1) & 0x55) | high(x + 1);
+        codes[x] = static_cast<uint8_t>(code);
+    }
 }
 
 }  // namespace
@@ -52,14 +58,17 @@ TriangleMesh extractMarchingTetrahedra(const BinaryMask& mask, const Progress& p
     const size_t layer_slots = static_cast<size_t>(cx * cy * 8);
     // Vertex ids of the edges owned by two consecutive cell layers (slot = cell * 8 + edge type).
     std::array<std::vector<uint32_t>, 2> ids{std::vector<uint32_t>(layer_slots), std::vector<uint32_t>(layer_slots)};
+    const size_t layer_cells = static_cast<size_t>(cx * cy);
+    std::array<std::vector<uint8_t>, 2> codes{std::vector<uint8_t>(layer_cells), std::vector<uint8_t>(layer_cells)};
     TriangleMesh mesh;
 
     auto numberLayer = [&](int64_t z) {
         uint32_t* layer_ids = ids[z & 1].data();
-        for (int64_t y = 0; y < cy; ++y)
+        uint8_t* layer_codes = codes[z & 1].data();
+        for (int64_t y = 0; y < cy; ++y) {
+            rowCodes(padded.data.data() + z * slice + y * px, cx, px, slice, layer_codes + y * cx);
             for (int64_t x = 0; x < cx; ++x) {
-                const uint8_t* corner0 = padded.data.data() + z * slice + y * px + x;
-                const int code = cubeCode(corner0, padded.corner_offset);
+                const int code = layer_codes[y * cx + x];
                 if (code == 0 || code == 0xff) continue;
                 uint32_t* slot = layer_ids + (y * cx + x) * 8;
                 for (int t = 1; t <= tet::kEdgeTypeCount; ++t) {
@@ -71,13 +80,14 @@ TriangleMesh extractMarchingTetrahedra(const BinaryMask& mask, const Progress& p
                                              static_cast<float>(z - 1) + 0.5f * static_cast<float>((t >> 2) & 1)});
                 }
             }
+        }
     };
 
     auto emitLayer = [&](int64_t z) {
+        const uint8_t* layer_codes = codes[z & 1].data();
         for (int64_t y = 0; y < cy; ++y)
             for (int64_t x = 0; x < cx; ++x) {
-                const uint8_t* corner0 = padded.data.data() + z * slice + y * px + x;
-                const int code = cubeCode(corner0, padded.corner_offset);
+                const int code = layer_codes[y * cx + x];
                 if (code == 0 || code == 0xff) continue;
                 for (int t = 0; t < tet::kTetrahedronCount; ++t) {
                     int m = 0;
