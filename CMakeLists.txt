@@ -25,6 +25,16 @@ if(FETALPRINT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(FETALPRINT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FETALPRINT_FUZZ needs clang: configure with CC=clang CXX=clang++")
+  endif()
+  # Coverage for libFuzzer in every library; the fuzz targets themselves link -fsanitize=fuzzer (fuzz/).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -35,6 +45,13 @@ if(FETALPRINT_BUILD_GL)
 endif()
 add_subdirectory(src/cli)
 add_subdirectory(src/tools)
+if(FETALPRINT_BUILD_APP)
+  add_subdirectory(src/app)  # after src/gl: exports use the compute-shader extractor when fetalprint_gl exists
+endif()
+
+if(FETALPRINT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(FETALPRINT_BUILD_TESTS)
   enable_testing()

@@ -13,15 +13,30 @@ uniform uint u_cell_z0;         // global cell layer of the slab's first row
 uniform uint u_mask_z0;         // first voxel layer uploaded for this slab
 uniform uint u_mask_byte_shift; // byte of mask_words[0] holding voxel (0, 0, u_mask_z0)
 
-// 1 when padded point p is inside the mask, else 0.
-uint maskAt(ivec3 p)
+const uint kNoRow = 0xFFFFFFFFu;
+
+// Byte index in mask_words of voxel (0, py - 1, pz - 1), the start of the mask row holding padded points
+// (*, py, pz); kNoRow when that row is outside the mask (all its points are empty).
+uint maskRowStart(int py, int pz)
 {
-    const ivec3 v = p - ivec3(1);
-    if (any(lessThan(v, ivec3(0))) || any(greaterThanEqual(v, ivec3(u_mask_dims)))) return 0u;
-    const uint index = ((uint(v.z) - u_mask_z0) * u_mask_dims.y + uint(v.y)) * u_mask_dims.x + uint(v.x) +
-                       u_mask_byte_shift;
+    const int vy = py - 1;
+    const int vz = pz - 1;
+    if (vy < 0 || vz < 0 || vy >= int(u_mask_dims.y) || vz >= int(u_mask_dims.z)) return kNoRow;
+    return ((uint(vz) - u_mask_z0) * u_mask_dims.y + uint(vy)) * u_mask_dims.x + u_mask_byte_shift;
+}
+
+// 1 when padded point px of the mask row starting at byte row_start is inside, else 0.
+uint maskAt(uint row_start, int px)
+{
+    const int vx = px - 1;
+    if (row_start == kNoRow || vx < 0 || vx >= int(u_mask_dims.x)) return 0u;
+    const uint index = row_start + uint(vx);
     return ((mask_words[index >> 2u] >> ((index & 3u) * 8u)) & 0xFFu) != 0u ? 1u : 0u;
 }
+
+// A 2x2 square of points with the same x, at (y, z), (y + 1, z), (y, z + 1), (y + 1, z + 1): bits 0..3.
+// spread() moves square bit i to cube-code bit 2i (the corners at x); shifted left once, those at x + 1.
+uint spread(uint square) { return (square & 1u) | (square & 2u) << 1u | (square & 4u) << 2u | (square & 8u) << 3u; }
 
 // Cells per axis: one more than voxels (the padding adds two points, a cell spans two).
 uvec3 cellGrid() { return u_mask_dims + uvec3(1u); }

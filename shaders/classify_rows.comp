@@ -12,16 +12,6 @@ layout(std430, binding = 1) writeonly buffer RowCounts { uvec2 counts[]; };  // 
 
 uniform uint u_row_count;  // rows classified
 
-// Bit (dz * 2 + dy) set when padded point p + (0, dy, dz) is inside, for dy, dz in 0..1.
-uint column2(ivec3 p)
-{
-    return maskAt(p) | maskAt(p + ivec3(0, 1, 0)) << 1u | maskAt(p + ivec3(0, 0, 1)) << 2u |
-           maskAt(p + ivec3(0, 1, 1)) << 3u;
-}
-
-// Column bit i to code bit 2i: the corners with the same x.
-uint spread(uint column) { return (column & 1u) | (column & 2u) << 1u | (column & 4u) << 2u | (column & 8u) << 3u; }
-
 void main()
 {
     const uint row = gl_GlobalInvocationID.x;
@@ -29,12 +19,15 @@ void main()
     uvec2 count = uvec2(0u);
     if (row < u_row_count) {
         const ivec3 p = rowStart(row);
-        uint column = column2(p);
+        uint starts[4];  // the mask rows at (y + dy, z + dz), index dy + 2 dz
+        for (int r = 0; r < 4; ++r) starts[r] = maskRowStart(p.y + (r & 1), p.z + (r >> 1));
+        uint square = 0u;  // the cell's corners at x; padded x = 0 is outside the mask
         for (int x = 0; x < int(cellGrid().x); ++x) {
-            const uint next = column2(p + ivec3(x + 1, 0, 0));
-            const uint code = spread(column) | spread(next) << 1u;
+            uint next = 0u;
+            for (int r = 0; r < 4; ++r) next |= maskAt(starts[r], x + 1) << uint(r);
+            const uint code = spread(square) | spread(next) << 1u;
             count += uvec2(uint(bitCount(crossedEdges(code))), kCubeTriangleCount[code]);
-            column = next;
+            square = next;
         }
     }
     counts[row] = count;

@@ -30,6 +30,7 @@ add_executable(fetalprint_core_tests
   core/nifti_reader_test.cpp
   core/raw_reader_test.cpp
   core/volume_reader_test.cpp
+  core/degenerate_inputs_test.cpp
 )
 target_link_libraries(fetalprint_core_tests PRIVATE fetalprint_core fetalprint_test_support GTest::gtest_main ZLIB::ZLIB fetalprint_warnings)
 target_compile_definitions(fetalprint_core_tests PRIVATE ${FETALPRINT_TEST_DEFS})
@@ -39,9 +40,12 @@ add_executable(fetalprint_cli_tests cli/cli_options_test.cpp)
 target_link_libraries(fetalprint_cli_tests PRIVATE fetalprint_cli_options GTest::gtest_main fetalprint_warnings)
 gtest_discover_tests(fetalprint_cli_tests PROPERTIES LABELS core TIMEOUT 60 DISCOVERY_TIMEOUT 60)
 
-add_executable(fetalprint_e2e_tests e2e/cli_e2e_test.cpp e2e/phantom_e2e_test.cpp)
+add_executable(fetalprint_e2e_tests e2e/cli_e2e_test.cpp e2e/phantom_e2e_test.cpp e2e/cancellation_test.cpp)
 target_link_libraries(fetalprint_e2e_tests PRIVATE fetalprint_core fetalprint_phantom fetalprint_test_support GTest::gtest_main fetalprint_warnings)
 target_compile_definitions(fetalprint_e2e_tests PRIVATE ${FETALPRINT_TEST_DEFS} FETALPRINT_CLI_PATH="$<TARGET_FILE:fetalprint-cli>")
+if(FETALPRINT_SANITIZE)
+  target_compile_definitions(fetalprint_e2e_tests PRIVATE FETALPRINT_SANITIZED_BUILD)  # smaller phantoms
+endif()
 add_dependencies(fetalprint_e2e_tests fetalprint-cli)
 gtest_discover_tests(fetalprint_e2e_tests PROPERTIES LABELS e2e TIMEOUT 600 DISCOVERY_TIMEOUT 60)
 
@@ -82,4 +86,33 @@ if(TARGET fetalprint_gl)
     target_compile_definitions(fetalprint_gl_tests PRIVATE FETALPRINT_HAVE_PHANTOM)
   endif()
   gtest_discover_tests(fetalprint_gl_tests PROPERTIES LABELS gl TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+endif()
+
+if(TARGET fetalprint_app_lib)
+  # Qt tests of the desktop application, under Xvfb (Qt gets an OpenGL 4.3 core context from llvmpipe there).
+  # One ctest per QTest class; the executable runs every class when given none.
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+  set(FETALPRINT_APP_TEST_CLASSES
+    BackgroundTaskTest ExportControllerTest ExportNamingTest HistogramWidgetTest MainWindowOpenTest
+    MeshViewTest SliceGeometryTest SliceViewTest)
+  add_executable(fetalprint_app_tests
+    app/app_test_main.cpp
+    app/app_test_support.cpp
+    app/background_task_test.cpp
+    app/export_controller_test.cpp
+    app/export_naming_test.cpp
+    app/histogram_widget_test.cpp
+    app/main_window_open_test.cpp
+    app/mesh_view_test.cpp
+    app/slice_geometry_test.cpp
+    app/slice_view_test.cpp
+  )
+  set_target_properties(fetalprint_app_tests PROPERTIES AUTOMOC ON)
+  target_link_libraries(fetalprint_app_tests PRIVATE fetalprint_app_lib fetalprint_phantom Qt6::Test fetalprint_warnings)
+  target_compile_definitions(fetalprint_app_tests PRIVATE ${FETALPRINT_TEST_DEFS})
+  foreach(test_class IN LISTS FETALPRINT_APP_TEST_CLASSES)
+    add_test(NAME app.${test_class}
+      COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:fetalprint_app_tests> ${test_class})
+    set_tests_properties(app.${test_class} PROPERTIES LABELS app TIMEOUT 600)
+  endforeach()
 endif()

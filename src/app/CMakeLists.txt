@@ -11,6 +11,7 @@ add_library(fetalprint_app_lib STATIC
   histogram_widget.cpp
   main_window.cpp
   mesh_view.cpp
+  placeholder_label.cpp
   print_mask_preview.cpp
   scan_document.cpp
   screenshot_tour.cpp

@@ -75,40 +75,56 @@ QString stageList(const std::vector<fp::StageTiming>& timings)
 
 }  // namespace
 
+QString ExportOutcome::extractorName() const
+{
+    return extractor.name == "gpu" ? QObject::tr("GPU compute shaders") : QObject::tr("CPU reference");
+}
+
 QString ExportOutcome::describe() const
 {
     const QLocale locale;
-    const auto size = [this](int a) { return check.max[a] - check.min[a]; };
-    QString extractor_text = extractor.name == "gpu"
-                                 ? QObject::tr("GPU compute shaders (%1)").arg(QString::fromStdString(extractor.renderer))
-                                 : QObject::tr("CPU reference");
+    QString extractor_text = extractorName();
+    if (!extractor.renderer.empty()) extractor_text += QStringLiteral(" (%1)").arg(QString::fromStdString(extractor.renderer));
     if (!extractor.fallback_reason.empty())
         extractor_text += QObject::tr(" — the GPU extractor failed: %1").arg(QString::fromStdString(extractor.fallback_reason));
     return QObject::tr("Saved %1\n\n"
-                       "%2 triangles; print size %3 × %4 × %5 mm\n"
-                       "Mesh check: %6\n"
-                       "Surface extracted by: %7\n"
-                       "Stage times: %8")
+                       "%2 triangles; print size %3\n"
+                       "Mesh check: %4\n"
+                       "Surface extracted by: %5\n"
+                       "Stage times: %6")
         .arg(QDir::toNativeSeparators(path))
         .arg(locale.toString(static_cast<qlonglong>(check.triangle_count)))
-        .arg(size(0), 0, 'f', 1)
-        .arg(size(1), 0, 'f', 1)
-        .arg(size(2), 0, 'f', 1)
+        .arg(printSize())
         .arg(QString::fromStdString(check.summary()))
         .arg(extractor_text)
         .arg(stageList(timings));
 }
 
+QString ExportOutcome::panelText() const
+{
+    const QLocale locale;
+    return QObject::tr("Saved %1\n%2 triangles, %3\n%4")
+        .arg(QFileInfo(path).fileName())
+        .arg(locale.toString(static_cast<qlonglong>(check.triangle_count)))
+        .arg(printSize())
+        .arg(check.printable() ? QObject::tr("Closed and printable (1 shell).") : QString::fromStdString(check.problems()));
+}
+
 QString ExportOutcome::statusLine() const
 {
     const QLocale locale;
-    return QObject::tr("Saved %1: %2 triangles, %3 × %4 × %5 mm, %6")
+    return QObject::tr("Saved %1 — %2 triangles — %3")
         .arg(QDir::toNativeSeparators(path))
         .arg(locale.toString(static_cast<qlonglong>(check.triangle_count)))
+        .arg(QString::fromStdString(check.summary()));
+}
+
+QString ExportOutcome::printSize() const
+{
+    return QObject::tr("%1 × %2 × %3 mm")
         .arg(check.max[0] - check.min[0], 0, 'f', 1)
         .arg(check.max[1] - check.min[1], 0, 'f', 1)
-        .arg(check.max[2] - check.min[2], 0, 'f', 1)
-        .arg(QString::fromStdString(check.summary()));
+        .arg(check.max[2] - check.min[2], 0, 'f', 1);
 }
 
 ExportController::ExportController(ScanDocument* document, QObject* parent)
@@ -190,7 +206,8 @@ void ExportController::onSucceeded()
     if (!job) return;
     if (!job->write_error.isEmpty()) {
         m_pending = job;
-        emit writeFailed(job->outcome.path, job->write_error);
+        const QString path = job->outcome.path, error = job->write_error;  // copies: a retry changes the job
+        emit writeFailed(path, error);
         return;
     }
     job->outcome.mesh = std::make_shared<const fp::TriangleMesh>(std::move(job->mesh));

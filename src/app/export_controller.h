@@ -28,8 +28,14 @@ struct ExportOutcome {
 
     /// Several lines for the result message: path, triangles, print size, mesh check, extractor, stage times.
     QString describe() const;
-    /// One line for the status bar.
+    /// A few short lines for the side panel: file name, triangles, print size, whether it is printable.
+    QString panelText() const;
+    /// One line for the status bar: path, triangles, mesh check.
     QString statusLine() const;
+    /// "GPU compute shaders" or "CPU reference".
+    QString extractorName() const;
+    /// The bounding box of the file's mesh: "89.5 × 88.1 × 133.6 mm".
+    QString printSize() const;
 };
 
 class ExportController : public QObject {

@@ -1,6 +1,7 @@
 #include "app/main_window.h"
 
 #include <QCloseEvent>
+#include <QResizeEvent>
 #include <QDir>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -19,14 +20,18 @@
 #include "core/volume_reader.h"
 #include "ui_main_window.h"
 
+#include <algorithm>
+
 namespace fp::app {
 namespace {
 
-QString titleStyle(SliceAxis axis)
+// A view's title: its identity colour (the colour of the crosshair line that marks its slice elsewhere) and text.
+QString viewTitle(const QColor& colour, const QString& text)
 {
-    return QStringLiteral("QLabel { border-left: 4px solid %1; padding-left: 6px; font-weight: 600; }")
-        .arg(sliceAxisColour(axis).name());
+    return QStringLiteral("<span style='color:%1'>&#9632;</span>&nbsp;<b>%2</b>").arg(colour.name(), text.toHtmlEscaped());
 }
+
+const QColor kPreviewColour(0xf0, 0xc0, 0x90);
 
 QString swatch(const QString& colour, const QString& text)
 {
@@ -83,11 +88,7 @@ void MainWindow::setUpViews()
         connect(view, &SliceView::hovered, this, &MainWindow::showVoxelInfo);
         connect(slider, &QSlider::valueChanged, m_document, [this, a = axis](int v) { m_document->setSlice(a, v); });
     }
-    m_ui->axialTitle->setStyleSheet(titleStyle(SliceAxis::Axial));
-    m_ui->coronalTitle->setStyleSheet(titleStyle(SliceAxis::Coronal));
-    m_ui->sagittalTitle->setStyleSheet(titleStyle(SliceAxis::Sagittal));
-    m_ui->previewTitle->setStyleSheet(titleStyle(SliceAxis::Axial).replace(sliceAxisColour(SliceAxis::Axial).name(),
-                                                                           QStringLiteral("#f0c090")));
+    m_ui->previewTitle->setText(viewTitle(kPreviewColour, tr("3D preview")));
     connect(m_document, &ScanDocument::volumeChanged, this, &MainWindow::onVolumeChanged);
     connect(m_document, &ScanDocument::cursorChanged, this, &MainWindow::onCursorChanged);
     connect(m_document, &ScanDocument::meshChanged, this, [this] { meshView()->setMesh(m_document->mesh()); });
@@ -136,14 +137,16 @@ void MainWindow::setUpSidePanel()
     connect(m_exporter, &ExportController::failed, this, [this](const QString& message) {
         updateBusy();
         m_ui->stageProgress->reset();
-        statusBar()->showMessage(tr("Export failed: %1").arg(message));
+        showMessage(tr("Export failed: %1").arg(message));
         m_dialogs->showError(this, tr("Export failed"), tr("No STL was written.\n\n%1").arg(message));
+        meshView()->setPlaceholderText(tr("Press Export to see the print here"));
         emit exportFailed(message);
     });
     connect(m_exporter, &ExportController::cancelled, this, [this] {
         updateBusy();
         m_ui->stageProgress->reset();
-        statusBar()->showMessage(tr("Export cancelled; no file was written."), 10000);
+        showMessage(tr("Export cancelled; no file was written."));
+        meshView()->setPlaceholderText(tr("Press Export to see the print here"));
         emit exportCancelled();
     });
 }
@@ -151,16 +154,18 @@ void MainWindow::setUpSidePanel()
 void MainWindow::setUpStatusBar()
 {
     m_voxel_label = new QLabel(this);
-    m_print_label = new QLabel(this);
+    m_voxel_label->setObjectName(QStringLiteral("voxelLabel"));
+    m_message_label = new QLabel(this);
+    m_message_label->setObjectName(QStringLiteral("messageLabel"));
     m_load_progress = new QProgressBar(this);
     m_load_progress->setRange(0, 1000);
     m_load_progress->setMaximumWidth(180);
     m_load_progress->setFormat(tr("Reading %p%"));
     m_load_progress->hide();
-    statusBar()->addPermanentWidget(m_print_label);
-    statusBar()->addPermanentWidget(m_load_progress);
     statusBar()->addWidget(m_voxel_label, 1);
-    connect(m_preview, &PrintMaskPreview::statusChanged, m_print_label, &QLabel::setText);
+    statusBar()->addPermanentWidget(m_message_label);
+    statusBar()->addPermanentWidget(m_load_progress);
+    connect(m_preview, &PrintMaskPreview::statusChanged, m_ui->printSummaryLabel, &QLabel::setText);
     connect(m_load_task, &BackgroundTask::progressed, this,
             [this](const QString&, double f) { m_load_progress->setValue(static_cast<int>(f * 1000)); });
 }
@@ -176,7 +181,7 @@ void MainWindow::setUpMenus()
     });
     connect(m_load_task, &BackgroundTask::failed, this, [this](const QString& message, bool) {
         const QString path = m_loading_path;
-        statusBar()->showMessage(tr("Could not open %1").arg(QFileInfo(path).fileName()), 10000);
+        showMessage(tr("Could not open %1").arg(QFileInfo(path).fileName()));
         QString text = tr("%1 could not be opened.\n\n%2").arg(QDir::toNativeSeparators(path), message);
         if (m_document->hasVolume())
             text += tr("\n\n%1 stays open.").arg(QFileInfo(m_document->path()).fileName());
@@ -188,6 +193,21 @@ void MainWindow::setUpMenus()
         updateBusy();
         if (!m_queued_path.isEmpty()) openFile(std::exchange(m_queued_path, QString()));
     });
+}
+
+void MainWindow::showMessage(const QString& text)
+{
+    m_message = text;
+    m_message_label->setToolTip(text);
+    // What the voxel read-out on the left leaves free; elided in the middle so the file name stays visible.
+    const int width = std::max(200, statusBar()->width() - m_voxel_label->sizeHint().width() - 60);
+    m_message_label->setText(m_message_label->fontMetrics().elidedText(text, Qt::ElideMiddle, width));
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event)
+{
+    QMainWindow::resizeEvent(event);
+    showMessage(m_message);
 }
 
 void MainWindow::chooseFile()
@@ -208,7 +228,7 @@ void MainWindow::openFile(const QString& path)
     m_loading_path = path;
     m_load_result = std::make_shared<std::shared_ptr<const fp::Volume>>();
     auto result = m_load_result;
-    statusBar()->showMessage(tr("Opening %1…").arg(QFileInfo(path).fileName()));
+    showMessage(tr("Opening %1…").arg(QFileInfo(path).fileName()));
     m_load_progress->setValue(0);
     m_load_progress->show();
     const std::string file = QFile::encodeName(path).toStdString();
@@ -225,7 +245,7 @@ void MainWindow::onVolumeRead(const QString& path, std::shared_ptr<const fp::Vol
     m_settings.last_folder = QFileInfo(path).absolutePath();
     m_settings.save();
     updateRecentMenu();
-    statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 5000);
+    showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()));
     emit volumeLoaded(path);
 }
 
@@ -248,8 +268,8 @@ void MainWindow::onVolumeChanged()
         const QSignalBlocker block(slider);
         slider->setRange(0, m_document->sliceCount(axis) - 1);
     }
-    meshView()->setPlaceholderText(tr("3D preview\n\nPress Export to see the print here"));
-    m_ui->previewTitle->setText(tr("3D preview"));
+    meshView()->setPlaceholderText(tr("Press Export to see the print here"));
+    m_ui->previewTitle->setText(viewTitle(kPreviewColour, tr("3D preview")));
     m_ui->resultLabel->clear();
     m_ui->stageProgress->reset();
     onCursorChanged();
@@ -265,11 +285,12 @@ void MainWindow::onCursorChanged()
     for (const auto& [axis, slider, title, letter] : views) {
         const QSignalBlocker block(slider);
         slider->setValue(m_document->slice(axis));
-        title->setText(m_document->hasVolume() ? tr("%1 — slice %2 = %3 of %4")
-                                                     .arg(sliceAxisName(axis), QLatin1String(letter))
-                                                     .arg(m_document->slice(axis))
-                                                     .arg(m_document->sliceCount(axis) - 1)
-                                               : sliceAxisName(axis));
+        const QString text = m_document->hasVolume() ? tr("%1 · %2 = %3 (0–%4)")
+                                                           .arg(sliceAxisName(axis), QLatin1String(letter))
+                                                           .arg(m_document->slice(axis))
+                                                           .arg(m_document->sliceCount(axis) - 1)
+                                                     : sliceAxisName(axis);
+        title->setText(viewTitle(sliceAxisColour(axis), text));
     }
     showVoxelInfo(std::nullopt);
 }
@@ -282,14 +303,14 @@ void MainWindow::showVoxelInfo(std::optional<Voxel> voxel)
     const Voxel v = voxel.value_or(m_document->cursor());
     const auto mm = volume->toPhysical(v[0], v[1], v[2]);
     const int value = volume->at(v[0], v[1], v[2]);
-    QString text = tr("%1 voxel (%2, %3, %4)   %5, %6, %7 mm   intensity %8")
-                       .arg(at_cursor ? tr("Crosshair at") : tr("Mouse over"))
+    QString text = tr("%1 (%2, %3, %4)  %5, %6, %7 mm  intensity %8")
+                       .arg(at_cursor ? tr("Crosshair") : tr("Mouse"))
                        .arg(v[0]).arg(v[1]).arg(v[2])
                        .arg(mm[0], 0, 'f', 1).arg(mm[1], 0, 'f', 1).arg(mm[2], 0, 'f', 1)
                        .arg(value);
     if (!volume->mapping.identity())
         text += tr(" (file value %1)").arg(volume->mapping.toSource(value), 0, 'g', 6);
-    text += value < m_document->threshold() ? tr("  — below the threshold") : tr("  — at or above the threshold");
+    text += value < m_document->threshold() ? tr(" < threshold") : tr(" ≥ threshold");
     m_voxel_label->setText(text);
 }
 
@@ -355,6 +376,7 @@ void MainWindow::startExport()
     if (!m_document->hasVolume() || m_exporter->running() || m_load_task->running()) return;
     m_ui->stageProgress->reset();
     m_ui->resultLabel->clear();
+    m_ui->progressGroup->setTitle(tr("Export progress"));
     const QString folder = m_exporter->folder();
     if (!folderIsWritable(folder)) {
         const QString suggested = QDir(m_settings.last_folder.isEmpty() ? QDir::homePath() : m_settings.last_folder)
@@ -365,14 +387,15 @@ void MainWindow::startExport()
                 .arg(QDir::toNativeSeparators(folder)),
             suggested);
         if (path.isEmpty()) {
-            statusBar()->showMessage(tr("Export not started: no writable folder chosen."), 10000);
+            showMessage(tr("Export not started: no writable folder chosen."));
             return;
         }
         m_exporter->start(path);
     } else {
         m_exporter->start();
     }
-    statusBar()->showMessage(tr("Exporting…"));
+    showMessage(tr("Exporting…"));
+    meshView()->setPlaceholderText(tr("Building the print…"));
     updateBusy();
 }
 
@@ -385,7 +408,8 @@ void MainWindow::onWriteFailed(const QString& path, const QString& message)
     if (chosen.isEmpty()) {
         updateBusy();
         m_ui->stageProgress->reset();
-        statusBar()->showMessage(tr("Export not saved: %1").arg(message), 10000);
+        showMessage(tr("Export not saved: %1").arg(message));
+        meshView()->setPlaceholderText(tr("Press Export to see the print here"));
         emit exportFailed(message);
         return;
     }
@@ -398,11 +422,11 @@ void MainWindow::onExportFinished(const ExportOutcome& outcome)
     updateBusy();
     m_ui->stageProgress->setFinished(outcome.timings);
     m_document->setMesh(outcome.mesh);
-    m_ui->previewTitle->setText(tr("3D preview — %1").arg(QFileInfo(outcome.path).fileName()));
-    const QString text = outcome.describe();
-    m_ui->resultLabel->setText(text);
-    statusBar()->showMessage(outcome.statusLine());
-    m_dialogs->showResult(this, tr("STL saved"), text);
+    m_ui->previewTitle->setText(viewTitle(kPreviewColour, tr("3D preview — %1").arg(QFileInfo(outcome.path).fileName())));
+    m_ui->progressGroup->setTitle(tr("Export progress — surface by %1").arg(outcome.extractorName()));
+    m_ui->resultLabel->setText(outcome.panelText());
+    showMessage(outcome.statusLine());
+    m_dialogs->showResult(this, tr("STL saved"), outcome.describe());
     emit exportFinished(outcome.path);
 }
 

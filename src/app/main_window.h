@@ -61,12 +61,15 @@ protected:
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
     void closeEvent(QCloseEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
     void setUpViews();
     void setUpSidePanel();
     void setUpStatusBar();
     void setUpMenus();
+    /// The status bar's message (right side; the left shows the voxel under the mouse).
+    void showMessage(const QString& text);
     void chooseFile();
     void onVolumeRead(const QString& path, std::shared_ptr<const fp::Volume> volume);
     void onVolumeChanged();
@@ -91,7 +94,8 @@ private:
     std::unique_ptr<UserDialogs> m_dialogs;
     AppSettings m_settings;
     QLabel* m_voxel_label = nullptr;
-    QLabel* m_print_label = nullptr;
+    QLabel* m_message_label = nullptr;
+    QString m_message;
     QProgressBar* m_load_progress = nullptr;
 };
 

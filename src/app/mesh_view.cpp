@@ -2,7 +2,8 @@
 
 #include <QMouseEvent>
 #include <QOpenGLShaderProgram>
-#include <QPainter>
+#include <QLabel>
+#include <QResizeEvent>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -11,6 +12,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <vector>
+
+#include "app/placeholder_label.h"
 
 namespace fp::app {
 namespace {
@@ -44,7 +47,9 @@ std::vector<ShadedVertex> shadedVertices(const fp::TriangleMesh& mesh)
 MeshView::MeshView(QWidget* parent) : QOpenGLWidget(parent)
 {
     setMinimumSize(160, 160);
-    m_placeholder = tr("3D preview\n\nPress Export to see the print here");
+    m_placeholder = makePlaceholderLabel(this);
+    m_placeholder->setText(tr("Press Export to see the print here"));
+    m_placeholder->show();
 }
 
 MeshView::~MeshView() { cleanup(); }
@@ -64,14 +69,11 @@ void MeshView::setMesh(std::shared_ptr<const fp::TriangleMesh> mesh)
         m_radius = std::max(0.5f * glm::length(hi - lo), 1e-3f);
         m_zoom = 1.0f;
     }
+    m_placeholder->setVisible(!hasMesh());
     update();
 }
 
-void MeshView::setPlaceholderText(const QString& text)
-{
-    m_placeholder = text;
-    update();
-}
+void MeshView::setPlaceholderText(const QString& text) { m_placeholder->setText(text); }
 
 void MeshView::setOrbit(float yaw_degrees, float pitch_degrees)
 {
@@ -146,10 +148,7 @@ void MeshView::paintGL()
     if (m_mesh_dirty) uploadMesh();
     glClearColor(0.085f, 0.09f, 0.10f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (m_index_count == 0) {
-        drawPlaceholder();
-        return;
-    }
+    if (m_index_count == 0) return;
     const float aspect = static_cast<float>(std::max(1, width())) / static_cast<float>(std::max(1, height()));
     const float fov = glm::radians(30.0f);
     // Far enough that the bounding sphere fits the narrower side of the view at zoom 1.
@@ -176,11 +175,10 @@ void MeshView::paintGL()
     glDisable(GL_DEPTH_TEST);
 }
 
-void MeshView::drawPlaceholder()
+void MeshView::resizeEvent(QResizeEvent* event)
 {
-    QPainter painter(this);
-    painter.setPen(QColor(0xa8, 0xb0, 0xba));
-    painter.drawText(rect().adjusted(16, 16, -16, -16), Qt::AlignCenter | Qt::TextWordWrap, m_placeholder);
+    QOpenGLWidget::resizeEvent(event);
+    m_placeholder->setGeometry(rect().adjusted(16, 16, -16, -16));
 }
 
 void MeshView::mousePressEvent(QMouseEvent* event) { m_last_mouse = event->position(); }

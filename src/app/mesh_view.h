@@ -8,6 +8,7 @@
 
 #include "core/triangle_mesh.h"
 
+class QLabel;
 class QOpenGLShaderProgram;
 
 namespace fp::app {
@@ -36,15 +37,15 @@ protected:
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseDoubleClickEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
     void cleanup();
     void uploadMesh();
-    void drawPlaceholder();
 
     std::shared_ptr<const fp::TriangleMesh> m_mesh;
     bool m_mesh_dirty = false;
-    QString m_placeholder;
+    QLabel* m_placeholder = nullptr;
     float m_centre[3] = {0, 0, 0};
     float m_radius = 1.0f;
     float m_yaw = 35.0f;

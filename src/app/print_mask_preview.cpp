@@ -8,11 +8,13 @@ namespace {
 QString describe(const PrintMaskSummary& s, const fp::Volume& volume)
 {
     const double voxel_mm3 = volume.spacing[0] * volume.spacing[1] * volume.spacing[2];
-    QString text = QObject::tr("Will print one piece of %1 cm³").arg(s.kept_voxels * voxel_mm3 / 1000.0, 0, 'f', 1);
+    QString text = QObject::tr("Will print one piece of %1 cm³.").arg(s.kept_voxels * voxel_mm3 / 1000.0, 0, 'f', 1);
     const int64_t others = s.component_count - 1;
     if (others > 0)
-        text += QObject::tr("; %n other piece(s) above the threshold left out (%1 cm³)", "", static_cast<int>(others))
-                    .arg(s.discarded_voxels * voxel_mm3 / 1000.0, 0, 'f', 1);
+        text += QLatin1Char(' ') + QObject::tr("%1 other %2 above the threshold left out (%3 cm³).")
+                                       .arg(others)
+                                       .arg(others == 1 ? QObject::tr("piece") : QObject::tr("pieces"))
+                                       .arg(s.discarded_voxels * voxel_mm3 / 1000.0, 0, 'f', 1);
     return text;
 }
 

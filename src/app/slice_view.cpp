@@ -3,12 +3,14 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLShaderProgram>
-#include <QPainter>
+#include <QLabel>
+#include <QResizeEvent>
 #include <QWheelEvent>
 
 #include <algorithm>
 #include <cmath>
 
+#include "app/placeholder_label.h"
 #include "app/volume_textures.h"
 
 namespace fp::app {
@@ -38,6 +40,7 @@ SliceView::SliceView(QWidget* parent) : QOpenGLWidget(parent)
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true);
     setMinimumSize(160, 160);
+    m_placeholder = makePlaceholderLabel(this);
 }
 
 SliceView::~SliceView() { cleanup(); }
@@ -136,15 +139,12 @@ void SliceView::paintGL()
     glClearColor(0.085f, 0.09f, 0.10f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     if (!m_document || !m_document->hasVolume()) {
-        drawPlaceholder(tr("No scan loaded\n\nFile → Open, or drop a scan file here"));
+        showPlaceholder(tr("No scan loaded\n\nFile → Open, or drop a scan file on this window"));
         return;
     }
     m_textures->sync(*this);
-    if (!m_textures->error().isEmpty()) {
-        drawPlaceholder(m_textures->error());
-        return;
-    }
-    drawSlice();
+    showPlaceholder(m_textures->error());
+    if (m_textures->error().isEmpty()) drawSlice();
 }
 
 void SliceView::drawSlice()
@@ -162,7 +162,7 @@ void SliceView::drawSlice()
     m_program->setUniformValue("u_frag_to_tex", g.fragmentToTexture(devicePixelRatioF(), cursor[axes.n]));
     m_program->setUniformValue("u_threshold", static_cast<GLfloat>(m_document->threshold()));
     m_program->setUniformValue("u_show_mask", m_textures->maskCurrent());
-    m_program->setUniformValue("u_plane_axes", axes.u, axes.v);
+    glUniform2i(m_program->uniformLocation("u_plane_axes"), axes.u, axes.v);
     m_program->setUniformValue("u_cursor", QVector2D((cursor[axes.u] + 0.5f) / static_cast<float>(dims[axes.u]),
                                                      (cursor[axes.v] + 0.5f) / static_cast<float>(dims[axes.v])));
     m_program->setUniformValue("u_line_u_colour", axisColour(axes.u));
@@ -181,14 +181,20 @@ void SliceView::drawSlice()
     m_program->release();
 }
 
-void SliceView::drawPlaceholder(const QString& text)
+void SliceView::showPlaceholder(const QString& text)
 {
-    QPainter painter(this);
-    painter.setPen(QColor(0xa8, 0xb0, 0xba));
-    QFont font = painter.font();
-    font.setPointSizeF(font.pointSizeF() * 1.1);
-    painter.setFont(font);
-    painter.drawText(rect().adjusted(16, 16, -16, -16), Qt::AlignCenter | Qt::TextWordWrap, text);
+    if (m_placeholder->text() == text && m_placeholder->isVisibleTo(this) == !text.isEmpty()) return;
+    // Not from inside paintGL(): showing a child widget there would re-enter painting.
+    QMetaObject::invokeMethod(this, [this, text] {
+        m_placeholder->setText(text);
+        m_placeholder->setVisible(!text.isEmpty());
+    }, Qt::QueuedConnection);
+}
+
+void SliceView::resizeEvent(QResizeEvent* event)
+{
+    QOpenGLWidget::resizeEvent(event);
+    m_placeholder->setGeometry(rect().adjusted(16, 16, -16, -16));
 }
 
 void SliceView::moveSlice(int steps)

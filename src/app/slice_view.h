@@ -13,6 +13,7 @@
 #include "app/scan_document.h"
 #include "app/slice_geometry.h"
 
+class QLabel;
 class QOpenGLShaderProgram;
 
 namespace fp::app {
@@ -60,11 +61,12 @@ protected:
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
     void leaveEvent(QEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
     void cleanup();
     void drawSlice();
-    void drawPlaceholder(const QString& text);
+    void showPlaceholder(const QString& text);
     void moveSlice(int steps);
     void zoomAbout(double factor, QPointF widget_pos);
     void moveCursorTo(QPointF widget_pos);
@@ -75,6 +77,7 @@ private:
     double m_zoom = 1.0;
     QPointF m_pan_mm{0, 0};
 
+    QLabel* m_placeholder = nullptr;
     QOpenGLShaderProgram* m_program = nullptr;
     GLuint m_vao = 0;
     bool m_attached = false;

@@ -57,6 +57,9 @@ private:
 void printMapping(const fp::Volume& volume)
 {
     const fp::IntensityMapping& m = volume.mapping;
+    if (m.non_finite_samples > 0)
+        std::printf("note: %lld NaN or infinite samples were read as 0 (no data)\n",
+                    static_cast<long long>(m.non_finite_samples));
     if (m.identity()) {
         std::printf("intensities: %s, used as is (0-255)\n", m.source_type.c_str());
         return;

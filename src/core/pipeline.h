@@ -52,13 +52,16 @@ struct PrintMesh {
     std::vector<StageTiming> timings;  ///< all stages, segmentation included
 };
 
-/// Threshold, keep the largest component, fill cavities. Throws Error when nothing is above the threshold,
-/// CancelledError if cancelled. For 18/26 connectivity the kept component is further reduced to its largest
-/// piece under the surface's own connectivity, so the surface is exactly one shell.
+/// Threshold, keep the largest component, fill cavities. For 18/26 connectivity the kept component is further
+/// reduced to its largest piece under the surface's own connectivity, so the surface is exactly one shell.
+/// Throws Error (one line naming the field; see docs/bad_inputs.md) for a volume under 2 voxels along an axis,
+/// a blank, all-NaN or constant volume, a threshold above every voxel, and a threshold whose print would be the
+/// whole volume; CancelledError if cancelled.
 SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions& options, const Progress& progress = {});
 
 /// Runs every stage up to the checked mesh. extractor empty = the CPU reference; extractor_name is reported.
-/// Throws Error for inputs that give no printable object, CancelledError if cancelled.
+/// Throws Error as segmentPrintMask() does, and for geometry a float32 STL cannot hold (a spacing that is not
+/// positive, coordinates beyond 1e6 mm, voxels too fine to keep apart where they lie); CancelledError if cancelled.
 PrintMesh buildPrintMesh(const Volume& volume, const PipelineOptions& options, const Progress& progress = {},
                          const SurfaceExtractor& extractor = {}, const std::string& extractor_name = "cpu");
 

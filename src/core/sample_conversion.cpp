@@ -67,7 +67,10 @@ ConvertedSamples convertTyped(const std::vector<uint8_t>& bytes, const SampleFor
         if (i % kSamplesPerReport == 0)
             progress.report("read", 0.5 + 0.25 * static_cast<double>(i) / static_cast<double>(count));
         const T v = loadSample<T>(src + i * sizeof(T), swap);
-        if (!isFiniteSample(v)) continue;
+        if (!isFiniteSample(v)) {
+            ++out.mapping.non_finite_samples;
+            continue;
+        }
         if (!any_finite) {
             lo = hi = v;
             any_finite = true;

@@ -138,6 +138,9 @@ SmoothingReport makePrintSafe(TriangleMesh& mesh, const TriangleMesh& original, 
         progress.report("smoothing", 1.0);
         if (markUnsafeVertices(mesh, original_normals, original_folded, bad) == 0) break;
         report.safety_rounds = round + 1;
+        // Past kMaxRounds every vertex is back at its unsmoothed position; what is still marked (coincident or
+        // zero-area input, e.g. from a spacing too fine for float32) is the input's, for the mesh check to report.
+        if (round > kMaxRounds) break;
         // Pull back each unsafe vertex and its one-ring: halve the smoothing weight, then drop it altogether.
         touched.assign(bad.size(), 0);
         for (size_t v = 0; v < bad.size(); ++v) {

@@ -14,6 +14,7 @@ struct IntensityMapping {
     std::string source_type = "uint8";  ///< e.g. "uint8", "int16", "uint16 big endian", "float32"
     double offset = 0.0;                ///< source value that maps to 0
     double scale = 1.0;                 ///< uint8 steps per source unit
+    int64_t non_finite_samples = 0;     ///< NaN or infinite float samples, stored as 0 (no data)
     bool identity() const { return offset == 0.0 && scale == 1.0; }
     /// The source value that maps to the given uint8 value (for translating thresholds).
     double toSource(double stored) const { return stored / scale + offset; }

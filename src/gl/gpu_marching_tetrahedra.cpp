@@ -54,7 +54,7 @@ GpuMarchingTetrahedra::GpuMarchingTetrahedra(const GlFunctions& gl, GpuExtractio
       m_scan_add(m_gl, "scan_add_block_sums.comp", embeddedShader("scan_add_block_sums.comp")),
       m_emit(m_gl, "emit_rows.comp", embeddedShader("emit_rows.comp")),
       m_mask(m_gl, "the mask"),
-      m_counts(m_gl, "the cell counts"),
+      m_counts(m_gl, "the row counts"),
       m_vertices(m_gl, "the vertices"),
       m_triangles(m_gl, "the triangles")
 {
@@ -64,7 +64,8 @@ GpuMarchingTetrahedra::~GpuMarchingTetrahedra() = default;
 
 uint64_t GpuMarchingTetrahedra::maxBufferBytes() const
 {
-    const uint64_t driver = static_cast<uint64_t>(m_limits.max_storage_block_bytes);
+    // Shaders index buffers with 32-bit uints: stay below 2 GiB whatever the driver allows.
+    const uint64_t driver = std::min<uint64_t>(static_cast<uint64_t>(m_limits.max_storage_block_bytes), uint64_t{1} << 31);
     return m_options.max_buffer_bytes > 0 ? std::min(driver, static_cast<uint64_t>(m_options.max_buffer_bytes)) : driver;
 }
 

@@ -74,6 +74,14 @@ TEST(CliOptions, BadValuesAreUsageErrors)
         EXPECT_THROW(parseCommandLine(args), UsageError) << args.back();
 }
 
+TEST(CliOptions, BackendDefaultsToAutoAndParsesEachChoice)
+{
+    EXPECT_EQ(parseCommandLine({"convert", "a.mha"}).backend, fp::cli::SurfaceBackend::Auto);
+    EXPECT_EQ(parseCommandLine({"convert", "a.mha", "--backend", "cpu"}).backend, fp::cli::SurfaceBackend::Cpu);
+    EXPECT_EQ(parseCommandLine({"convert", "a.mha", "--backend", "gpu"}).backend, fp::cli::SurfaceBackend::Gpu);
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--backend", "cuda"}), UsageError);
+}
+
 TEST(CliOptions, DefaultOutputReplacesVolumeExtensions)
 {
     EXPECT_EQ(fp::cli::defaultOutputPath("/data/scan.nii.gz"), "scan.stl");

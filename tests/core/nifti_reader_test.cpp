@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "core/error.h"
+#include "core/pipeline.h"
 #include "support/test_support.h"
 
 namespace {
@@ -458,6 +459,22 @@ TEST(NiftiReaderRealData, ReadsGzippedHeadMri)
     EXPECT_EQ(volume.voxels, std::vector<uint8_t>(whole.begin() + 352, whole.end() - 1));
     EXPECT_NEAR(volume.mapping.toSource(0), inter, 1e-6);
     EXPECT_NEAR(volume.mapping.toSource(255), 255.0 * slope + inter, 1e-4);
+}
+
+std::filesystem::path regression(const char* name) { return fp::test::sourceDir() / "tests/data/regressions" / name; }
+
+TEST(NiftiReaderFuzzRegression, SpacingTooFineForFloat32IsReadThenRefusedByThePipeline)
+{
+    // fuzz_nifti: a big-endian qform header with pixdim[1] = 5.4e-20 mm hung buildPrintMesh in smoothing.
+    const fp::Volume volume = fp::readNifti(regression("nifti-spacing-too-fine.nii"));
+    EXPECT_EQ(volume.dims, (std::array<int64_t, 3>{2, 2, 2}));
+    EXPECT_NEAR(volume.spacing[0], 5.421e-20, 1e-23);
+    try {
+        fp::buildPrintMesh(volume, {});
+        FAIL() << "expected an Error";
+    } catch (const fp::Error& error) {
+        EXPECT_EQ(error.field(), "spacing") << error.what();
+    }
 }
 
 }  // namespace

@@ -2,9 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+
 #include "core/error.h"
 #include "core/marching_tetrahedra.h"
 #include "core/stl.h"
+#include "support/mask_shapes.h"
 #include "support/test_support.h"
 
 namespace {
@@ -131,6 +138,57 @@ TEST(Pipeline, ExportRefusesCoincidentFloatVertices)
     fp::test::TempDir dir;
     EXPECT_THROW(fp::exportPrintableStl(dir / "m.stl", mesh, ""), fp::MeshCheckError);
     EXPECT_FALSE(std::filesystem::exists(dir / "m.stl"));
+}
+
+// A closed sphere surface of about 750 000 triangles (a 37 MB STL).
+const fp::TriangleMesh& largeMesh()
+{
+    static const fp::TriangleMesh mesh = fp::extractMarchingTetrahedra(fp::test::sphereMask(200, 95.0));
+    return mesh;
+}
+
+// Forks a child that exports largeMesh() over an existing fetus.stl and SIGKILLs itself when `stage` first
+// reports at least `fraction`: no destructor, no cleanup, as when the power goes or the user kills the program.
+void expectKillDuringExportLeavesTheOldFile(const char* stage, double fraction)
+{
+    fp::test::TempDir dir;
+    fp::test::writeFile(dir / "fetus.stl", std::string_view("good"));
+    const fp::TriangleMesh& mesh = largeMesh();
+    ASSERT_GT(mesh.triangles.size(), 500000u);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        const fp::Progress progress{[&](std::string_view s, double f) {
+                                        if (s == stage && f >= fraction) ::raise(SIGKILL);
+                                    },
+                                    nullptr};
+        try {
+            fp::exportPrintableStl(dir / "fetus.stl", mesh, "killed", progress);
+        } catch (...) {
+        }
+        ::_exit(0);  // reached only if the stage never reported: the parent sees a normal exit and fails
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the child was not killed mid-export";
+    const auto bytes = fp::test::readFile(dir / "fetus.stl");
+    EXPECT_EQ(std::string(bytes.begin(), bytes.end()), "good");
+    int entries = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+        ++entries;
+        EXPECT_EQ(entry.path().filename(), "fetus.stl") << "left behind";
+    }
+    EXPECT_EQ(entries, 1);
+}
+
+TEST(Pipeline, ProcessKilledHalfwayThroughWritingALargeExportLeavesNoTraceAndTheOldFile)
+{
+    expectKillDuringExportLeavesTheOldFile("write", 0.5);
+}
+
+TEST(Pipeline, ProcessKilledWhileVerifyingALargeExportLeavesNoTraceAndTheOldFile)
+{
+    expectKillDuringExportLeavesTheOldFile("verify", 0.0);
 }
 
 }  // namespace

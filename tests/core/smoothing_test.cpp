@@ -94,6 +94,21 @@ TEST(Smoothing, ThinPartsStayPrintableAfterHeavySmoothing)
     EXPECT_GT(report.vertices_restored, 0);
 }
 
+TEST(Smoothing, SafetyPassEndsWhenTheInputItselfIsDegenerate)
+{
+    // Found by fuzz_nifti: with a spacing too fine for float32 every x coordinate is the same, so zero-area
+    // triangles and coincident vertices stay marked however far smoothing is pulled back. The pass must give
+    // up with the unsmoothed positions (for the mesh check to refuse), not loop forever.
+    fp::BinaryMask voxel({1, 1, 1});
+    voxel.data[0] = 1;
+    fp::TriangleMesh mesh = fp::extractMarchingTetrahedra(voxel);
+    for (auto& v : mesh.vertices) v[0] = 10.0f;
+    const fp::TriangleMesh input = mesh;
+    const fp::SmoothingReport report = fp::smoothMesh(mesh, fp::defaultSmoothing(fp::SmoothingMethod::Laplacian));
+    EXPECT_GT(report.safety_rounds, 64);
+    EXPECT_EQ(mesh.vertices, input.vertices);
+}
+
 TEST(Smoothing, ParsesMethodNames)
 {
     fp::SmoothingMethod method{};

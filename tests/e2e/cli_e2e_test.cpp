@@ -3,14 +3,20 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
+#include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <regex>
 #include <string>
+#include <vector>
 
 #include "core/mesh_check.h"
+#include "core/metaimage_writer.h"
 #include "core/stl.h"
 #include "core/volume_reader.h"
 #include "support/test_support.h"
@@ -122,8 +128,150 @@ TEST(CliEndToEnd, RealVolumesConvert)
         const auto out = dir / (std::filesystem::path(file).stem().string() + ".stl");
         const RunResult r = run("convert " + quoted(data / file) + " -t " + threshold + " -o " + quoted(out));
         EXPECT_EQ(r.exit_code, 0) << file << "\n" << r.output;
-        if (r.exit_code == 0) EXPECT_TRUE(fp::checkMesh(fp::weldByPosition(fp::readStl(out))).printable()) << file;
+        if (r.exit_code == 0) {
+            EXPECT_TRUE(fp::checkMesh(fp::weldByPosition(fp::readStl(out))).printable()) << file;
+        }
     }
+}
+
+// A uint8 .mha of the given dims: 20 everywhere, 200 in a centred ball of a third of the smallest size.
+std::filesystem::path writeBallMha(const std::filesystem::path& path, std::array<int64_t, 3> dims, bool blank = false)
+{
+    fp::Volume volume;
+    volume.dims = dims;
+    volume.voxels.assign(static_cast<size_t>(volume.voxelCount()), blank ? 0 : 20);
+    const double radius = std::min({dims[0], dims[1], dims[2]}) / 3.0;
+    for (int64_t z = 0; z < dims[2]; ++z)
+        for (int64_t y = 0; y < dims[1]; ++y)
+            for (int64_t x = 0; x < dims[0]; ++x) {
+                const double dx = x - dims[0] / 2.0, dy = y - dims[1] / 2.0, dz = z - dims[2] / 2.0;
+                if (!blank && dx * dx + dy * dy + dz * dz <= radius * radius) volume.voxels[volume.index(x, y, z)] = 200;
+            }
+    fp::writeMetaImage(path, volume, false);
+    return path;
+}
+
+// The same ball as a float32 .mha with the given spacing line; NaN in the first voxels when nan_count > 0.
+std::filesystem::path writeFloatBallMha(const std::filesystem::path& path, const std::string& spacing, int nan_count)
+{
+    const std::filesystem::path uint8_path = path.string() + ".uint8.mha";
+    const fp::Volume ball = fp::readVolume(writeBallMha(uint8_path, {24, 24, 24}));
+    std::vector<float> values(ball.voxels.begin(), ball.voxels.end());
+    for (int i = 0; i < nan_count; ++i) values[static_cast<size_t>(i)] = std::nanf("");
+    std::string bytes = "NDims = 3\nDimSize = 24 24 24\nElementSpacing = " + spacing +
+                        "\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n";
+    const size_t header = bytes.size();
+    bytes.resize(header + 4 * values.size());
+    std::memcpy(bytes.data() + header, values.data(), 4 * values.size());
+    fp::test::writeFile(path, bytes);
+    return path;
+}
+
+void expectRefused(const RunResult& r, const std::filesystem::path& out, const std::string& message)
+{
+    EXPECT_EQ(r.exit_code, 3) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliEndToEnd, BlankVolumeSaysSoAndWritesNothing)
+{
+    fp::test::TempDir dir;
+    const auto in = writeBallMha(dir / "blank.mha", {16, 16, 16}, true);
+    expectRefused(run("convert " + quoted(in) + " -q -o " + quoted(dir / "x.stl")), dir / "x.stl",
+                  "volume: every voxel is 0: the volume is blank");
+}
+
+TEST(CliEndToEnd, ThresholdKeepingEverythingAsksToRaiseIt)
+{
+    fp::test::TempDir dir;
+    expectRefused(run("convert " + quoted(sample()) + " -q -t 0 -o " + quoted(dir / "x.stl")), dir / "x.stl",
+                  "threshold: every voxel is at or above the threshold 0, so the print would be a solid block");
+}
+
+TEST(CliEndToEnd, SingleSliceIsRefused)
+{
+    fp::test::TempDir dir;
+    const auto in = writeBallMha(dir / "slice.mha", {32, 32, 1});
+    expectRefused(run("convert " + quoted(in) + " -q -t 100 -o " + quoted(dir / "x.stl")), dir / "x.stl",
+                  "dimensions: 32 x 32 x 1 voxels is one voxel thick along z");
+}
+
+TEST(CliEndToEnd, NanFloatsAreNotedAndTheRestPrints)
+{
+    fp::test::TempDir dir;
+    const auto in = writeFloatBallMha(dir / "nan.mha", "0.5 0.5 0.5", 5);
+    const RunResult r = run("convert " + quoted(in) + " -o " + quoted(dir / "x.stl"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("note: 5 NaN or infinite samples were read as 0 (no data)"), std::string::npos) << r.output;
+    EXPECT_TRUE(fp::checkMesh(fp::weldByPosition(fp::readStl(dir / "x.stl"))).printable());
+}
+
+TEST(CliEndToEnd, ZeroSpacingNamesTheHeaderField)
+{
+    fp::test::TempDir dir;
+    const auto in = writeFloatBallMha(dir / "zero.mha", "0.5 0 0.5", 0);
+    expectRefused(run("convert " + quoted(in) + " -q -o " + quoted(dir / "x.stl")), dir / "x.stl",
+                  "ElementSpacing: the y spacing is zero");
+}
+
+TEST(CliEndToEnd, NegativeSpacingPrintsOutward)
+{
+    fp::test::TempDir dir;
+    const auto in = writeFloatBallMha(dir / "negative.mha", "0.5 -0.5 0.5", 0);
+    const RunResult r = run("convert " + quoted(in) + " -q -o " + quoted(dir / "x.stl"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const fp::MeshCheck check = fp::checkMesh(fp::weldByPosition(fp::readStl(dir / "x.stl")));
+    EXPECT_TRUE(check.printable()) << check.problems();
+    EXPECT_GT(check.volume_mm3, 0.0);
+}
+
+TEST(CliEndToEnd, SpacingTooFineForAnStlEndsAtOnceWithAMessage)
+{
+    // Found by fuzz_nifti: this header hung the program (the print-safety pass never ended).
+    fp::test::TempDir dir;
+    const auto in = fp::test::sourceDir() / "tests" / "data" / "regressions" / "nifti-spacing-too-fine.nii";
+    expectRefused(run("convert " + quoted(in) + " -q -o " + quoted(dir / "x.stl")), dir / "x.stl",
+                  "spacing: the x spacing of 5.42101e-20 mm is too fine to print");
+}
+
+TEST(CliEndToEnd, CtrlCDuringAConversionStopsItAndWritesNothing)
+{
+    fp::test::TempDir dir;
+    const std::string input = sample().string();
+    const std::string output = (dir / "x.stl").string();
+    int out[2];
+    ASSERT_EQ(::pipe(out), 0);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        ::dup2(out[1], 1);
+        ::dup2(out[1], 2);
+        ::close(out[0]);
+        ::close(out[1]);
+        ::execl(FETALPRINT_CLI_PATH, FETALPRINT_CLI_PATH, "convert", input.c_str(), "-o", output.c_str(),
+                static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    ::close(out[1]);
+    // Interrupt once the first stage after reading is reported, as a user pressing Ctrl-C would.
+    std::string text;
+    bool interrupted = false;
+    std::array<char, 4096> buffer{};
+    for (ssize_t n = 0; (n = ::read(out[0], buffer.data(), buffer.size())) > 0;) {
+        text.append(buffer.data(), static_cast<size_t>(n));
+        if (!interrupted && text.find("  threshold") != std::string::npos) {
+            ::kill(child, SIGINT);
+            interrupted = true;
+        }
+    }
+    ::close(out[0]);
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(interrupted) << text;
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130) << text;
+    EXPECT_NE(text.find("cancelled; nothing was written"), std::string::npos) << text;
+    EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
 }  // namespace

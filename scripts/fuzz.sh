@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang, ASan + UBSan, FETALPRINT_FUZZ=ON) in build-fuzz/ and runs each one for
+# SECONDS (default 20), one after another, from its seed corpus in fuzz/corpus/<target>/. New inputs go to
+# build-fuzz/corpus/<target>/ (the checked-in seeds are never changed); a crash, leak, timeout or out-of-memory
+# input goes to build-fuzz/findings/<target>/. Prints executions and findings per target; exits 1 on any finding.
+#   scripts/fuzz.sh [SECONDS]        FUZZ_TARGETS="nrrd stl" scripts/fuzz.sh 600
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-20}
+build_dir=${FUZZ_BUILD_DIR:-build-fuzz}
+read -r -a targets <<<"${FUZZ_TARGETS:-metaimage nrrd nifti kretz stl}"
+
+if ! command -v clang++ >/dev/null; then
+  echo "fuzz: clang++ is missing (scripts/setup.sh installs clang and libclang-rt-14-dev)" >&2
+  exit 1
+fi
+CC=clang CXX=clang++ cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFETALPRINT_FUZZ=ON \
+  -DFETALPRINT_BUILD_TESTS=OFF -DFETALPRINT_BUILD_BENCHMARKS=OFF -DFETALPRINT_BUILD_APP=OFF \
+  -DFETALPRINT_BUILD_GL=OFF >/dev/null
+cmake --build "$build_dir" -j"${JOBS:-2}" --target fetalprint_fuzz
+
+failed=0
+summary=()
+for target in "${targets[@]}"; do
+  binary="$build_dir/fuzz/fuzz_$target"
+  work="$build_dir/corpus/$target"
+  findings="$build_dir/findings/$target"
+  log="$build_dir/fuzz-$target.log"
+  mkdir -p "$work" "$findings"
+  dict=()
+  if [ -f "fuzz/dict/$target.dict" ]; then dict=(-dict="fuzz/dict/$target.dict"); fi
+  echo "== fuzz $target for ${seconds}s (log: $log)"
+  status=0
+  # -max_len: seeds are a few hundred bytes; 64 KiB leaves room for long headers and data without slowing down.
+  timeout $((seconds + 120)) "$binary" "${dict[@]}" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
+    -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" \
+    "$work" "fuzz/corpus/$target" >"$log" 2>&1 &
+  pid=$!
+  wait "$pid" || status=$?
+  rm -rf "/dev/shm/fetalprint-fuzz-$pid"  # the target's scratch folder, left behind when it crashed
+  executions=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || true)
+  corpus=$(find "$work" -type f | wc -l)
+  found=$(find "$findings" -type f | wc -l)
+  line="$target: ${executions:-?} executions, corpus $corpus inputs, $found findings"
+  if [ "$status" -ne 0 ] || [ "$found" -ne 0 ]; then
+    failed=1
+    line="$line -- FAILED (exit $status); see $log and $findings/"
+    grep -E 'ERROR: |runtime error|SUMMARY' "$log" | head -5 || true
+  fi
+  summary+=("$line")
+done
+
+echo "== fuzz summary (${seconds}s per target)"
+printf '  %s\n' "${summary[@]}"
+exit "$failed"

@@ -1,0 +1,199 @@
+// The export as the user runs it (the Export button): a valid, closed STL in the export folder, a second export
+// beside it, Cancel leaving nothing, Save As when the folder is not writable, and a window that keeps
+// processing events meanwhile.
+#include <QDir>
+#include <QElapsedTimer>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+
+#include "app/export_controller.h"
+#include "app/export_naming.h"
+#include "app/main_window.h"
+#include "app/mesh_view.h"
+#include "app/stage_progress_widget.h"
+#include "app_test_support.h"
+#include "core/mesh_check.h"
+#include "core/stl.h"
+
+namespace fp::app::test {
+namespace {
+
+fp::MeshCheck checkFile(const QString& path)
+{
+    return fp::checkMesh(fp::weldByPosition(fp::readStl(path.toStdString())));
+}
+
+QByteArray fileBytes(const QString& path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+}  // namespace
+
+class ExportControllerTest : public QObject {
+    Q_OBJECT
+private slots:
+    void exportWritesClosedStlAndNeverOverwrites()
+    {
+        TestWindow t;
+        MainWindow& w = *t.window;
+        QTemporaryDir scans, out;
+        QVERIFY(openAndWait(w, writeSmallPhantom(scans.path(), QStringLiteral("scan.mha"))));
+        w.exporter()->setFolder(out.path());
+        auto* button = w.findChild<QPushButton*>(QStringLiteral("exportButton"));
+
+        QSignalSpy finished(&w, &MainWindow::exportFinished);
+        QTest::mouseClick(button, Qt::LeftButton);
+        QVERIFY(finished.wait(60000));
+        const QString first = out.filePath(QStringLiteral("scan.stl"));
+        QCOMPARE(finished.takeFirst().at(0).toString(), first);
+        const fp::MeshCheck check = checkFile(first);
+        QVERIFY2(check.printable(), check.problems().c_str());
+        QCOMPARE(check.shell_count, 1);
+        QVERIFY(w.meshView()->hasMesh());
+        QCOMPARE(t.dialogs->results.size(), 1);
+        const QString message = t.dialogs->results.front();
+        QVERIFY2(message.contains(first) && message.contains(QStringLiteral("triangles")) &&
+                     message.contains(QStringLiteral(" mm")) && message.contains(QStringLiteral("watertight")) &&
+                     message.contains(QStringLiteral("Surface extracted by")) &&
+                     message.contains(QStringLiteral("smoothing")),
+                 qPrintable(message));
+        const bool gpu = w.exporter()->extractors().gpuAvailable();
+        QVERIFY2(message.contains(gpu ? QStringLiteral("GPU compute shaders") : QStringLiteral("CPU reference")),
+                 qPrintable(message));
+        const QByteArray first_bytes = fileBytes(first);
+
+        QTest::mouseClick(button, Qt::LeftButton);
+        QVERIFY(finished.wait(60000));
+        QCOMPARE(finished.takeFirst().at(0).toString(), out.filePath(QStringLiteral("scan-2.stl")));
+        QCOMPARE(fileBytes(first), first_bytes);
+        QVERIFY(checkFile(out.filePath(QStringLiteral("scan-2.stl"))).printable());
+        QCOMPARE(QDir(out.path()).entryList(QDir::Files | QDir::Hidden).size(), 2);  // no temporary left over
+    }
+
+    void cancelLeavesNoFile()
+    {
+        TestWindow t;
+        MainWindow& w = *t.window;
+        QTemporaryDir out;
+        QVERIFY(openAndWait(w, samplePath()));  // 128³: long enough to cancel in the middle
+        w.exporter()->setFolder(out.path());
+        auto* cancel = w.findChild<QPushButton*>(QStringLiteral("cancelButton"));
+        QVERIFY(!cancel->isEnabled());
+        connect(w.exporter(), &ExportController::progressed, this, [cancel](const QString&, double) {
+            if (cancel->isEnabled()) QTest::mouseClick(cancel, Qt::LeftButton);
+        });
+        QSignalSpy cancelled(&w, &MainWindow::exportCancelled);
+        QSignalSpy finished(&w, &MainWindow::exportFinished);
+        w.startExport();
+        QVERIFY(cancel->isEnabled());
+        QVERIFY(cancelled.wait(60000));
+        QVERIFY(finished.isEmpty());
+        QVERIFY(QDir(out.path()).entryList(QDir::Files | QDir::Hidden).isEmpty());
+        QVERIFY(!cancel->isEnabled());
+        QVERIFY(w.findChild<QPushButton*>(QStringLiteral("exportButton"))->isEnabled());
+    }
+
+    void windowStaysResponsiveDuringExport()
+    {
+        TestWindow t;
+        MainWindow& w = *t.window;
+        QTemporaryDir out;
+        QVERIFY(openAndWait(w, samplePath()));
+        w.exporter()->setFolder(out.path());
+        QElapsedTimer clock;
+        qint64 last = 0, longest_gap = 0;
+        int ticks = 0;
+        QTimer timer;
+        timer.setInterval(10);
+        connect(&timer, &QTimer::timeout, this, [&] {
+            const qint64 now = clock.elapsed();
+            longest_gap = std::max(longest_gap, now - last);
+            last = now;
+            ++ticks;
+        });
+        QSignalSpy finished(&w, &MainWindow::exportFinished);
+        QSignalSpy progressed(w.exporter(), &ExportController::progressed);
+        clock.start();
+        timer.start();
+        w.startExport();
+        QVERIFY(finished.wait(120000));
+        timer.stop();
+        const qint64 total = clock.elapsed();
+        // The GUI thread only waits for events: the timer fired throughout (the mesh upload is the one pause).
+        QVERIFY2(ticks >= total / 40, qPrintable(QStringLiteral("%1 ticks in %2 ms").arg(ticks).arg(total)));
+        QVERIFY2(longest_gap < 500, qPrintable(QStringLiteral("longest gap %1 ms").arg(longest_gap)));
+        QVERIFY(progressed.size() >= 4);
+        auto* stages = w.findChild<StageProgressWidget*>(QStringLiteral("stageProgress"));
+        for (const QString& stage : StageProgressWidget::stages()) QCOMPARE(stages->fraction(stage), 1.0);
+    }
+
+    void unwritableFolderOffersSaveAs()
+    {
+        TestWindow t;
+        MainWindow& w = *t.window;
+        QTemporaryDir scans, chosen;
+        QVERIFY(openAndWait(w, writeSmallPhantom(scans.path(), QStringLiteral("scan.mha"))));
+        w.exporter()->setFolder(scans.filePath(QStringLiteral("no-such-folder")));
+        t.dialogs->save_as_answer = chosen.filePath(QStringLiteral("elsewhere.stl"));
+        QSignalSpy finished(&w, &MainWindow::exportFinished);
+        w.startExport();
+        QVERIFY(finished.wait(60000));
+        QCOMPARE(t.dialogs->save_as_reasons.size(), 1);
+        QVERIFY2(t.dialogs->save_as_reasons.front().contains(QStringLiteral("not writable")),
+                 qPrintable(t.dialogs->save_as_reasons.front()));
+        QVERIFY(checkFile(t.dialogs->save_as_answer).printable());
+
+        t.dialogs->save_as_answer.clear();  // declining Save As starts nothing
+        QSignalSpy started(w.exporter(), &ExportController::progressed);
+        w.startExport();
+        QTest::qWait(200);
+        QVERIFY(started.isEmpty() && !w.exporter()->running());
+    }
+
+    void failedWriteOffersSaveAsWithoutRecomputing()
+    {
+        TestWindow t;
+        MainWindow& w = *t.window;
+        QTemporaryDir scans, chosen;
+        QVERIFY(openAndWait(w, samplePath()));  // 128³: the folder goes long before the write starts
+        const QString folder = scans.filePath(QStringLiteral("stick"));  // e.g. a USB stick pulled out mid-export
+        QVERIFY(QDir().mkpath(folder));
+        w.exporter()->setFolder(folder);
+        bool removed = false;
+        connect(w.exporter(), &ExportController::progressed, this, [&](const QString& stage, double) {
+            if (!removed && stage != QLatin1String("write") && stage != QLatin1String("verify"))
+                removed = QDir(folder).removeRecursively();
+        });
+        t.dialogs->save_as_answer = chosen.filePath(QStringLiteral("rescued.stl"));
+        QSignalSpy write_failed(w.exporter(), &ExportController::writeFailed);
+        QSignalSpy finished(&w, &MainWindow::exportFinished);
+        w.startExport();
+        QVERIFY(finished.wait(60000));
+        QVERIFY(removed);
+        QCOMPARE(write_failed.size(), 1);
+        QCOMPARE(t.dialogs->save_as_reasons.size(), 1);
+        QCOMPARE(finished.front().at(0).toString(), t.dialogs->save_as_answer);
+        QVERIFY(checkFile(t.dialogs->save_as_answer).printable());
+    }
+
+    void exportFolderDefaultsToTheProgramsFolder()
+    {
+        qunsetenv("FETALPRINT_EXPORT_DIR");
+        QCOMPARE(defaultExportFolder(), QCoreApplication::applicationDirPath());
+        qputenv("FETALPRINT_EXPORT_DIR", "/tmp/somewhere");
+        QCOMPARE(defaultExportFolder(), QStringLiteral("/tmp/somewhere"));
+        qunsetenv("FETALPRINT_EXPORT_DIR");
+    }
+};
+
+}  // namespace fp::app::test
+
+using fp::app::test::ExportControllerTest;
+FP_APP_TEST(ExportControllerTest);
+
+#include "export_controller_test.moc"
