@@ -115,4 +115,6 @@ if(TARGET fetalprint_app_lib)
       COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:fetalprint_app_tests> ${test_class})
     set_tests_properties(app.${test_class} PROPERTIES LABELS app TIMEOUT 600)
   endforeach()
+  # Exercise the compute-shader extractor in the app even though Xvfb's renderer is llvmpipe.
+  set_tests_properties(app.ExportControllerTest PROPERTIES ENVIRONMENT FETALPRINT_EXTRACTOR=gpu)
 endif()

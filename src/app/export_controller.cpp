@@ -84,7 +84,10 @@ QString ExportOutcome::describe() const
 {
     const QLocale locale;
     QString extractor_text = extractorName();
-    if (!extractor.renderer.empty()) extractor_text += QStringLiteral(" (%1)").arg(QString::fromStdString(extractor.renderer));
+    if (!extractor.skip_reason.empty())
+        extractor_text += QStringLiteral(" (%1)").arg(QString::fromStdString(extractor.skip_reason));
+    else if (!extractor.renderer.empty())
+        extractor_text += QStringLiteral(" (%1)").arg(QString::fromStdString(extractor.renderer));
     if (!extractor.fallback_reason.empty())
         extractor_text += QObject::tr(" — the GPU extractor failed: %1").arg(QString::fromStdString(extractor.fallback_reason));
     return QObject::tr("Saved %1\n\n"

@@ -3,6 +3,8 @@
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 
+#include <optional>
+
 #include "core/marching_tetrahedra.h"
 
 #if FETALPRINT_HAVE_GL_EXTRACTOR
@@ -16,8 +18,9 @@ namespace {
 
 #if FETALPRINT_HAVE_GL_EXTRACTOR
 // Runs on the worker thread: a context of its own, current on the offscreen surface for the whole extraction.
-fp::TriangleMesh extractOnGpu(QOffscreenSurface* surface, const fp::BinaryMask& mask, const fp::Progress& progress,
-                              ExtractorRun& run)
+// Empty when the renderer is software and the GPU was not forced: the caller then uses the CPU reference.
+std::optional<fp::TriangleMesh> extractOnGpu(QOffscreenSurface* surface, const fp::BinaryMask& mask,
+                                             const fp::Progress& progress, ExtractorRun& run)
 {
     QOpenGLContext context;
     context.setFormat(surface->format());
@@ -31,6 +34,10 @@ fp::TriangleMesh extractOnGpu(QOffscreenSurface* surface, const fp::BinaryMask& 
     const fp::GlFunctions gl = fp::GlFunctions::load(
         [&context](const char* name) { return reinterpret_cast<void*>(context.getProcAddress(name)); });
     run.renderer = gl.renderer();
+    if (fp::isSoftwareRenderer(run.renderer) && qEnvironmentVariable("FETALPRINT_EXTRACTOR") != QLatin1String("gpu")) {
+        run.skip_reason = "software renderer " + run.renderer + "; the CPU reference is faster there";
+        return std::nullopt;
+    }
     fp::GpuMarchingTetrahedra extractor(gl);
     return extractor.extract(mask, progress);
 }
@@ -71,9 +78,12 @@ fp::SurfaceExtractor SurfaceExtractorFactory::make(std::shared_ptr<ExtractorRun>
     QOffscreenSurface* surface = m_surface.get();
     return [surface, run](const fp::BinaryMask& mask, const fp::Progress& progress) {
         try {
-            fp::TriangleMesh mesh = extractOnGpu(surface, mask, progress, *run);
-            run->name = "gpu";
-            return mesh;
+            std::optional<fp::TriangleMesh> mesh = extractOnGpu(surface, mask, progress, *run);
+            if (mesh) {
+                run->name = "gpu";
+                return std::move(*mesh);
+            }
+            run->name = "cpu";
         } catch (const fp::CancelledError&) {
             throw;
         } catch (const std::exception& e) {  // GlError, bad_alloc of the read-back: the CPU reference still works

@@ -19,6 +19,7 @@ struct ExtractorRun {
     std::string name = "cpu";     ///< "gpu" or "cpu"
     std::string renderer;         ///< GL_RENDERER when the GPU ran
     std::string fallback_reason;  ///< why the GPU was not used after all, when it was tried
+    std::string skip_reason;      ///< why the GPU was passed over (a software renderer is slower than the CPU)
 };
 
 class SurfaceExtractorFactory {
@@ -35,6 +36,8 @@ public:
     const QString& unavailableReason() const { return m_unavailable_reason; }
 
     /// An extractor for fp::buildPrintMesh, to run on one worker thread; it records what ran in *run.
+    /// On a software renderer (llvmpipe) it uses the CPU reference, which is several times faster there, unless
+    /// $FETALPRINT_EXTRACTOR=gpu asks for the compute shaders anyway.
     /// Empty (the CPU reference) when !gpuAvailable(). The factory must outlive the call.
     fp::SurfaceExtractor make(std::shared_ptr<ExtractorRun> run) const;
 
