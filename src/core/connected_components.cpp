@@ -38,47 +38,81 @@ std::vector<Offset> neighbourOffsets(Connectivity connectivity)
 // neighbours are fixed flat offsets and the border matches no flood's "from" value.
 constexpr uint8_t kBorder = 0xff;
 
+struct Box {
+    std::array<int64_t, 3> lo;
+    std::array<int64_t, 3> hi;  // inclusive
+};
+
+// A box of the mask copied into a grid with a one-voxel border of kBorder, so a flood never needs bounds
+// checks: neighbours are fixed flat offsets and the border matches no flood's "from" value.
 struct BorderedGrid {
-    std::array<int64_t, 3> dims;  // mask dims + 2
+    Box box;
+    std::array<int64_t, 3> dims;  // box size + 2
     std::vector<uint8_t> data;
     std::vector<int64_t> offsets;
 
+    // (x, y, z) in mask coordinates, inside the box.
     size_t index(int64_t x, int64_t y, int64_t z) const
     {
-        return static_cast<size_t>(((z + 1) * dims[1] + (y + 1)) * dims[0] + (x + 1));
+        return static_cast<size_t>(((z - box.lo[2] + 1) * dims[1] + (y - box.lo[1] + 1)) * dims[0] +
+                                   (x - box.lo[0] + 1));
     }
 };
 
-BorderedGrid borderedCopy(const BinaryMask& mask, Connectivity connectivity)
+Box wholeMask(const BinaryMask& mask) { return {{0, 0, 0}, {mask.dims[0] - 1, mask.dims[1] - 1, mask.dims[2] - 1}}; }
+
+BorderedGrid borderedCopy(const BinaryMask& mask, Connectivity connectivity, const Box& box)
 {
     BorderedGrid grid;
-    grid.dims = {mask.dims[0] + 2, mask.dims[1] + 2, mask.dims[2] + 2};
+    grid.box = box;
+    for (int a = 0; a < 3; ++a) grid.dims[a] = box.hi[a] - box.lo[a] + 3;
     assert(grid.dims[0] * grid.dims[1] * grid.dims[2] <= int64_t{UINT32_MAX});
     grid.data.assign(static_cast<size_t>(grid.dims[0] * grid.dims[1] * grid.dims[2]), kBorder);
-    for (int64_t z = 0; z < mask.dims[2]; ++z)
-        for (int64_t y = 0; y < mask.dims[1]; ++y) {
-            const uint8_t* src = mask.data.data() + mask.index(0, y, z);
-            std::copy(src, src + mask.dims[0], grid.data.data() + grid.index(0, y, z));
+    const int64_t width = box.hi[0] - box.lo[0] + 1;
+    for (int64_t z = box.lo[2]; z <= box.hi[2]; ++z)
+        for (int64_t y = box.lo[1]; y <= box.hi[1]; ++y) {
+            const uint8_t* src = mask.data.data() + mask.index(box.lo[0], y, z);
+            std::copy(src, src + width, grid.data.data() + grid.index(box.lo[0], y, z));
         }
     for (const Offset& o : neighbourOffsets(connectivity))
         grid.offsets.push_back((o.dz * grid.dims[1] + o.dy) * grid.dims[0] + o.dx);
     return grid;
 }
 
-// Writes the grid's interior back into the mask, mapping each value through `keep`.
+// Writes the grid's box back into the mask, mapping each value through `keep`.
 template <typename Keep>
 void copyBack(const BorderedGrid& grid, BinaryMask& mask, Keep keep)
 {
-    for (int64_t z = 0; z < mask.dims[2]; ++z)
-        for (int64_t y = 0; y < mask.dims[1]; ++y) {
-            const uint8_t* src = grid.data.data() + grid.index(0, y, z);
-            uint8_t* dst = mask.data.data() + mask.index(0, y, z);
-            for (int64_t x = 0; x < mask.dims[0]; ++x) dst[x] = keep(src[x]) ? 1 : 0;
+    const Box& box = grid.box;
+    for (int64_t z = box.lo[2]; z <= box.hi[2]; ++z)
+        for (int64_t y = box.lo[1]; y <= box.hi[1]; ++y) {
+            const uint8_t* src = grid.data.data() + grid.index(box.lo[0], y, z);
+            uint8_t* dst = mask.data.data() + mask.index(box.lo[0], y, z);
+            for (int64_t x = 0; x <= box.hi[0] - box.lo[0]; ++x) dst[x] = keep(src[x]) ? 1 : 0;
         }
 }
 
-// Visits the component containing `seed` (voxels equal to `from`), setting them to `to`; returns its size.
-// `queue` is scratch space reused across calls so no per-component allocation happens.
+// The set voxels' bounding box grown by one voxel (clamped to the mask); false when no voxel is set.
+bool grownBoundingBox(const BinaryMask& mask, Box& box)
+{
+    box = {{mask.dims[0], mask.dims[1], mask.dims[2]}, {-1, -1, -1}};
+    for (int64_t z = 0; z < mask.dims[2]; ++z)
+        for (int64_t y = 0; y < mask.dims[1]; ++y) {
+            const uint8_t* row = mask.data.data() + mask.index(0, y, z);
+            for (int64_t x = 0; x < mask.dims[0]; ++x) {
+                if (!row[x]) continue;
+                box.lo = {std::min(box.lo[0], x), std::min(box.lo[1], y), std::min(box.lo[2], z)};
+                box.hi = {std::max(box.hi[0], x), std::max(box.hi[1], y), std::max(box.hi[2], z)};
+            }
+        }
+    if (box.hi[0] < 0) return false;
+    for (int a = 0; a < 3; ++a) {
+        box.lo[a] = std::max<int64_t>(0, box.lo[a] - 1);
+        box.hi[a] = std::min<int64_t>(mask.dims[a] - 1, box.hi[a] + 1);
+    }
+    return true;
+}
+
 // A flood can span most of the volume, so it polls for cancellation every 2^20 voxels.
 int64_t floodComponent(BorderedGrid& grid, size_t seed, uint8_t from, uint8_t to, std::vector<uint32_t>& queue,
                        const Progress* progress = nullptr)
@@ -107,7 +141,7 @@ ComponentReport keepLargestComponent(BinaryMask& mask, Connectivity connectivity
     constexpr uint8_t kUnvisited = 1;
     constexpr uint8_t kVisited = 2;
     constexpr uint8_t kKept = 3;
-    BorderedGrid grid = borderedCopy(mask, connectivity);
+    BorderedGrid grid = borderedCopy(mask, connectivity, wholeMask(mask));
     std::vector<uint32_t> queue;
     std::vector<int64_t> sizes;
     ComponentReport report;
@@ -148,24 +182,25 @@ int64_t fillCavities(BinaryMask& mask, const Progress& progress)
     constexpr uint8_t kBackground = 0;
     constexpr uint8_t kOutside = 2;
     progress.report("cavities", 0.0);
-    BorderedGrid grid = borderedCopy(mask, Connectivity::Six);
+    // Background outside the set voxels' grown bounding box reaches the border trivially, so only the box is
+    // flooded, from its faces: each face voxel lies on the volume border or outside the set voxels' box.
+    Box box;
+    if (!grownBoundingBox(mask, box)) return 0;
+    BorderedGrid grid = borderedCopy(mask, Connectivity::Six, box);
     std::vector<uint32_t> queue;
     auto seedFrom = [&](int64_t x, int64_t y, int64_t z) {
         const size_t i = grid.index(x, y, z);
         if (grid.data[i] == kBackground) floodComponent(grid, i, kBackground, kOutside, queue, &progress);
     };
-    const int64_t nx = mask.dims[0];
-    const int64_t ny = mask.dims[1];
-    const int64_t nz = mask.dims[2];
-    for (int64_t z = 0; z < nz; ++z) {
-        progress.report("cavities", 0.9 * static_cast<double>(z) / static_cast<double>(nz));
-        const bool z_face = z == 0 || z == nz - 1;
-        for (int64_t y = 0; y < ny; ++y) {
-            if (z_face || y == 0 || y == ny - 1) {
-                for (int64_t x = 0; x < nx; ++x) seedFrom(x, y, z);
+    for (int64_t z = box.lo[2]; z <= box.hi[2]; ++z) {
+        progress.report("cavities", 0.9 * static_cast<double>(z - box.lo[2]) / static_cast<double>(box.hi[2] - box.lo[2] + 1));
+        const bool z_face = z == box.lo[2] || z == box.hi[2];
+        for (int64_t y = box.lo[1]; y <= box.hi[1]; ++y) {
+            if (z_face || y == box.lo[1] || y == box.hi[1]) {
+                for (int64_t x = box.lo[0]; x <= box.hi[0]; ++x) seedFrom(x, y, z);
             } else {
-                seedFrom(0, y, z);
-                seedFrom(nx - 1, y, z);
+                seedFrom(box.lo[0], y, z);
+                seedFrom(box.hi[0], y, z);
             }
         }
     }

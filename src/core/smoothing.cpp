@@ -69,41 +69,63 @@ Vec3 normalOf(const std::array<float, 3>& p, const std::array<float, 3>& q, cons
 double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 // Per-triangle normals (unnormalised) and, per triangle, the summed normals of the triangles around it.
-void surfaceNormals(const TriangleMesh& mesh, std::vector<Vec3>& normals, std::vector<Vec3>& around)
+// Buffers are reused across the safety rounds, so a round allocates nothing.
+struct NormalScratch {
+    std::vector<Vec3> normals;
+    std::vector<Vec3> around;
+    std::vector<Vec3> vertex_normals;
+    std::vector<char> unsound;
+};
+
+void surfaceNormals(const TriangleMesh& mesh, NormalScratch& scratch)
 {
-    normals.resize(mesh.triangles.size());
-    around.resize(mesh.triangles.size());
-    std::vector<Vec3> vertex_normals(mesh.vertices.size(), Vec3{0, 0, 0});
-    for (size_t f = 0; f < mesh.triangles.size(); ++f) {
-        const auto& t = mesh.triangles[f];
-        normals[f] = normalOf(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
-        for (uint32_t v : t)
-            for (int a = 0; a < 3; ++a) vertex_normals[v][a] += normals[f][a];
-    }
-    for (size_t f = 0; f < mesh.triangles.size(); ++f) {
-        around[f] = {0, 0, 0};
+    const auto triangle_count = static_cast<int64_t>(mesh.triangles.size());
+    scratch.normals.resize(mesh.triangles.size());
+    scratch.around.resize(mesh.triangles.size());
+    scratch.vertex_normals.assign(mesh.vertices.size(), Vec3{0, 0, 0});
+    parallelFor(triangle_count, [&](int64_t begin, int64_t end) {
+        for (int64_t f = begin; f < end; ++f) {
+            const auto& t = mesh.triangles[f];
+            scratch.normals[f] = normalOf(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+        }
+    });
+    for (size_t f = 0; f < mesh.triangles.size(); ++f)
         for (uint32_t v : mesh.triangles[f])
-            for (int a = 0; a < 3; ++a) around[f][a] += vertex_normals[v][a] - normals[f][a];
-    }
+            for (int a = 0; a < 3; ++a) scratch.vertex_normals[v][a] += scratch.normals[f][a];
+    parallelFor(triangle_count, [&](int64_t begin, int64_t end) {
+        for (int64_t f = begin; f < end; ++f) {
+            Vec3 sum{0, 0, 0};
+            for (uint32_t v : mesh.triangles[f])
+                for (int a = 0; a < 3; ++a) sum[a] += scratch.vertex_normals[v][a] - scratch.normals[f][a];
+            scratch.around[f] = sum;
+        }
+    });
 }
 
 // Marks vertices of triangles that smoothing collapsed (area below 1/1000 of the unsmoothed triangle's) or
 // folded over (normal against the surrounding surface's, where the unsmoothed triangle was not), and vertices
-// that share their exact float32 position with another vertex. The unsmoothed mesh itself marks nothing, so
-// pulling vertices back always ends. Returns how many vertices were marked.
+// that share their exact float32 position with another vertex (searched only once no triangle is unsound).
+// The unsmoothed mesh itself marks nothing, so pulling vertices back always ends. Returns how many were marked.
 int64_t markUnsafeVertices(const TriangleMesh& smoothed, const std::vector<Vec3>& original_normals,
-                           const std::vector<char>& original_folded, std::vector<char>& bad)
+                           const std::vector<char>& original_folded, NormalScratch& scratch, std::vector<char>& bad)
 {
     bad.assign(smoothed.vertices.size(), 0);
-    std::vector<Vec3> normals;
-    std::vector<Vec3> around;
-    surfaceNormals(smoothed, normals, around);
-    for (size_t f = 0; f < smoothed.triangles.size(); ++f) {
-        const auto& t = smoothed.triangles[f];
-        const bool collapsed = dot(normals[f], normals[f]) <= 1e-6 * dot(original_normals[f], original_normals[f]);
-        const bool folded = !original_folded[f] && dot(normals[f], around[f]) <= 0.0;
-        if (collapsed || folded) bad[t[0]] = bad[t[1]] = bad[t[2]] = 1;
-    }
+    surfaceNormals(smoothed, scratch);
+    scratch.unsound.assign(smoothed.triangles.size(), 0);
+    parallelFor(static_cast<int64_t>(smoothed.triangles.size()), [&](int64_t begin, int64_t end) {
+        for (int64_t f = begin; f < end; ++f) {
+            const Vec3& n = scratch.normals[f];
+            const bool collapsed = dot(n, n) <= 1e-6 * dot(original_normals[f], original_normals[f]);
+            const bool folded = !original_folded[f] && dot(n, scratch.around[f]) <= 0.0;
+            scratch.unsound[f] = collapsed || folded;
+        }
+    });
+    for (size_t f = 0; f < smoothed.triangles.size(); ++f)
+        if (scratch.unsound[f])
+            for (uint32_t v : smoothed.triangles[f]) bad[v] = 1;
+    const auto marked = std::count(bad.begin(), bad.end(), 1);
+    if (marked > 0) return marked;
+    // Only a mesh whose triangles are all sound is searched for coincident vertices (a sort: the costly part).
     std::vector<uint32_t> order(smoothed.vertices.size());
     std::iota(order.begin(), order.end(), 0u);
     auto bits = [&](uint32_t i) {
@@ -121,12 +143,12 @@ SmoothingReport makePrintSafe(TriangleMesh& mesh, const TriangleMesh& original, 
                               const Adjacency& adjacency, const Progress& progress)
 {
     SmoothingReport report;
-    std::vector<Vec3> original_normals;
-    std::vector<Vec3> original_around;
-    surfaceNormals(original, original_normals, original_around);
+    NormalScratch scratch;
+    surfaceNormals(original, scratch);
+    const std::vector<Vec3> original_normals = scratch.normals;
     std::vector<char> original_folded(original.triangles.size());
     for (size_t f = 0; f < original_folded.size(); ++f)
-        original_folded[f] = dot(original_normals[f], original_around[f]) <= 0.0;
+        original_folded[f] = dot(scratch.normals[f], scratch.around[f]) <= 0.0;
 
     std::vector<float> weight(mesh.vertices.size(), 1.0f);
     std::vector<char> bad;
@@ -136,7 +158,7 @@ SmoothingReport makePrintSafe(TriangleMesh& mesh, const TriangleMesh& original, 
     constexpr int kMaxRounds = 64;
     for (int round = 0;; ++round) {
         progress.report("smoothing", 1.0);
-        if (markUnsafeVertices(mesh, original_normals, original_folded, bad) == 0) break;
+        if (markUnsafeVertices(mesh, original_normals, original_folded, scratch, bad) == 0) break;
         report.safety_rounds = round + 1;
         // Past kMaxRounds every vertex is back at its unsmoothed position; what is still marked (coincident or
         // zero-area input, e.g. from a spacing too fine for float32) is the input's, for the mesh check to report.

@@ -113,6 +113,20 @@ TEST(ConnectedComponents, LeavesOpenPocketsAlone)
     EXPECT_EQ(mask.at(4, 4, 4), 0);
 }
 
+TEST(ConnectedComponents, CavityFillingWorksForObjectsAtTheBorderAndOffCentre)
+{
+    // A hollow block in the corner (touching three borders) and a small cup in the middle of the volume whose
+    // opening faces its bounding box: only the block's hollow is a cavity.
+    auto mask = box({20, 20, 20});
+    fill(mask, {0, 0, 0}, {6, 6, 6});
+    mask.set(3, 3, 3, 0);
+    fill(mask, {12, 12, 12}, {16, 16, 16});
+    for (int64_t z = 13; z <= 16; ++z) mask.set(14, 14, z, 0);  // a well open at the top face of the cup
+    EXPECT_EQ(fp::fillCavities(mask), 1);
+    EXPECT_EQ(mask.at(3, 3, 3), 1);
+    EXPECT_EQ(mask.at(14, 14, 14), 0);
+}
+
 TEST(ConnectedComponents, CavityTouchingOnlyDiagonallyIsStillFilled)
 {
     // Background 6-connectivity: a void reaching the outside only through a corner is a cavity.
