@@ -38,14 +38,14 @@ for target in "${targets[@]}"; do
   pid=$!
   wait "$pid" || status=$?
   rm -rf "/dev/shm/fetalprint-fuzz-$pid"  # the target's scratch folder, left behind when it crashed
-  executions=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || true)
+  executions=$(grep -a -o 'stat::number_of_executed_units: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || true)
   corpus=$(find "$work" -type f | wc -l)
   found=$(find "$findings" -type f | wc -l)
   line="$target: ${executions:-?} executions, corpus $corpus inputs, $found findings"
   if [ "$status" -ne 0 ] || [ "$found" -ne 0 ]; then
     failed=1
     line="$line -- FAILED (exit $status); see $log and $findings/"
-    grep -E 'ERROR: |runtime error|SUMMARY' "$log" | head -5 || true
+    grep -a -E 'ERROR: |runtime error|SUMMARY' "$log" | head -5 || true
   fi
   summary+=("$line")
 done

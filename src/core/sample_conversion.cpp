@@ -94,6 +94,10 @@ ConvertedSamples convertTyped(const std::vector<uint8_t>& bytes, const SampleFor
     const double range = hi_value * factor - lo_value * factor;
     const double lo_scaled = lo_value * factor;
     out.mapping.scale = 255.0 / range * factor;
+    if (!std::isfinite(out.mapping.scale)) {  // a range of a few denormals: as good as constant
+        out.mapping.scale = 1.0;
+        return out;
+    }
 
     // Pass 2: map each sample; NaN, inf and overflowing rescales become 0.
     uint8_t* dst = out.voxels.data();

@@ -38,8 +38,9 @@ struct ConvertedSamples {
 /// - uint8 with a positive slope: the bytes are kept; the mapping records the rescale (toSource gives rescaled units).
 /// - otherwise: the [min, max] of the finite (rescaled) values maps linearly to 0..255, rounded and clamped;
 ///   NaN and infinite samples become 0, do not count for min and max, and are counted in
-///   mapping.non_finite_samples. A constant volume maps to 0 with offset = its value (toSource(0) gives the
-///   value back); a volume with no finite sample maps to 0, identity.
+///   mapping.non_finite_samples. A constant volume (or one whose range is too narrow to scale, a few denormals)
+///   maps to 0 with offset = its value (toSource(0) gives the value back); a volume with no finite sample maps
+///   to 0, identity.
 /// source_type is the type name, with " big endian" for multi-byte big-endian data and " rescaled" for a rescale.
 /// Preconditions: bytes.size() is a multiple of sampleSize(format.type); slope finite and non-zero; intercept finite.
 /// Throws CancelledError if progress is cancelled.

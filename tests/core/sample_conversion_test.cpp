@@ -106,6 +106,15 @@ TEST(SampleConversion, ConstantVolumeMapsToZeroWithItsValueAsOffset)
     EXPECT_DOUBLE_EQ(out.mapping.toSource(0), 300.0);
 }
 
+TEST(SampleConversion, RangeTooNarrowToScaleMapsLikeAConstant)
+{
+    const double tiny = std::numeric_limits<double>::denorm_min();
+    const auto out = fp::convertSamples(encode<double>({0.0, tiny}, ByteOrder::Little), formatOf(SampleType::Float64));
+    EXPECT_EQ(out.voxels, (std::vector<uint8_t>{0, 0}));
+    EXPECT_TRUE(std::isfinite(out.mapping.scale));
+    EXPECT_DOUBLE_EQ(out.mapping.toSource(0), 0.0);
+}
+
 TEST(SampleConversion, AllNonFiniteMapsToZero)
 {
     const double nan = std::numeric_limits<double>::quiet_NaN();
