@@ -23,9 +23,13 @@ void check(bool condition)
     if (!condition) __builtin_trap();
 }
 
+// FETALPRINT_FUZZ_SCRATCH (set by scripts/fuzz.sh, which removes it afterwards) or /dev/shm, then one folder
+// per process.
 std::filesystem::path scratchRoot()
 {
     const std::string name = "fetalprint-fuzz-" + std::to_string(::getpid());
+    if (const char* parent = std::getenv("FETALPRINT_FUZZ_SCRATCH"); parent != nullptr && *parent != '\0')
+        return std::filesystem::path(parent) / name;
     std::error_code ec;
     const std::filesystem::path shm = "/dev/shm";
     const std::filesystem::path base = std::filesystem::is_directory(shm, ec) ? shm : std::filesystem::temp_directory_path();

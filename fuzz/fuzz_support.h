@@ -25,7 +25,8 @@ inline std::string_view bytesOf(const uint8_t* data, size_t size)
 /// Splits at the first kSplit: (before, after); no separator gives (input, "").
 std::pair<std::string_view, std::string_view> splitInput(std::string_view input);
 
-/// Empties this process's scratch folder (/dev/shm/fetalprint-fuzz-PID, else in the temp dir); removed at exit.
+/// Empties this process's scratch folder (fetalprint-fuzz-PID in $FETALPRINT_FUZZ_SCRATCH, else in /dev/shm or
+/// the temp dir); removed at a normal exit.
 /// Call once per input, before writing its files.
 void resetScratchFolder();
 

@@ -19,6 +19,12 @@ CC=clang CXX=clang++ cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelW
   -DFETALPRINT_BUILD_GL=OFF >/dev/null
 cmake --build "$build_dir" -j"${JOBS:-2}" --target fetalprint_fuzz
 
+# The targets write each input to files under here (tmpfs when there is one); a crashed target leaves its files.
+scratch_base=/dev/shm
+[ -d "$scratch_base" ] && [ -w "$scratch_base" ] || scratch_base=${TMPDIR:-/tmp}
+scratch=$(mktemp -d "$scratch_base/fetalprint-fuzz.XXXXXX")
+trap 'rm -rf "$scratch"' EXIT
+
 failed=0
 summary=()
 for target in "${targets[@]}"; do
@@ -32,12 +38,9 @@ for target in "${targets[@]}"; do
   echo "== fuzz $target for ${seconds}s (log: $log)"
   status=0
   # -max_len: seeds are a few hundred bytes; 64 KiB leaves room for long headers and data without slowing down.
-  timeout $((seconds + 120)) "$binary" "${dict[@]}" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
-    -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" \
-    "$work" "fuzz/corpus/$target" >"$log" 2>&1 &
-  pid=$!
-  wait "$pid" || status=$?
-  rm -rf "/dev/shm/fetalprint-fuzz-$pid"  # the target's scratch folder, left behind when it crashed
+  FETALPRINT_FUZZ_SCRATCH="$scratch" timeout $((seconds + 120)) "$binary" "${dict[@]}" \
+    -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -max_len=65536 -print_final_stats=1 \
+    -artifact_prefix="$findings/" "$work" "fuzz/corpus/$target" >"$log" 2>&1 || status=$?
   executions=$(grep -a -o 'stat::number_of_executed_units: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || true)
   corpus=$(find "$work" -type f | wc -l)
   found=$(find "$findings" -type f | wc -l)
