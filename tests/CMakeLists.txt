@@ -3,8 +3,8 @@ set(FETALPRINT_TEST_DEFS
   FETALPRINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FETALPRINT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
-add_library(fetalprint_test_support STATIC support/test_support.cpp support/mask_shapes.cpp support/kretz_writer.cpp)
-target_link_libraries(fetalprint_test_support PUBLIC fetalprint_core)
+add_library(fetalprint_test_support STATIC support/test_support.cpp support/mask_shapes.cpp support/compression.cpp support/kretz_writer.cpp)
+target_link_libraries(fetalprint_test_support PUBLIC fetalprint_core PRIVATE GTest::gtest ZLIB::ZLIB)
 target_include_directories(fetalprint_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fetalprint_test_support PRIVATE ${FETALPRINT_TEST_DEFS})
 

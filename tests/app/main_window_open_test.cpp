@@ -66,9 +66,14 @@ private slots:
         Voxel target = w.document()->cursor();
         target[0] = 20;
         target[1] = 30;
+        // Let the background print-mask preview finish first: its result refreshes the read-out (crosshair).
+        QVERIFY(waitForPrintMask(w));
+        QVERIFY(QTest::qWaitForWindowExposed(view));
+        QLabel* label = w.findChild<QLabel*>(QStringLiteral("voxelLabel"));
+        const QString expected = QStringLiteral("(20, 30, %1)").arg(target[2]);
         QTest::mouseMove(view, view->sliceGeometry().widgetPosOf(target).toPoint());
-        const QString text = w.findChild<QLabel*>(QStringLiteral("voxelLabel"))->text();
-        QVERIFY2(text.contains(QStringLiteral("(20, 30, %1)").arg(target[2])), qPrintable(text));
+        QTRY_VERIFY2_WITH_TIMEOUT(label->text().contains(expected), qPrintable(label->text()), 5000);
+        const QString text = label->text();
         QVERIFY2(text.contains(QStringLiteral(" mm")) && text.contains(QStringLiteral("intensity")) &&
                      text.contains(QStringLiteral("file value")),
                  qPrintable(text));

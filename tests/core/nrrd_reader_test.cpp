@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "core/error.h"
+#include "support/compression.h"
 #include "support/test_support.h"
 
 namespace {
@@ -54,20 +55,7 @@ std::string headerText(const Fields& fields)
     return text;
 }
 
-std::string gzipBytes(const std::string& data)
-{
-    z_stream z{};
-    EXPECT_EQ(deflateInit2(&z, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY), Z_OK);
-    std::string out(deflateBound(&z, data.size()) + 64, '\0');
-    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
-    z.avail_in = static_cast<uInt>(data.size());
-    z.next_out = reinterpret_cast<Bytef*>(out.data());
-    z.avail_out = static_cast<uInt>(out.size());
-    EXPECT_EQ(deflate(&z, Z_FINISH), Z_STREAM_END);
-    out.resize(z.total_out);
-    deflateEnd(&z);
-    return out;
-}
+using fp::test::gzipBytes;
 
 // Little-endian bytes of {0, 1, 2, 1} as `size`-byte integers.
 std::string littleEndianRamp(size_t size)
