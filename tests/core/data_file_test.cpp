@@ -13,18 +13,7 @@ using fp::test::gzipBytes;
 
 std::string asString(const std::vector<uint8_t>& bytes) { return std::string(bytes.begin(), bytes.end()); }
 
-template <class F>
-std::string inputErrorField(F&& f)
-{
-    try {
-        f();
-    } catch (const fp::InputError& e) {
-        return e.field();
-    } catch (...) {
-        return "<other exception>";
-    }
-    return "<no error>";
-}
+using fp::test::inputErrorField;
 
 TEST(DataFile, ReadsAtOffsetAfterLineAndByteSkips)
 {

@@ -10,18 +10,7 @@
 
 namespace {
 
-template <class F>
-std::string inputErrorField(F&& f)
-{
-    try {
-        f();
-    } catch (const fp::InputError& e) {
-        return e.field();
-    } catch (...) {
-        return "<other exception>";
-    }
-    return "<no error>";
-}
+using fp::test::inputErrorField;
 
 TEST(HeaderText, SplitsAndTrims)
 {

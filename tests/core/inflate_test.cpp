@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "support/test_support.h"
 
 namespace {
 
@@ -44,19 +45,7 @@ std::vector<uint8_t> inflateString(const std::string& compressed, size_t expecte
 
 std::string asString(const std::vector<uint8_t>& bytes) { return std::string(bytes.begin(), bytes.end()); }
 
-// The error's field, or a marker when nothing (or something else) was thrown.
-template <class F>
-std::string inputErrorField(F&& f)
-{
-    try {
-        f();
-    } catch (const fp::InputError& e) {
-        return e.field();
-    } catch (...) {
-        return "<other exception>";
-    }
-    return "<no error>";
-}
+using fp::test::inputErrorField;
 
 TEST(Inflate, RoundTripsZlibAndGzip)
 {

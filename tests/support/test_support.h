@@ -6,6 +6,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/error.h"
+
 namespace fp::test {
 
 /// A fresh, empty folder under the system temp dir, removed with its contents on destruction.
@@ -32,6 +34,20 @@ std::vector<uint8_t> readFile(const std::filesystem::path& path);
 std::filesystem::path sharedDataDir();
 /// The project's source folder (for data/).
 std::filesystem::path sourceDir();
+
+/// The field of the fp::InputError that f() throws, "<no error>" when it returns, "<other exception>" otherwise.
+template <class F>
+std::string inputErrorField(F&& f)
+{
+    try {
+        f();
+    } catch (const fp::InputError& e) {
+        return e.field();
+    } catch (...) {
+        return "<other exception>";
+    }
+    return "<no error>";
+}
 
 }  // namespace fp::test
 
