@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "core/marching_tetrahedra.h"
+#include "core/mesh/marching_tetrahedra.h"
 #include "gl/gl_functions.h"
 #include "gl/gpu_marching_tetrahedra.h"
 #ifdef FETALPRINT_HAVE_OSMESA

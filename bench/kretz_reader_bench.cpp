@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "core/kretz_reader.h"
+#include "core/io/kretz_reader.h"
 #include "support/kretz_writer.h"
 #include "support/test_support.h"
 

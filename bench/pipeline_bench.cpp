@@ -4,13 +4,13 @@
 #include <filesystem>
 #include <map>
 
-#include "core/connected_components.h"
-#include "core/marching_tetrahedra.h"
-#include "core/mesh_check.h"
+#include "core/segmentation/connected_components.h"
+#include "core/mesh/marching_tetrahedra.h"
+#include "core/mesh/mesh_check.h"
 #include "core/pipeline.h"
-#include "core/smoothing.h"
-#include "core/stl.h"
-#include "core/threshold.h"
+#include "core/mesh/smoothing.h"
+#include "core/io/stl.h"
+#include "core/segmentation/threshold.h"
 #include "phantom/fetal_phantom.h"
 
 namespace {

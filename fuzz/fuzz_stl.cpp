@@ -2,8 +2,8 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "core/mesh_check.h"
-#include "core/stl.h"
+#include "core/mesh/mesh_check.h"
+#include "core/io/stl.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)

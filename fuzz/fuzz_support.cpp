@@ -10,7 +10,7 @@
 
 #include "core/error.h"
 #include "core/pipeline.h"
-#include "core/volume_reader.h"
+#include "core/io/volume_reader.h"
 
 namespace fp::fuzz {
 namespace {

@@ -10,26 +10,26 @@ target_compile_definitions(fetalprint_test_support PRIVATE ${FETALPRINT_TEST_DEF
 
 add_executable(fetalprint_core_tests
   core/error_test.cpp
-  core/threshold_test.cpp
-  core/connected_components_test.cpp
-  core/tetrahedra_table_test.cpp
-  core/marching_tetrahedra_test.cpp
-  core/mesh_check_test.cpp
-  core/smoothing_test.cpp
-  core/stl_test.cpp
+  core/segmentation/threshold_test.cpp
+  core/segmentation/connected_components_test.cpp
+  core/mesh/tetrahedra_table_test.cpp
+  core/mesh/marching_tetrahedra_test.cpp
+  core/mesh/mesh_check_test.cpp
+  core/mesh/smoothing_test.cpp
+  core/io/stl_test.cpp
   core/pipeline_test.cpp
-  core/atomic_file_test.cpp
-  core/metaimage_writer_test.cpp
-  core/kretz_reader_test.cpp
-  core/header_text_test.cpp
-  core/data_file_test.cpp
-  core/inflate_test.cpp
-  core/sample_conversion_test.cpp
-  core/metaimage_reader_test.cpp
-  core/nrrd_reader_test.cpp
-  core/nifti_reader_test.cpp
-  core/raw_reader_test.cpp
-  core/volume_reader_test.cpp
+  core/io/atomic_file_test.cpp
+  core/io/metaimage_writer_test.cpp
+  core/io/kretz_reader_test.cpp
+  core/io/header_text_test.cpp
+  core/io/data_file_test.cpp
+  core/io/inflate_test.cpp
+  core/io/sample_conversion_test.cpp
+  core/io/metaimage_reader_test.cpp
+  core/io/nrrd_reader_test.cpp
+  core/io/nifti_reader_test.cpp
+  core/io/raw_reader_test.cpp
+  core/io/volume_reader_test.cpp
   core/degenerate_inputs_test.cpp
 )
 target_link_libraries(fetalprint_core_tests PRIVATE fetalprint_core fetalprint_test_support GTest::gtest_main ZLIB::ZLIB fetalprint_warnings)

@@ -3,8 +3,8 @@
 #include <QString>
 #include <QStringList>
 
-#include "core/connected_components.h"
-#include "core/smoothing.h"
+#include "core/segmentation/connected_components.h"
+#include "core/mesh/smoothing.h"
 
 namespace fp::app {
 

@@ -4,7 +4,7 @@
 // Clicking or dragging on it sets the threshold.
 #include <QWidget>
 
-#include "core/threshold.h"
+#include "core/segmentation/threshold.h"
 
 namespace fp::app {
 

@@ -17,7 +17,7 @@
 #include "app/print_mask_preview.h"
 #include "app/user_dialogs.h"
 #include "app/volume_textures.h"
-#include "core/volume_reader.h"
+#include "core/io/volume_reader.h"
 #include "ui_main_window.h"
 
 #include <algorithm>

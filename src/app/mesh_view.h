@@ -6,7 +6,7 @@
 
 #include <memory>
 
-#include "core/triangle_mesh.h"
+#include "core/mesh/triangle_mesh.h"
 
 class QLabel;
 class QOpenGLShaderProgram;

@@ -10,8 +10,8 @@
 
 #include "core/binary_mask.h"
 #include "core/pipeline.h"
-#include "core/threshold.h"
-#include "core/triangle_mesh.h"
+#include "core/segmentation/threshold.h"
+#include "core/mesh/triangle_mesh.h"
 #include "core/volume.h"
 
 namespace fp::app {

@@ -5,7 +5,7 @@
 
 #include <optional>
 
-#include "core/marching_tetrahedra.h"
+#include "core/mesh/marching_tetrahedra.h"
 
 #if FETALPRINT_HAVE_GL_EXTRACTOR
 #include "gl/gl_error.h"

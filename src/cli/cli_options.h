@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/pipeline.h"
-#include "core/volume_reader.h"
+#include "core/io/volume_reader.h"
 
 namespace fp::cli {
 

@@ -11,8 +11,8 @@
 #include "cli/cli_options.h"
 #include "core/error.h"
 #include "core/pipeline.h"
-#include "core/threshold.h"
-#include "core/volume_reader.h"
+#include "core/segmentation/threshold.h"
+#include "core/io/volume_reader.h"
 #ifdef FETALPRINT_HAVE_GL
 #include "gl/gpu_backend.h"
 #endif

@@ -1,26 +1,26 @@
 # The core library: Qt-free, GL-free. Sources listed explicitly.
 add_library(fetalprint_core STATIC
   error.cpp
-  metaimage_writer.cpp
+  io/metaimage_writer.cpp
   volume.cpp
-  threshold.cpp
-  connected_components.cpp
-  marching_tetrahedra.cpp
-  mesh_check.cpp
-  smoothing.cpp
-  atomic_file.cpp
-  stl.cpp
+  segmentation/threshold.cpp
+  segmentation/connected_components.cpp
+  mesh/marching_tetrahedra.cpp
+  mesh/mesh_check.cpp
+  mesh/smoothing.cpp
+  io/atomic_file.cpp
+  io/stl.cpp
   pipeline.cpp
-  kretz_reader.cpp
-  header_text.cpp
-  data_file.cpp
-  inflate.cpp
-  sample_conversion.cpp
-  metaimage_reader.cpp
-  nrrd_reader.cpp
-  nifti_reader.cpp
-  raw_reader.cpp
-  volume_reader.cpp
+  io/kretz_reader.cpp
+  io/header_text.cpp
+  io/data_file.cpp
+  io/inflate.cpp
+  io/sample_conversion.cpp
+  io/metaimage_reader.cpp
+  io/nrrd_reader.cpp
+  io/nifti_reader.cpp
+  io/raw_reader.cpp
+  io/volume_reader.cpp
 )
 target_include_directories(fetalprint_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fetalprint_core PUBLIC Threads::Threads PRIVATE ZLIB::ZLIB fetalprint_warnings)

@@ -7,9 +7,9 @@
 #include <cstdio>
 
 #include "core/error.h"
-#include "core/marching_tetrahedra.h"
-#include "core/stl.h"
-#include "core/threshold.h"
+#include "core/mesh/marching_tetrahedra.h"
+#include "core/io/stl.h"
+#include "core/segmentation/threshold.h"
 
 namespace fp {
 namespace {

@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "core/binary_mask.h"
-#include "core/connected_components.h"
-#include "core/mesh_check.h"
+#include "core/segmentation/connected_components.h"
+#include "core/mesh/mesh_check.h"
 #include "core/progress.h"
-#include "core/smoothing.h"
-#include "core/triangle_mesh.h"
+#include "core/mesh/smoothing.h"
+#include "core/mesh/triangle_mesh.h"
 #include "core/volume.h"
 
 namespace fp {

@@ -10,7 +10,7 @@ if(NOT OSMESA_FOUND AND FETALPRINT_BUILD_TESTS)
 endif()
 find_path(FETALPRINT_GLCOREARB_DIR GL/glcorearb.h REQUIRED)
 
-# Build-time generators: the GLSL tetrahedron tables from core/tetrahedra_table.h, and the embedded shaders.
+# Build-time generators: the GLSL tetrahedron tables from core/mesh/tetrahedra_table.h, and the embedded shaders.
 add_executable(fetalprint_generate_tet_tables generate_tet_tables.cpp)
 target_include_directories(fetalprint_generate_tet_tables PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fetalprint_generate_tet_tables PRIVATE fetalprint_warnings)
@@ -32,8 +32,8 @@ add_custom_command(
   OUTPUT ${FETALPRINT_GENERATED_SHADER_DIR}/tet_tables.glsl
   COMMAND ${CMAKE_COMMAND} -E make_directory ${FETALPRINT_GENERATED_SHADER_DIR}
   COMMAND fetalprint_generate_tet_tables ${FETALPRINT_GENERATED_SHADER_DIR}/tet_tables.glsl
-  DEPENDS fetalprint_generate_tet_tables ${PROJECT_SOURCE_DIR}/src/core/tetrahedra_table.h
-  COMMENT "Generating tet_tables.glsl from src/core/tetrahedra_table.h"
+  DEPENDS fetalprint_generate_tet_tables ${PROJECT_SOURCE_DIR}/src/core/mesh/tetrahedra_table.h
+  COMMENT "Generating tet_tables.glsl from src/core/mesh/tetrahedra_table.h"
   VERBATIM)
 
 add_custom_command(

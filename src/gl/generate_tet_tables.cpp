@@ -1,4 +1,4 @@
-// Build-time generator: writes the tetrahedron tables of core/tetrahedra_table.h as a GLSL snippet, so the
+// Build-time generator: writes the tetrahedron tables of core/mesh/tetrahedra_table.h as a GLSL snippet, so the
 // compute shader and the CPU reference read one table. Usage: generate_tet_tables OUTPUT.glsl
 #include <cstdio>
 #include <fstream>
@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/tetrahedra_table.h"
+#include "core/mesh/tetrahedra_table.h"
 
 namespace {
 
@@ -56,7 +56,7 @@ int main(int argc, char** argv)
     }
 
     std::ofstream out(argv[1], std::ios::binary | std::ios::trunc);
-    out << "// Generated from src/core/tetrahedra_table.h by src/gl/generate_tet_tables.cpp at build time; do not edit.\n"
+    out << "// Generated from src/core/mesh/tetrahedra_table.h by src/gl/generate_tet_tables.cpp at build time; do not edit.\n"
         << "// Edge codes are owner corner * 8 + edge type, as in fp::tet::encodeEdge.\n\n"
         << "const uint kTetrahedronCount = " << kTetrahedronCount << "u;\n\n"
         << glslArray("kTetCorners", corners, "kTetCorners[tet * 4 + i]: corner i of tetrahedron tet")

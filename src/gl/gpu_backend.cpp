@@ -3,7 +3,7 @@
 #include <memory>
 #include <new>
 
-#include "core/marching_tetrahedra.h"
+#include "core/mesh/marching_tetrahedra.h"
 #include "gl/gl_error.h"
 #include "gl/gpu_marching_tetrahedra.h"
 #ifdef FETALPRINT_HAVE_OSMESA

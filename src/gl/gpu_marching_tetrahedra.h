@@ -1,6 +1,6 @@
 #pragma once
 // Marching tetrahedra as GLSL compute shaders, producing exactly the mesh of the CPU reference
-// (core/marching_tetrahedra.h): the same vertex floats in the same order, the same triangles in the same order.
+// (core/mesh/marching_tetrahedra.h): the same vertex floats in the same order, the same triangles in the same order.
 //
 // Work goes by rows of cells along x, one invocation per row (as VTK's flying edges does): a row walks its cells
 // with the mask points around the current cell in registers, so each mask byte is read a few times, not 8 + 27.
@@ -29,7 +29,7 @@
 
 #include "core/binary_mask.h"
 #include "core/progress.h"
-#include "core/triangle_mesh.h"
+#include "core/mesh/triangle_mesh.h"
 #include "gl/gl_buffer.h"
 #include "gl/gl_functions.h"
 #include "gl/shader_program.h"

@@ -10,7 +10,7 @@
 #include <string_view>
 
 #include "core/error.h"
-#include "core/metaimage_writer.h"
+#include "core/io/metaimage_writer.h"
 #include "phantom/fetal_phantom.h"
 
 namespace {

@@ -11,7 +11,7 @@
 #include "app/print_mask_preview.h"
 #include "app/slice_geometry.h"
 #include "app/slice_view.h"
-#include "core/metaimage_writer.h"
+#include "core/io/metaimage_writer.h"
 #include "phantom/fetal_phantom.h"
 
 namespace fp::app::test {

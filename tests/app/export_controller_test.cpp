@@ -15,8 +15,8 @@
 #include "app/mesh_view.h"
 #include "app/stage_progress_widget.h"
 #include "app_test_support.h"
-#include "core/mesh_check.h"
-#include "core/stl.h"
+#include "core/mesh/mesh_check.h"
+#include "core/io/stl.h"
 
 namespace fp::app::test {
 namespace {

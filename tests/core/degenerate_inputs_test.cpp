@@ -8,10 +8,10 @@
 #include <string>
 
 #include "core/error.h"
-#include "core/mesh_check.h"
+#include "core/mesh/mesh_check.h"
 #include "core/pipeline.h"
-#include "core/stl.h"
-#include "core/volume_reader.h"
+#include "core/io/stl.h"
+#include "core/io/volume_reader.h"
 #include "support/test_support.h"
 
 namespace {

@@ -9,8 +9,8 @@
 #include <filesystem>
 
 #include "core/error.h"
-#include "core/marching_tetrahedra.h"
-#include "core/stl.h"
+#include "core/mesh/marching_tetrahedra.h"
+#include "core/io/stl.h"
 #include "support/mask_shapes.h"
 #include "support/test_support.h"
 

@@ -11,9 +11,9 @@
 #include <string>
 
 #include "core/error.h"
-#include "core/metaimage_writer.h"
+#include "core/io/metaimage_writer.h"
 #include "core/pipeline.h"
-#include "core/volume_reader.h"
+#include "core/io/volume_reader.h"
 #include "phantom/fetal_phantom.h"
 #include "support/test_support.h"
 

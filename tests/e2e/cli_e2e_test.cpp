@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh_check.h"
-#include "core/metaimage_writer.h"
-#include "core/stl.h"
-#include "core/volume_reader.h"
+#include "core/mesh/mesh_check.h"
+#include "core/io/metaimage_writer.h"
+#include "core/io/stl.h"
+#include "core/io/volume_reader.h"
 #include "support/test_support.h"
 
 namespace {

@@ -2,9 +2,9 @@
 // closed shell whose volume matches the ground truth.
 #include <gtest/gtest.h>
 
-#include "core/mesh_check.h"
+#include "core/mesh/mesh_check.h"
 #include "core/pipeline.h"
-#include "core/stl.h"
+#include "core/io/stl.h"
 #include "phantom/fetal_phantom.h"
 #include "support/test_support.h"
 

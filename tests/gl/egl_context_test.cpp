@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/marching_tetrahedra.h"
+#include "core/mesh/marching_tetrahedra.h"
 #include "gl/gpu_marching_tetrahedra.h"
 #include "mesh_compare.h"
 #include "support/mask_shapes.h"

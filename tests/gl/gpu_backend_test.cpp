@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/marching_tetrahedra.h"
+#include "core/mesh/marching_tetrahedra.h"
 #include "gl/gl_error.h"
 #include "gl/gl_functions.h"
 #include "gl_test_context.h"

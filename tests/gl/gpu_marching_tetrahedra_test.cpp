@@ -7,8 +7,8 @@
 #include <cstdio>
 
 #include "blobby_mask.h"
-#include "core/marching_tetrahedra.h"
-#include "core/mesh_check.h"
+#include "core/mesh/marching_tetrahedra.h"
+#include "core/mesh/mesh_check.h"
 #include "gl/gl_error.h"
 #include "gl_test_context.h"
 #include "mesh_compare.h"

@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "core/stl.h"
+#include "core/io/stl.h"
 #include "support/test_support.h"
 
 namespace fp::test {

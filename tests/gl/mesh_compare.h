@@ -3,7 +3,7 @@
 // triangles, in the same order, and the same STL bytes.
 #include <gtest/gtest.h>
 
-#include "core/triangle_mesh.h"
+#include "core/mesh/triangle_mesh.h"
 
 namespace fp::test {
 

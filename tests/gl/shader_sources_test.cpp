@@ -19,7 +19,7 @@ TEST(ShaderSources, EmbedsEveryPassWithIncludesExpanded)
 TEST(ShaderSources, TablesAreGeneratedFromTheCoreTable)
 {
     const std::string source(fp::embeddedShader("emit_rows.comp"));
-    EXPECT_NE(source.find("Generated from src/core/tetrahedra_table.h"), std::string::npos);
+    EXPECT_NE(source.find("Generated from src/core/mesh/tetrahedra_table.h"), std::string::npos);
     EXPECT_NE(source.find("const uint kCubeTriangleCount[256]"), std::string::npos);
     EXPECT_NE(source.find("const uint kTetCorners[24] = uint[24](\n    0u, 1u, 3u, 7u, 0u, 1u, 5u, 7u,"),
               std::string::npos);

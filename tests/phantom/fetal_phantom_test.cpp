@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/metaimage_reader.h"
+#include "core/io/metaimage_reader.h"
 #include "support/test_support.h"
 
 #include <algorithm>

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <string>
 
-#include "core/metaimage_reader.h"
+#include "core/io/metaimage_reader.h"
 #include "support/test_support.h"
 
 namespace {

@@ -1,0 +1,131 @@
+#include "core/io/stl.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <vector>
+
+#include "core/error.h"
+
+namespace fp {
+namespace {
+
+constexpr size_t kHeaderBytes = 80;
+constexpr size_t kFacetBytes = 50;
+
+void putFloat(uint8_t* out, float value)
+{
+    if (value == 0.0f) value = 0.0f;  // -0.0 → +0.0
+    uint32_t bits = 0;
+    std::memcpy(&bits, &value, 4);
+    for (int i = 0; i < 4; ++i) out[i] = static_cast<uint8_t>(bits >> (8 * i));
+}
+
+float getFloat(const uint8_t* in)
+{
+    uint32_t bits = 0;
+    for (int i = 0; i < 4; ++i) bits |= uint32_t{in[i]} << (8 * i);
+    float value = 0.0f;
+    std::memcpy(&value, &bits, 4);
+    return value;
+}
+
+std::array<float, 3> facetNormal(const std::array<float, 3>& p, const std::array<float, 3>& q,
+                                 const std::array<float, 3>& r)
+{
+    const double u[3] = {double(q[0]) - p[0], double(q[1]) - p[1], double(q[2]) - p[2]};
+    const double w[3] = {double(r[0]) - p[0], double(r[1]) - p[1], double(r[2]) - p[2]};
+    const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (length == 0.0) return {0, 0, 0};
+    return {float(n[0] / length), float(n[1] / length), float(n[2] / length)};
+}
+
+}  // namespace
+
+std::string stlHeader(const std::string& description)
+{
+    std::string header = "FetalPrint 0.1.0 binary STL, mm";
+    if (!description.empty()) header += ", " + description;
+    header.resize(kHeaderBytes, ' ');
+    return header;
+}
+
+void writeStl(AtomicFile& file, const TriangleMesh& mesh, const std::string& header, const Progress& progress)
+{
+    std::string head = header;
+    head.resize(kHeaderBytes, ' ');
+    file.write(head.data(), kHeaderBytes);
+    const auto count = static_cast<uint32_t>(mesh.triangles.size());
+    const uint8_t count_bytes[4] = {uint8_t(count), uint8_t(count >> 8), uint8_t(count >> 16), uint8_t(count >> 24)};
+    file.write(count_bytes, 4);
+    constexpr size_t kFacetsPerChunk = 8192;
+    std::vector<uint8_t> chunk(kFacetsPerChunk * kFacetBytes);
+    for (size_t first = 0; first < mesh.triangles.size(); first += kFacetsPerChunk) {
+        progress.report("write", static_cast<double>(first) / static_cast<double>(mesh.triangles.size()));
+        const size_t last = std::min(mesh.triangles.size(), first + kFacetsPerChunk);
+        uint8_t* out = chunk.data();
+        for (size_t f = first; f < last; ++f, out += kFacetBytes) {
+            const auto& t = mesh.triangles[f];
+            const auto n = facetNormal(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+            for (int a = 0; a < 3; ++a) putFloat(out + 4 * a, n[a]);
+            for (int v = 0; v < 3; ++v)
+                for (int a = 0; a < 3; ++a) putFloat(out + 12 + 12 * v + 4 * a, mesh.vertices[t[v]][a]);
+            out[48] = 0;
+            out[49] = 0;
+        }
+        file.write(chunk.data(), (last - first) * kFacetBytes);
+    }
+    progress.report("write", 1.0);
+}
+
+void writeStl(const std::filesystem::path& path, const TriangleMesh& mesh, const std::string& header,
+              const Progress& progress)
+{
+    AtomicFile file(path);
+    writeStl(file, mesh, header, progress);
+    file.commit();
+}
+
+TriangleMesh readStl(const std::filesystem::path& path, std::string* header)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path.string(), "", "cannot open the file");
+    std::vector<uint8_t> head(kHeaderBytes + 4);
+    in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
+    if (in.gcount() != static_cast<std::streamsize>(head.size()))
+        throw InputError(path.string(), "header", "file is shorter than the 84-byte binary STL header");
+    if (header != nullptr) header->assign(head.begin(), head.begin() + kHeaderBytes);
+    const uint32_t count = uint32_t{head[80]} | uint32_t{head[81]} << 8 | uint32_t{head[82]} << 16 |
+                           uint32_t{head[83]} << 24;
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec) throw InputError(path.string(), "", "cannot read the file size: " + ec.message());
+    if (size != kHeaderBytes + 4 + uint64_t{count} * kFacetBytes)
+        throw InputError(path.string(), "triangle count",
+                         "header says " + std::to_string(count) + " triangles (" +
+                             std::to_string(kHeaderBytes + 4 + uint64_t{count} * kFacetBytes) +
+                             " bytes) but the file has " + std::to_string(size) + " bytes");
+    TriangleMesh mesh;
+    mesh.vertices.reserve(size_t{count} * 3);
+    mesh.triangles.reserve(count);
+    constexpr uint32_t kFacetsPerChunk = 8192;
+    std::vector<uint8_t> chunk(size_t{kFacetsPerChunk} * kFacetBytes);
+    for (uint32_t first = 0; first < count; first += kFacetsPerChunk) {
+        const uint32_t n = std::min(kFacetsPerChunk, count - first);
+        in.read(reinterpret_cast<char*>(chunk.data()), static_cast<std::streamsize>(size_t{n} * kFacetBytes));
+        if (!in) throw InputError(path.string(), "facets", "file ended early");
+        for (uint32_t f = 0; f < n; ++f) {
+            const uint8_t* facet = chunk.data() + size_t{f} * kFacetBytes;
+            const auto base = static_cast<uint32_t>(mesh.vertices.size());
+            for (int v = 0; v < 3; ++v)
+                mesh.vertices.push_back({getFloat(facet + 12 + 12 * v), getFloat(facet + 16 + 12 * v),
+                                         getFloat(facet + 20 + 12 * v)});
+            mesh.triangles.push_back({base, base + 1, base + 2});
+        }
+    }
+    return mesh;
+}
+
+}  // namespace fp

@@ -1,0 +1,73 @@
+#include "core/segmentation/threshold.h"
+
+#include <algorithm>
+
+namespace fp {
+
+Histogram computeHistogram(const Volume& volume)
+{
+    Histogram histogram{};
+    for (uint8_t v : volume.voxels) ++histogram[v];
+    return histogram;
+}
+
+uint8_t suggestThreshold(const Histogram& histogram)
+{
+    double total = 0.0;
+    double weighted_total = 0.0;
+    for (int i = 1; i < 256; ++i) {
+        total += static_cast<double>(histogram[i]);
+        weighted_total += static_cast<double>(i) * static_cast<double>(histogram[i]);
+    }
+    if (total <= 0.0) return 128;
+    // Maximise the between-class variance w0 * w1 * (m0 - m1)^2 over splits "below t" / "t and above".
+    double below_count = 0.0;
+    double below_weighted = 0.0;
+    double best_variance = -1.0;
+    int best_t = 128;
+    for (int t = 2; t < 256; ++t) {
+        below_count += static_cast<double>(histogram[t - 1]);
+        below_weighted += static_cast<double>(t - 1) * static_cast<double>(histogram[t - 1]);
+        const double above_count = total - below_count;
+        if (below_count <= 0.0 || above_count <= 0.0) continue;
+        const double mean_below = below_weighted / below_count;
+        const double mean_above = (weighted_total - below_weighted) / above_count;
+        const double variance = below_count * above_count * (mean_above - mean_below) * (mean_above - mean_below);
+        if (variance > best_variance) {
+            best_variance = variance;
+            best_t = t;
+        }
+    }
+    return static_cast<uint8_t>(best_t);
+}
+
+uint8_t histogramPercentile(const Histogram& histogram, double fraction)
+{
+    int64_t total = 0;
+    for (int64_t c : histogram) total += c;
+    if (total == 0) return 0;
+    const double target = std::clamp(fraction, 0.0, 1.0) * static_cast<double>(total);
+    int64_t cumulative = 0;
+    for (int i = 0; i < 256; ++i) {
+        cumulative += histogram[i];
+        if (static_cast<double>(cumulative) >= target && cumulative > 0) return static_cast<uint8_t>(i);
+    }
+    return 255;
+}
+
+BinaryMask thresholdVolume(const Volume& volume, uint8_t threshold, const Progress& progress)
+{
+    BinaryMask mask(volume.dims);
+    const size_t slice = static_cast<size_t>(volume.dims[0] * volume.dims[1]);
+    const int64_t depth = volume.dims[2];
+    for (int64_t z = 0; z < depth; ++z) {
+        if ((z & 15) == 0) progress.report("threshold", static_cast<double>(z) / static_cast<double>(depth));
+        const uint8_t* in = volume.voxels.data() + static_cast<size_t>(z) * slice;
+        uint8_t* out = mask.data.data() + static_cast<size_t>(z) * slice;
+        for (size_t i = 0; i < slice; ++i) out[i] = in[i] >= threshold ? 1 : 0;
+    }
+    progress.report("threshold", 1.0);
+    return mask;
+}
+
+}  // namespace fp

@@ -1,0 +1,56 @@
+#include "core/segmentation/threshold.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+fp::Volume volumeOf(std::vector<uint8_t> values)
+{
+    fp::Volume volume;
+    volume.dims = {static_cast<int64_t>(values.size()), 1, 1};
+    volume.voxels = std::move(values);
+    return volume;
+}
+
+TEST(Threshold, KeepsVoxelsAtOrAboveThreshold)
+{
+    const fp::BinaryMask mask = fp::thresholdVolume(volumeOf({0, 99, 100, 101, 255}), 100);
+    EXPECT_EQ(mask.data, (std::vector<uint8_t>{0, 0, 1, 1, 1}));
+}
+
+TEST(Threshold, SuggestionSplitsTwoModes)
+{
+    std::vector<uint8_t> values;
+    for (int i = 0; i < 1000; ++i) values.push_back(static_cast<uint8_t>(20 + i % 11));   // fluid 20..30
+    for (int i = 0; i < 600; ++i) values.push_back(static_cast<uint8_t>(150 + i % 21));  // tissue 150..170
+    const uint8_t t = fp::suggestThreshold(fp::computeHistogram(volumeOf(values)));
+    EXPECT_GT(t, 30);
+    EXPECT_LE(t, 150);
+}
+
+TEST(Threshold, SuggestionIgnoresZeroOutsideTheScan)
+{
+    std::vector<uint8_t> values(100000, 0);
+    for (int i = 0; i < 1000; ++i) values.push_back(static_cast<uint8_t>(40 + i % 5));
+    for (int i = 0; i < 1000; ++i) values.push_back(static_cast<uint8_t>(200 + i % 5));
+    const uint8_t t = fp::suggestThreshold(fp::computeHistogram(volumeOf(values)));
+    EXPECT_GT(t, 44);
+    EXPECT_LE(t, 200);
+}
+
+TEST(Threshold, SuggestionWithoutContrastIsMidGrey)
+{
+    EXPECT_EQ(fp::suggestThreshold(fp::computeHistogram(volumeOf({0, 0, 0}))), 128);
+}
+
+TEST(Threshold, PercentilesFollowTheCumulativeCount)
+{
+    std::vector<uint8_t> values;
+    for (int i = 0; i < 100; ++i) values.push_back(static_cast<uint8_t>(i));
+    const auto histogram = fp::computeHistogram(volumeOf(values));
+    EXPECT_EQ(fp::histogramPercentile(histogram, 0.5), 49);
+    EXPECT_EQ(fp::histogramPercentile(histogram, 0.0), 0);
+    EXPECT_EQ(fp::histogramPercentile(histogram, 1.0), 99);
+}
+
+}  // namespace
