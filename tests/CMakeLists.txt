@@ -18,6 +18,7 @@ add_executable(fetalprint_core_tests
   core/mesh/smoothing_test.cpp
   core/io/stl_test.cpp
   core/pipeline_test.cpp
+  core/stage_test.cpp
   core/io/atomic_file_test.cpp
   core/io/metaimage_writer_test.cpp
   core/io/kretz_reader_test.cpp
@@ -73,6 +74,7 @@ if(TARGET fetalprint_gl)
     gl/osmesa_context_test.cpp
     gl/gpu_marching_tetrahedra_test.cpp
     gl/gpu_backend_test.cpp
+    gl/extractor_policy_test.cpp
   )
   if(TARGET fetalprint_egl)
     list(APPEND FETALPRINT_GL_TEST_SOURCES gl/egl_context_test.cpp)

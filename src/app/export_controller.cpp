@@ -4,7 +4,6 @@
 #include <QFileInfo>
 #include <QLocale>
 
-#include <chrono>
 #include <vector>
 
 #include "app/export_naming.h"
@@ -16,6 +15,7 @@ namespace fp::app {
 struct ExportController::Job {
     // Inputs, fixed when the job starts.
     std::shared_ptr<const fp::Volume> volume;
+    std::shared_ptr<const fp::SegmentationResult> segmentation;  // the preview's, when it matches the options
     fp::PipelineOptions options;
     QString volume_path;
     QString folder;
@@ -30,31 +30,13 @@ struct ExportController::Job {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-// Times the "write" and "verify" stages of exportPrintableStl by when their first reports arrive.
-void writeTimed(const fp::Progress& progress, const QString& path,
-                const fp::TriangleMesh& mesh, const std::string& description, ExportOutcome& outcome)
+// Writes and verifies the STL, adding the write and verify stages to the outcome.
+void writeChecked(const fp::Progress& progress, const QString& path, const fp::TriangleMesh& mesh,
+                  const std::string& description, ExportOutcome& outcome)
 {
-    std::vector<fp::StageTiming> stages;
-    Clock::time_point stage_start = Clock::now();
-    auto close_stage = [&] {
-        if (!stages.empty())
-            stages.back().seconds = std::chrono::duration<double>(Clock::now() - stage_start).count();
-    };
-    fp::Progress timed = progress;
-    timed.on_progress = [&](std::string_view stage, double fraction) {
-        if (stages.empty() || stages.back().stage != stage) {
-            close_stage();
-            stages.push_back({std::string(stage), 0.0});
-            stage_start = Clock::now();
-        }
-        if (progress.on_progress) progress.on_progress(stage, fraction);
-    };
-    timed.report("write", 0.0);
-    outcome.check = fp::exportPrintableStl(path.toStdString(), mesh, description, timed);
-    close_stage();
-    outcome.timings.insert(outcome.timings.end(), stages.begin(), stages.end());
+    fp::ExportReport report = fp::exportPrintableStl(path.toStdString(), mesh, description, progress);
+    outcome.check = report.check;
+    outcome.timings.insert(outcome.timings.end(), report.timings.begin(), report.timings.end());
 }
 
 std::string stlDescription(const ExportController::Job& job)
@@ -62,45 +44,34 @@ std::string stlDescription(const ExportController::Job& job)
     return QFileInfo(job.volume_path).fileName().toStdString() + ", threshold " + std::to_string(*job.options.threshold);
 }
 
-QString stageList(const std::vector<fp::StageTiming>& timings)
-{
-    QStringList parts;
-    double total = 0;
-    for (const auto& t : timings) {
-        parts << QStringLiteral("%1 %2 s").arg(QString::fromStdString(t.stage)).arg(t.seconds, 0, 'f', 2);
-        total += t.seconds;
-    }
-    return QObject::tr("%1; total %2 s").arg(parts.join(QStringLiteral(", "))).arg(total, 0, 'f', 1);
-}
-
 }  // namespace
 
 QString ExportOutcome::extractorName() const
 {
-    return extractor.name == "gpu" ? QObject::tr("GPU compute shaders") : QObject::tr("CPU reference");
+    return surface.extractor == "gpu" ? QObject::tr("GPU compute shaders") : QObject::tr("CPU reference");
 }
 
 QString ExportOutcome::describe() const
 {
     const QLocale locale;
     QString extractor_text = extractorName();
-    if (!extractor.skip_reason.empty())
-        extractor_text += QStringLiteral(" (%1)").arg(QString::fromStdString(extractor.skip_reason));
-    else if (!extractor.renderer.empty())
-        extractor_text += QStringLiteral(" (%1)").arg(QString::fromStdString(extractor.renderer));
-    if (!extractor.fallback_reason.empty())
-        extractor_text += QObject::tr(" — the GPU extractor failed: %1").arg(QString::fromStdString(extractor.fallback_reason));
+    if (!surface.skip_reason.empty())
+        extractor_text += QStringLiteral(" (%1)").arg(QString::fromStdString(surface.skip_reason));
+    else if (!surface.renderer.empty())
+        extractor_text += QStringLiteral(" (%1)").arg(QString::fromStdString(surface.renderer));
+    if (!surface.fallback_reason.empty())
+        extractor_text += QObject::tr(" — the GPU extractor failed: %1").arg(QString::fromStdString(surface.fallback_reason));
     return QObject::tr("Saved %1\n\n"
                        "%2 triangles; print size %3\n"
                        "Mesh check: %4\n"
                        "Surface extracted by: %5\n"
-                       "Stage times: %6")
+                       "Stage times:\n%6")
         .arg(QDir::toNativeSeparators(path))
         .arg(locale.toString(static_cast<qlonglong>(check.triangle_count)))
         .arg(printSize())
         .arg(QString::fromStdString(check.summary()))
         .arg(extractor_text)
-        .arg(stageList(timings));
+        .arg(QString::fromStdString(fp::stageTable(timings)));
 }
 
 QString ExportOutcome::panelText() const
@@ -158,18 +129,22 @@ void ExportController::start(const QString& explicit_path)
     auto job = std::make_shared<Job>();
     job->volume = m_document->volume();
     job->options = m_document->pipelineOptions();
+    job->segmentation = m_document->printSegmentationFor(job->options);
     job->volume_path = m_document->path();
     job->folder = m_folder;
     job->explicit_path = explicit_path;
-    auto run = std::make_shared<ExtractorRun>();
-    job->extractor = m_extractors.make(run);
+    job->extractor = m_extractors.make();
     m_job = job;
-    m_task.start([job, run](const fp::Progress& progress) {
-        fp::PrintMesh print = fp::buildPrintMesh(*job->volume, job->options, progress, job->extractor, "gpu");
-        print.segmentation.mask = {};  // the export keeps reports, not the voxels
+    m_task.start([job](const fp::Progress& progress) {
+        fp::PrintMesh print =
+            job->segmentation
+                ? fp::meshPrintMask(*job->volume, *job->segmentation, job->options, progress, job->extractor)
+                : fp::buildPrintMesh(*job->volume, job->options, progress, job->extractor);
+        job->outcome.reused_preview_mask = job->segmentation != nullptr;
+        job->segmentation.reset();  // the document keeps its own; the worker lets go of the voxels
         job->outcome.volume_path = job->volume_path;
         job->outcome.segmentation = std::move(print.segmentation);
-        job->outcome.extractor = *run;
+        job->outcome.surface = print.surface;
         job->outcome.timings = std::move(print.timings);
         job->mesh = std::move(print.mesh);
         job->built = true;
@@ -178,7 +153,7 @@ void ExportController::start(const QString& explicit_path)
                                 ? uniqueExportPath(job->folder, exportBaseName(job->volume_path))
                                 : job->explicit_path;
         try {
-            writeTimed(progress, job->outcome.path, job->mesh, stlDescription(*job), job->outcome);
+            writeChecked(progress, job->outcome.path, job->mesh, stlDescription(*job), job->outcome);
         } catch (const fp::OutputError& e) {
             job->write_error = QString::fromStdString(e.what());
         }
@@ -192,11 +167,13 @@ void ExportController::retryWrite(const QString& path)
     job->outcome.path = path;
     job->write_error.clear();
     // The stage times of the failed write are dropped; the pipeline's are kept.
-    std::erase_if(job->outcome.timings, [](const fp::StageTiming& t) { return t.stage == "write" || t.stage == "verify"; });
+    std::erase_if(job->outcome.timings, [](const fp::StageTiming& t) {
+        return t.stage == fp::Stage::Write || t.stage == fp::Stage::Verify;
+    });
     m_job = job;
     m_task.start([job](const fp::Progress& progress) {
         try {
-            writeTimed(progress, job->outcome.path, job->mesh, stlDescription(*job), job->outcome);
+            writeChecked(progress, job->outcome.path, job->mesh, stlDescription(*job), job->outcome);
         } catch (const fp::OutputError& e) {
             job->write_error = QString::fromStdString(e.what());
         }

@@ -22,9 +22,10 @@ struct ExportOutcome {
     QString volume_path;
     std::shared_ptr<const fp::TriangleMesh> mesh;
     fp::SegmentationResult segmentation;  ///< mask released; reports only
+    bool reused_preview_mask = false;     ///< the preview's segmentation was meshed; no segmentation stage ran
     fp::MeshCheck check;          ///< of the file as a slicer reads it
-    ExtractorRun extractor;
-    std::vector<fp::StageTiming> timings;  ///< every stage, write and verify included
+    fp::SurfaceReport surface;    ///< what extracted the surface
+    fp::StageTimings timings;     ///< every stage this export ran, write and verify included
 
     /// Several lines for the result message: path, triangles, print size, mesh check, extractor, stage times.
     QString describe() const;
@@ -51,7 +52,8 @@ public:
 
     bool running() const { return m_task.running(); }
     /// Exports the document's volume with its current options: into folder() under a new name, or, given
-    /// explicit_path (a Save As choice), exactly there. Precondition: !running() and a volume is loaded.
+    /// explicit_path (a Save As choice), exactly there. Meshes the preview's segmentation when the document has
+    /// one for these options, else segments first. Precondition: !running() and a volume is loaded.
     void start(const QString& explicit_path = {});
     /// Writes the mesh kept from the last failed write to path. Precondition: canRetryWrite().
     void retryWrite(const QString& path);

@@ -22,7 +22,7 @@ QString describe(const PrintMaskSummary& s, const fp::Volume& volume)
 
 struct PrintMaskPreview::Result {
     std::shared_ptr<const fp::Volume> volume;
-    std::shared_ptr<fp::BinaryMask> mask;
+    std::shared_ptr<const fp::SegmentationResult> segmentation;
     PrintMaskSummary summary;
 };
 
@@ -67,15 +67,17 @@ void PrintMaskPreview::startNow()
     result->volume = m_document->volume();
     result->summary.volume_generation = m_document->volumeGeneration();
     result->summary.connectivity = options.connectivity;
+    result->summary.options = options;
     m_result = result;
-    m_task.start([result, options](const fp::Progress& progress) {
-        fp::SegmentationResult segmentation = fp::segmentPrintMask(*result->volume, options, progress);
+    const fp::Histogram histogram = m_document->histogram();  // computed once per volume, not per preview
+    m_task.start([result, options, histogram](const fp::Progress& progress) {
+        fp::SegmentationResult segmentation = fp::segmentPrintMask(*result->volume, options, progress, &histogram);
         result->summary.threshold = segmentation.threshold;
         result->summary.kept_voxels = segmentation.components.kept_voxels;
         result->summary.component_count = segmentation.components.component_count;
         result->summary.discarded_voxels = segmentation.components.discarded_voxels;
         result->summary.cavity_voxels_filled = segmentation.cavity_voxels_filled;
-        result->mask = std::make_shared<fp::BinaryMask>(std::move(segmentation.mask));
+        result->segmentation = std::make_shared<const fp::SegmentationResult>(std::move(segmentation));
     });
 }
 
@@ -83,8 +85,8 @@ void PrintMaskPreview::onSucceeded()
 {
     const std::shared_ptr<Result> result = std::exchange(m_result, nullptr);
     if (!result) return;
-    m_document->setPrintMask(result->mask, result->summary);
-    if (m_document->printMask() == result->mask) emit statusChanged(describe(result->summary, *result->volume));
+    m_document->setPrintMask(result->segmentation, result->summary);
+    if (m_document->printSegmentationFor(result->summary.options) == result->segmentation) emit statusChanged(describe(result->summary, *result->volume));
 }
 
 void PrintMaskPreview::onEnded()

@@ -16,7 +16,7 @@ class PrintMaskPreview : public QObject {
     Q_OBJECT
 public:
     /// How long the threshold must stay put before the mask is computed.
-    static constexpr int kSettleMs = 300;
+    static constexpr int kSettleMs = 40;
 
     explicit PrintMaskPreview(ScanDocument* document, QObject* parent = nullptr);
 

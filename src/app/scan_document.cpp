@@ -83,13 +83,28 @@ void ScanDocument::setSlice(SliceAxis axis, int index)
     setCursor(cursor);
 }
 
-void ScanDocument::setPrintMask(std::shared_ptr<const fp::BinaryMask> mask, const PrintMaskSummary& summary)
+std::shared_ptr<const fp::BinaryMask> ScanDocument::printMask() const
 {
-    if (!m_volume || summary.volume_generation != m_volume_generation || summary.threshold != m_threshold ||
-        summary.connectivity != m_options.connectivity)
+    if (!m_print_segmentation) return nullptr;
+    return {m_print_segmentation, &m_print_segmentation->mask};  // shares ownership with the segmentation
+}
+
+std::shared_ptr<const fp::SegmentationResult> ScanDocument::printSegmentationFor(const fp::PipelineOptions& options) const
+{
+    if (!m_print_segmentation || m_print_mask_summary.volume_generation != m_volume_generation ||
+        !fp::sameSegmentationInputs(m_print_mask_summary.options, options))
+        return nullptr;
+    return m_print_segmentation;
+}
+
+void ScanDocument::setPrintMask(std::shared_ptr<const fp::SegmentationResult> segmentation,
+                                const PrintMaskSummary& summary)
+{
+    if (!m_volume || summary.volume_generation != m_volume_generation ||
+        !fp::sameSegmentationInputs(summary.options, pipelineOptions()))
         return;
-    if (!mask || mask->dims != m_volume->dims) return;
-    m_print_mask = std::move(mask);
+    if (!segmentation || segmentation->mask.dims != m_volume->dims) return;
+    m_print_segmentation = std::move(segmentation);
     m_print_mask_summary = summary;
     ++m_print_mask_generation;
     emit printMaskChanged();
@@ -103,8 +118,8 @@ void ScanDocument::setMesh(std::shared_ptr<const fp::TriangleMesh> mesh)
 
 void ScanDocument::dropPrintMask()
 {
-    if (m_print_mask) ++m_print_mask_generation;
-    m_print_mask.reset();
+    if (m_print_segmentation) ++m_print_mask_generation;
+    m_print_segmentation.reset();
     m_print_mask_summary = {};
 }
 

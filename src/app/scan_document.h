@@ -26,6 +26,7 @@ enum class SliceAxis { Sagittal = 0, Coronal = 1, Axial = 2 };
 /// What the print-mask preview computed and for which inputs (so a late result for old inputs is ignored).
 struct PrintMaskSummary {
     quint64 volume_generation = 0;
+    fp::PipelineOptions options;  ///< what the mask was segmented with (sameSegmentationInputs() decides reuse)
     int threshold = 0;
     fp::Connectivity connectivity = fp::Connectivity::Six;
     int64_t kept_voxels = 0;
@@ -60,7 +61,10 @@ public:
     int sliceCount(SliceAxis axis) const;
 
     /// What will print under the current threshold and connectivity; null while (re)computing.
-    std::shared_ptr<const fp::BinaryMask> printMask() const { return m_print_mask; }
+    std::shared_ptr<const fp::BinaryMask> printMask() const;
+    /// The segmentation behind printMask(), when it was made for this volume with options that give the same
+    /// mask (fp::sameSegmentationInputs); null otherwise. An export meshes it instead of segmenting again.
+    std::shared_ptr<const fp::SegmentationResult> printSegmentationFor(const fp::PipelineOptions& options) const;
     quint64 printMaskGeneration() const { return m_print_mask_generation; }
     const PrintMaskSummary& printMaskSummary() const { return m_print_mask_summary; }
 
@@ -78,9 +82,9 @@ public slots:
     /// Clamped into the volume; ignored without one.
     void setCursor(const Voxel& cursor);
     void setSlice(SliceAxis axis, int index);
-    /// Installs the print mask computed for summary's inputs; ignored if the volume, threshold or connectivity
-    /// has changed since.
-    void setPrintMask(std::shared_ptr<const fp::BinaryMask> mask, const PrintMaskSummary& summary);
+    /// Installs the segmentation computed for summary's inputs; ignored if the volume or any option that changes
+    /// the mask has changed since.
+    void setPrintMask(std::shared_ptr<const fp::SegmentationResult> segmentation, const PrintMaskSummary& summary);
     void setMesh(std::shared_ptr<const fp::TriangleMesh> mesh);
 
 signals:
@@ -104,7 +108,7 @@ private:
     int m_threshold = 128;
     fp::PipelineOptions m_options;
     Voxel m_cursor{0, 0, 0};
-    std::shared_ptr<const fp::BinaryMask> m_print_mask;
+    std::shared_ptr<const fp::SegmentationResult> m_print_segmentation;
     quint64 m_print_mask_generation = 0;
     PrintMaskSummary m_print_mask_summary;
     std::shared_ptr<const fp::TriangleMesh> m_mesh;

@@ -8,27 +8,47 @@
 
 namespace fp::app {
 
+namespace {
+
+// Stages an export runs only when the user asked for them: their rows appear once they report.
+bool optionalStage(fp::Stage stage)
+{
+    return stage == fp::Stage::Cut || stage == fp::Stage::Frame || stage == fp::Stage::Decimate;
+}
+
+}  // namespace
+
 const QStringList& StageProgressWidget::stages()
 {
-    static const QStringList names = {QStringLiteral("threshold"), QStringLiteral("components"),
-                                      QStringLiteral("cavities"),  QStringLiteral("surface"),
-                                      QStringLiteral("smoothing"), QStringLiteral("check"),
-                                      QStringLiteral("write"),     QStringLiteral("verify")};
+    static const QStringList names = [] {
+        QStringList list;
+        for (const fp::Stage stage : fp::kAllStages)
+            if (stage > fp::Stage::Filter) list << QString::fromUtf8(fp::stageName(stage).data(), fp::stageName(stage).size());
+        return list;
+    }();
     return names;
 }
 
-QString StageProgressWidget::stageTitle(const QString& stage)
+QString StageProgressWidget::stageTitle(const QString& name)
 {
-    if (stage == QLatin1String("threshold")) return tr("Threshold");
-    if (stage == QLatin1String("components")) return tr("Keep largest piece");
-    if (stage == QLatin1String("cavities")) return tr("Fill cavities");
-    if (stage == QLatin1String("surface")) return tr("Surface");
-    if (stage == QLatin1String("smoothing")) return tr("Smoothing");
-    if (stage == QLatin1String("check")) return tr("Mesh check");
-    if (stage == QLatin1String("write")) return tr("Write STL");
-    if (stage == QLatin1String("verify")) return tr("Verify STL");
-    if (stage == QLatin1String("read")) return tr("Reading");
-    return stage;
+    const std::optional<fp::Stage> stage = fp::stageFromName(name.toStdString());
+    if (!stage) return name;
+    switch (*stage) {
+    case fp::Stage::Read: return tr("Reading");
+    case fp::Stage::Filter: return tr("Speckle filter");
+    case fp::Stage::Threshold: return tr("Threshold");
+    case fp::Stage::Components: return tr("Keep largest piece");
+    case fp::Stage::Cavities: return tr("Fill cavities");
+    case fp::Stage::Surface: return tr("Surface");
+    case fp::Stage::Smoothing: return tr("Smoothing");
+    case fp::Stage::Cut: return tr("Flat base");
+    case fp::Stage::Frame: return tr("Print size");
+    case fp::Stage::Decimate: return tr("Reduce file size");
+    case fp::Stage::Check: return tr("Mesh check");
+    case fp::Stage::Write: return tr("Write file");
+    case fp::Stage::Verify: return tr("Verify file");
+    }
+    return name;
 }
 
 StageProgressWidget::StageProgressWidget(QWidget* parent) : QWidget(parent)
@@ -48,6 +68,7 @@ StageProgressWidget::StageProgressWidget(QWidget* parent) : QWidget(parent)
         grid->addWidget(r.name, row, 0);
         grid->addWidget(r.bar, row, 1);
         grid->addWidget(r.time, row, 2);
+        r.optional = optionalStage(*fp::stageFromName(stage.toStdString()));
         m_rows.push_back(r);
         ++row;
     }
@@ -61,6 +82,7 @@ void StageProgressWidget::reset()
         r.bar->setValue(0);
         r.time->clear();
         r.name->setEnabled(false);
+        showRow(r, !r.optional);
     }
     m_current.clear();
 }
@@ -70,6 +92,7 @@ void StageProgressWidget::setProgress(const QString& stage, double fraction)
     const qsizetype index = stages().indexOf(stage);
     if (index < 0) return;
     m_current = stage;
+    showRow(m_rows[static_cast<size_t>(index)], true);
     for (qsizetype i = 0; i < static_cast<qsizetype>(m_rows.size()); ++i) {
         Row& r = m_rows[static_cast<size_t>(i)];
         if (i < index) r.bar->setValue(1000);
@@ -78,19 +101,34 @@ void StageProgressWidget::setProgress(const QString& stage, double fraction)
     }
 }
 
-void StageProgressWidget::setFinished(const std::vector<fp::StageTiming>& timings)
+void StageProgressWidget::setFinished(const fp::StageTimings& timings)
 {
     for (Row& r : m_rows) {
         r.bar->setValue(1000);
         r.name->setEnabled(true);
+        r.time->setText(tr("—"));  // did not run: e.g. segmentation reused from the preview
+        r.time->setToolTip(tr("Not needed in this export"));
     }
-    for (const fp::StageTiming& t : timings) {
-        const qsizetype index = stages().indexOf(QString::fromStdString(t.stage));
-        if (index >= 0)
-            m_rows[static_cast<size_t>(index)].time->setText(
-                t.seconds < 10 ? tr("%1 s").arg(t.seconds, 0, 'f', 2) : tr("%1 s").arg(t.seconds, 0, 'f', 0));
+    for (const fp::Stage stage : fp::kAllStages) {
+        if (stage <= fp::Stage::Filter) continue;
+        Row& r = m_rows[static_cast<size_t>(static_cast<int>(stage) - static_cast<int>(fp::Stage::Threshold))];
+        if (!fp::ranStage(timings, stage)) {
+            if (r.optional) showRow(r, false);
+            continue;
+        }
+        showRow(r, true);
+        const double seconds = fp::stageSeconds(timings, stage);
+        r.time->setText(seconds < 10 ? tr("%1 s").arg(seconds, 0, 'f', 2) : tr("%1 s").arg(seconds, 0, 'f', 0));
+        r.time->setToolTip({});
     }
     m_current.clear();
+}
+
+void StageProgressWidget::showRow(Row& row, bool visible)
+{
+    row.name->setVisible(visible);
+    row.bar->setVisible(visible);
+    row.time->setVisible(visible);
 }
 
 double StageProgressWidget::fraction(const QString& stage) const

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "core/pipeline.h"
+#include "core/stage.h"
 
 class QLabel;
 class QProgressBar;
@@ -16,9 +16,9 @@ namespace fp::app {
 class StageProgressWidget : public QWidget {
     Q_OBJECT
 public:
-    /// The stage names the core reports during an export, in order.
+    /// The names (fp::stageName) of the stages an export can run, in order: threshold … verify.
     static const QStringList& stages();
-    /// The user-facing name of a stage ("surface" -> "Surface").
+    /// The user-facing name of a stage ("surface" -> "Surface"); a name that is no stage as it is.
     static QString stageTitle(const QString& stage);
 
     explicit StageProgressWidget(QWidget* parent = nullptr);
@@ -27,8 +27,8 @@ public:
     void reset();
     /// The given stage is this far done (0..1); every earlier stage is shown complete.
     void setProgress(const QString& stage, double fraction);
-    /// Shows the stage times and fills every bar.
-    void setFinished(const std::vector<fp::StageTiming>& timings);
+    /// Shows the stage times and fills every bar; stages that did not run show a dash (optional ones hide).
+    void setFinished(const fp::StageTimings& timings);
     /// The stage shown as running, or empty.
     QString currentStage() const { return m_current; }
     /// The fraction shown for a stage (tests).
@@ -39,7 +39,9 @@ private:
         QLabel* name;
         QProgressBar* bar;
         QLabel* time;
+        bool optional = false;  // shown only when the export runs it
     };
+    static void showRow(Row& row, bool visible);
     std::vector<Row> m_rows;
     QString m_current;
 };

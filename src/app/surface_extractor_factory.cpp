@@ -5,9 +5,8 @@
 
 #include <optional>
 
-#include "core/mesh/marching_tetrahedra.h"
-
 #if FETALPRINT_HAVE_GL_EXTRACTOR
+#include "gl/extractor_policy.h"
 #include "gl/gl_error.h"
 #include "gl/gl_functions.h"
 #include "gl/gpu_marching_tetrahedra.h"
@@ -20,7 +19,7 @@ namespace {
 // Runs on the worker thread: a context of its own, current on the offscreen surface for the whole extraction.
 // Empty when the renderer is software and the GPU was not forced: the caller then uses the CPU reference.
 std::optional<fp::TriangleMesh> extractOnGpu(QOffscreenSurface* surface, const fp::BinaryMask& mask,
-                                             const fp::Progress& progress, ExtractorRun& run)
+                                             const fp::Progress& progress, fp::SurfaceReport& run)
 {
     QOpenGLContext context;
     context.setFormat(surface->format());
@@ -70,28 +69,15 @@ SurfaceExtractorFactory::SurfaceExtractorFactory()
 
 SurfaceExtractorFactory::~SurfaceExtractorFactory() = default;
 
-fp::SurfaceExtractor SurfaceExtractorFactory::make(std::shared_ptr<ExtractorRun> run) const
+fp::SurfaceExtractor SurfaceExtractorFactory::make() const
 {
-    run->name = "cpu";
     if (!m_surface) return {};
 #if FETALPRINT_HAVE_GL_EXTRACTOR
     QOffscreenSurface* surface = m_surface.get();
-    return [surface, run](const fp::BinaryMask& mask, const fp::Progress& progress) {
-        try {
-            std::optional<fp::TriangleMesh> mesh = extractOnGpu(surface, mask, progress, *run);
-            if (mesh) {
-                run->name = "gpu";
-                return std::move(*mesh);
-            }
-            run->name = "cpu";
-        } catch (const fp::CancelledError&) {
-            throw;
-        } catch (const std::exception& e) {  // GlError, bad_alloc of the read-back: the CPU reference still works
-            run->name = "cpu";
-            run->fallback_reason = e.what();
-        }
-        return fp::extractMarchingTetrahedra(mask, progress);
-    };
+    return fp::withCpuFallback(
+        [surface](const fp::BinaryMask& mask, const fp::Progress& progress, fp::SurfaceReport& report) {
+            return extractOnGpu(surface, mask, progress, report);
+        });
 #else
     return {};
 #endif

@@ -14,14 +14,6 @@ class QOffscreenSurface;
 
 namespace fp::app {
 
-/// Which extractor an export actually used, filled in on the worker thread.
-struct ExtractorRun {
-    std::string name = "cpu";     ///< "gpu" or "cpu"
-    std::string renderer;         ///< GL_RENDERER when the GPU ran
-    std::string fallback_reason;  ///< why the GPU was not used after all, when it was tried
-    std::string skip_reason;      ///< why the GPU was passed over (a software renderer is slower than the CPU)
-};
-
 class SurfaceExtractorFactory {
 public:
     /// Call on the GUI thread after the application's GL has been checked.
@@ -35,11 +27,12 @@ public:
     /// Why not, when !gpuAvailable() (e.g. "not built with the GPU extractor").
     const QString& unavailableReason() const { return m_unavailable_reason; }
 
-    /// An extractor for fp::buildPrintMesh, to run on one worker thread; it records what ran in *run.
-    /// On a software renderer (llvmpipe) it uses the CPU reference, which is several times faster there, unless
+    /// An extractor for the pipeline's surface stage, to run on one worker thread, under the one GPU policy of
+    /// gl/extractor_policy.h (it reports what ran in the stage's fp::SurfaceReport). On a software renderer
+    /// (llvmpipe) it passes over the GPU, the CPU reference being several times faster there, unless
     /// $FETALPRINT_EXTRACTOR=gpu asks for the compute shaders anyway.
     /// Empty (the CPU reference) when !gpuAvailable(). The factory must outlive the call.
-    fp::SurfaceExtractor make(std::shared_ptr<ExtractorRun> run) const;
+    fp::SurfaceExtractor make() const;
 
 private:
     std::unique_ptr<QOffscreenSurface> m_surface;

@@ -53,7 +53,7 @@ const char* usageText()
     return "usage: fetalprint-cli convert INPUT [-t T|auto] [--connectivity 6|18|26] [--no-fill-cavities]\n"
            "                      [--smoothing laplacian|taubin|none] [--iterations N] [--lambda L] [--mu M]\n"
            "                      [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM] [-o OUT.stl] [-q]\n"
-           "                      [--backend auto|cpu|gpu]\n"
+           "                      [--backend auto|cpu|gpu] [--threads N]\n"
            "       fetalprint-cli info INPUT [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM]\n"
            "\n"
            "convert  threshold the volume, keep the largest connected part (the fetus), fill enclosed cavities,\n"
@@ -63,6 +63,7 @@ const char* usageText()
            "         --backend: where the surface is extracted. gpu: an OpenGL 4.3 compute shader on a headless\n"
            "         context (EGL on a GPU, else OSMesa on the CPU); auto (default): the GPU only when it is real\n"
            "         hardware; cpu: the CPU reference. All give identical meshes; any GPU failure falls back to the CPU.\n"
+           "         --threads: at most N threads (default: every core; $FETALPRINT_THREADS); the output is the same.\n"
            "info     print dimensions, spacing, intensity mapping, histogram percentiles, suggested threshold.\n"
            "\n"
            "Inputs: .mha .mhd .nrrd .nhdr .nii .nii.gz .hdr/.img .vol (GE Kretz) .raw (needs --raw-dims).\n"
@@ -134,6 +135,8 @@ CliOptions parseCommandLine(const std::vector<std::string>& args)
             else if (v == "cpu") options.backend = SurfaceBackend::Cpu;
             else if (v == "gpu") options.backend = SurfaceBackend::Gpu;
             else throw UsageError("--backend: expected auto, cpu or gpu, got \"" + v + "\"");
+        } else if (arg == "--threads") {
+            options.threads = static_cast<int>(parseInteger(arg, cursor.value(arg), 1, 256));
         } else if (arg == "-q" || arg == "--quiet") {
             options.quiet = true;
         } else if (!arg.empty() && arg[0] == '-' && arg != "-") {

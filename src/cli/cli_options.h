@@ -32,6 +32,7 @@ struct CliOptions {
     ReadOptions read;
     PipelineOptions pipeline;
     SurfaceBackend backend = SurfaceBackend::Auto;
+    int threads = 0;  ///< --threads; 0 = the default (every core, or $FETALPRINT_THREADS)
     bool quiet = false;
 };
 

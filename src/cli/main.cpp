@@ -2,7 +2,6 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <string>
@@ -10,6 +9,7 @@
 
 #include "cli/cli_options.h"
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "core/pipeline.h"
 #include "core/segmentation/threshold.h"
 #include "core/io/volume_reader.h"
@@ -97,13 +97,9 @@ int runInfo(const fp::cli::CliOptions& options, const fp::Progress& progress)
     return fp::cli::kExitOk;
 }
 
-struct ChosenExtractor {
-    fp::SurfaceExtractor extract;  // empty: the CPU reference
-    std::string name = "cpu";
-};
-
-// The surface extractor --backend asks for; prints one line saying which GPU, or why the CPU is used.
-ChosenExtractor chooseExtractor(fp::cli::SurfaceBackend backend, ProgressPrinter& printer)
+// The surface extractor --backend asks for (empty: the CPU reference); prints one line saying which GPU, or why
+// the CPU is used.
+fp::SurfaceExtractor chooseExtractor(fp::cli::SurfaceBackend backend, ProgressPrinter& printer)
 {
 #ifdef FETALPRINT_HAVE_GL
     if (backend == fp::cli::SurfaceBackend::Cpu) return {};
@@ -118,7 +114,7 @@ ChosenExtractor chooseExtractor(fp::cli::SurfaceBackend backend, ProgressPrinter
         return {};
     }
     std::printf("surface extraction: %s\n", gpu->name.c_str());
-    return {std::move(gpu->extract), std::move(gpu->name)};
+    return std::move(gpu->extract);
 #else
     (void)printer;
     if (backend == fp::cli::SurfaceBackend::Gpu)
@@ -129,16 +125,18 @@ ChosenExtractor chooseExtractor(fp::cli::SurfaceBackend backend, ProgressPrinter
 
 int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress, ProgressPrinter& printer)
 {
-    const auto start = std::chrono::steady_clock::now();
+    fp::StageTimings timings;
+    fp::StageClock clock(timings);
     const fp::Volume volume = fp::readVolume(options.input, options.read, progress);
-    const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    clock.finish(fp::Stage::Read);
     printer.finish();
     if (!options.quiet) {
         printGeometry(volume);
         printMapping(volume);
     }
-    const ChosenExtractor extractor = chooseExtractor(options.backend, printer);
-    const fp::PrintMesh result = fp::buildPrintMesh(volume, options.pipeline, progress, extractor.extract, extractor.name);
+    const fp::SurfaceExtractor extractor = chooseExtractor(options.backend, printer);
+    const fp::PrintMesh result = fp::buildPrintMesh(volume, options.pipeline, progress, extractor);
+    timings.insert(timings.end(), result.timings.begin(), result.timings.end());
     printer.finish();
     const fp::SegmentationResult& seg = result.segmentation;
     std::printf("threshold: %d%s", seg.threshold, seg.threshold_was_suggested ? " (suggested by Otsu; set with -t)" : "");
@@ -169,17 +167,19 @@ int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress,
         throw fp::MeshCheckError(options.input.string(), "mesh check", "the surface is not printable: " +
                                                                            result.check.problems());
     const std::filesystem::path output = options.output ? *options.output : fp::cli::defaultOutputPath(options.input);
-    const auto write_start = std::chrono::steady_clock::now();
-    const fp::MeshCheck file_check = fp::exportPrintableStl(
+    const fp::ExportReport written = fp::exportPrintableStl(
         output, result.mesh, "from " + options.input.filename().string() + ", threshold " + std::to_string(seg.threshold),
         progress);
-    const double write_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
+    const fp::MeshCheck& file_check = written.check;
+    timings.insert(timings.end(), written.timings.begin(), written.timings.end());
     printer.finish();
     std::printf("mesh: %lld triangles, %lld vertices; file check: %s\n", static_cast<long long>(file_check.triangle_count),
                 static_cast<long long>(file_check.vertex_count), file_check.summary().c_str());
-    std::printf("seconds: read %.2f", read_seconds);
-    for (const auto& t : result.timings) std::printf(", %s %.2f", t.stage.c_str(), t.seconds);
-    std::printf(", write+verify %.2f\n", write_seconds);
+    if (result.surface.extractor == "cpu" && !result.surface.renderer.empty())
+        std::printf("surface: CPU reference (%s)\n", result.surface.fallback_reason.empty()
+                                                        ? result.surface.skip_reason.c_str()
+                                                        : result.surface.fallback_reason.c_str());
+    std::printf("stages:\n%s", fp::stageTable(timings).c_str());
     std::error_code ec;
     const auto bytes = std::filesystem::file_size(output, ec);
     std::printf("wrote %s (%.1f MB)\n", std::filesystem::absolute(output).c_str(), static_cast<double>(bytes) / 1e6);
@@ -202,6 +202,7 @@ int main(int argc, char** argv)
         std::fputs(fp::cli::usageText(), args.empty() ? stderr : stdout);
         return args.empty() ? fp::cli::kExitUsage : fp::cli::kExitOk;
     }
+    fp::setThreadLimit(options.threads);
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
     ProgressPrinter printer(options.quiet);

@@ -11,6 +11,7 @@ add_library(fetalprint_core STATIC
   io/atomic_file.cpp
   io/stl.cpp
   pipeline.cpp
+  stage.cpp
   io/kretz_reader.cpp
   io/header_text.cpp
   io/data_file.cpp

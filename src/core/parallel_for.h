@@ -1,18 +1,45 @@
 #pragma once
 // A minimal fork-join loop over index ranges on all hardware threads (the core's only threading primitive).
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
+#include <cstdlib>
 #include <thread>
 #include <vector>
 
 namespace fp {
 
-/// Calls body(begin, end) on disjoint ranges covering [0, count), one range per hardware thread, and waits.
+namespace detail {
+inline std::atomic<int>& threadLimitSetting()
+{
+    static std::atomic<int> limit{0};  // 0: not set, use $FETALPRINT_THREADS or the hardware
+    return limit;
+}
+}  // namespace detail
+
+/// Caps the threads parallelFor() uses (front ends' --threads, determinism tests); 0 restores the default
+/// ($FETALPRINT_THREADS when it is a positive number, else every hardware thread). Results never depend on it.
+inline void setThreadLimit(int threads) { detail::threadLimitSetting().store(std::max(0, threads)); }
+
+/// The threads parallelFor() may use now (at least 1).
+inline int64_t threadLimit()
+{
+    if (const int set = detail::threadLimitSetting().load(); set > 0) return set;
+    static const int64_t from_environment = [] {
+        const char* text = std::getenv("FETALPRINT_THREADS");
+        const long value = text != nullptr ? std::strtol(text, nullptr, 10) : 0;
+        return value > 0 ? static_cast<int64_t>(std::min<long>(value, 1024)) : int64_t{0};
+    }();
+    if (from_environment > 0) return from_environment;
+    return std::max<int64_t>(1, std::thread::hardware_concurrency());
+}
+
+/// Calls body(begin, end) on disjoint ranges covering [0, count), one range per thread (threadLimit()), and waits.
 /// Runs inline when count < min_per_thread * 2. body must not throw.
 template <typename Body>
 void parallelFor(int64_t count, Body&& body, int64_t min_per_thread = 4096)
 {
-    const int64_t hardware = std::max<int64_t>(1, std::thread::hardware_concurrency());
+    const int64_t hardware = threadLimit();
     const int64_t threads = std::clamp<int64_t>(count / std::max<int64_t>(1, min_per_thread), 1, hardware);
     if (threads <= 1) {
         body(int64_t{0}, count);

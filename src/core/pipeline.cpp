@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cassert>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -14,20 +13,6 @@
 namespace fp {
 namespace {
 
-class StageTimer {
-public:
-    explicit StageTimer(std::vector<StageTiming>& timings) : m_timings(timings) {}
-    void finish(const char* stage)
-    {
-        const auto now = std::chrono::steady_clock::now();
-        m_timings.push_back({stage, std::chrono::duration<double>(now - m_start).count()});
-        m_start = now;
-    }
-
-private:
-    std::vector<StageTiming>& m_timings;
-    std::chrono::steady_clock::time_point m_start = std::chrono::steady_clock::now();
-};
 
 // A float32 STL cannot place vertices farther out than this (mm) with sub-voxel precision; 1 km is no scan.
 constexpr double kMaxCoordinateMm = 1e6;
@@ -138,15 +123,23 @@ std::pair<int, int> intensityRange(const Histogram& histogram)
 
 }  // namespace
 
-SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions& options, const Progress& progress)
+bool sameSegmentationInputs(const PipelineOptions& a, const PipelineOptions& b)
+{
+    return a.threshold == b.threshold && a.connectivity == b.connectivity && a.fill_cavities == b.fill_cavities;
+}
+
+namespace {
+
+// segmentPrintMask() on a volume whose shape has been checked.
+SegmentationResult segmentCheckedVolume(const Volume& volume, const PipelineOptions& options, const Progress& progress,
+                                        const Histogram* known_histogram)
 {
     SegmentationResult result;
-    StageTimer timer(result.timings);
-    checkShape(volume);
+    StageClock clock(result.timings);
     if ((volume.dims[0] + 2) * (volume.dims[1] + 2) * (volume.dims[2] + 2) > int64_t{UINT32_MAX})
         throw Error("", "volume", "more than 4 billion voxels; crop or downsample the volume first");
-    progress.report("threshold", 0.0);
-    const Histogram histogram = computeHistogram(volume);
+    progress.report(Stage::Threshold, 0.0);
+    const Histogram histogram = known_histogram != nullptr ? *known_histogram : computeHistogram(volume);
     const auto [darkest, brightest] = intensityRange(histogram);
     checkContrast(volume, darkest, brightest);
     if (options.threshold) {
@@ -163,7 +156,7 @@ SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions&
                         "; choose a lower threshold (the brightest voxel is " + std::to_string(brightest) + ")");
     if (result.threshold <= darkest) refuseWholeVolume(result.threshold, darkest, histogram, false);
     result.mask = thresholdVolume(volume, result.threshold, progress);
-    timer.finish("threshold");
+    clock.finish(Stage::Threshold);
 
     result.components = keepLargestComponent(result.mask, options.connectivity, progress);
     assert(result.components.kept_voxels > 0);  // the threshold is at most the brightest voxel
@@ -172,58 +165,114 @@ SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions&
         result.surface_split_voxels = split.discarded_voxels;
         result.components.kept_voxels = split.kept_voxels;
     }
-    timer.finish("components");
+    clock.finish(Stage::Components);
 
     if (options.fill_cavities) result.cavity_voxels_filled = fillCavities(result.mask, progress);
     if (result.components.kept_voxels + result.cavity_voxels_filled == volume.voxelCount())
         refuseWholeVolume(result.threshold, darkest, histogram, true);
-    timer.finish("cavities");
+    clock.finish(Stage::Cavities);
+    return result;
+}
+
+}  // namespace
+
+SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions& options, const Progress& progress,
+                                    const Histogram* histogram)
+{
+    checkShape(volume);
+    return segmentCheckedVolume(volume, options, progress, histogram);
+}
+
+namespace {
+
+// The reports of a segmentation without its voxels.
+SegmentationResult segmentationReports(const SegmentationResult& segmentation)
+{
+    SegmentationResult reports;
+    reports.threshold = segmentation.threshold;
+    reports.threshold_was_suggested = segmentation.threshold_was_suggested;
+    reports.components = segmentation.components;
+    reports.surface_split_voxels = segmentation.surface_split_voxels;
+    reports.cavity_voxels_filled = segmentation.cavity_voxels_filled;
+    reports.timings = segmentation.timings;
+    return reports;
+}
+
+// Stage surface: the mask's surface in millimetres, by the extractor (or the CPU reference).
+void extractSurface(const Volume& volume, const BinaryMask& mask, const Progress& progress,
+                    const SurfaceExtractor& extractor, PrintMesh& result)
+{
+    StageClock clock(result.timings);
+    result.surface = SurfaceReport{};
+    result.mesh = extractor ? extractor(mask, progress, result.surface) : extractMarchingTetrahedra(mask, progress);
+    transformToPhysical(result.mesh, volume);
+    clock.finish(Stage::Surface);
+}
+
+// The stages after the surface: smoothing, then the in-memory check.
+void finishPrintMesh(const PipelineOptions& options, const Progress& progress, PrintMesh& result)
+{
+    StageClock clock(result.timings);
+    result.smoothing = smoothMesh(result.mesh, options.smoothing, progress);
+    clock.finish(Stage::Smoothing);
+    progress.report(Stage::Check, 0.0);
+    result.check = checkMesh(result.mesh);
+    progress.report(Stage::Check, 1.0);
+    clock.finish(Stage::Check);
+}
+
+}  // namespace
+
+PrintMesh meshPrintMask(const Volume& volume, const SegmentationResult& segmentation, const PipelineOptions& options,
+                        const Progress& progress, const SurfaceExtractor& extractor)
+{
+    assert(segmentation.mask.dims == volume.dims);
+    PrintMesh result;
+    checkGeometry(volume);
+    result.segmentation = segmentationReports(segmentation);
+    extractSurface(volume, segmentation.mask, progress, extractor, result);
+    finishPrintMesh(options, progress, result);
     return result;
 }
 
 PrintMesh buildPrintMesh(const Volume& volume, const PipelineOptions& options, const Progress& progress,
-                         const SurfaceExtractor& extractor, const std::string& extractor_name)
+                         const SurfaceExtractor& extractor)
 {
-    PrintMesh result;
     checkShape(volume);
-    checkGeometry(volume);
-    result.segmentation = segmentPrintMask(volume, options, progress);
+    checkGeometry(volume);  // before segmenting: a bad spacing is refused at once
+    PrintMesh result;
+    result.segmentation = segmentCheckedVolume(volume, options, progress, nullptr);
     result.timings = result.segmentation.timings;
-    StageTimer timer(result.timings);
-    result.extractor = extractor ? extractor_name : "cpu";
-    result.mesh = extractor ? extractor(result.segmentation.mask, progress)
-                            : extractMarchingTetrahedra(result.segmentation.mask, progress);
-    transformToPhysical(result.mesh, volume);
-    timer.finish("surface");
-    result.smoothing = smoothMesh(result.mesh, options.smoothing, progress);
-    timer.finish("smoothing");
-    progress.report("check", 0.0);
-    result.check = checkMesh(result.mesh);
-    progress.report("check", 1.0);
-    timer.finish("check");
+    extractSurface(volume, result.segmentation.mask, progress, extractor, result);
+    result.segmentation.mask = {};  // released before smoothing: the peak is the mask or the mesh, not both
+    finishPrintMesh(options, progress, result);
     return result;
 }
 
-MeshCheck exportPrintableStl(const std::filesystem::path& path, const TriangleMesh& mesh,
-                             const std::string& description, const Progress& progress)
+ExportReport exportPrintableStl(const std::filesystem::path& path, const TriangleMesh& mesh,
+                                const std::string& description, const Progress& progress)
 {
     if (mesh.empty()) throw MeshCheckError(path.string(), "mesh check", "the mesh is empty; nothing to print");
+    ExportReport report;
+    StageClock clock(report.timings);
     AtomicFile file(path);
     writeStl(file, mesh, stlHeader(description), progress);
     file.finishWriting();
+    clock.finish(Stage::Write);
     // Reports between the steps: on a large mesh each takes a good fraction of a second.
-    progress.report("verify", 0.0);
+    progress.report(Stage::Verify, 0.0);
     const TriangleMesh written = readStl(file.tempPath());
-    progress.report("verify", 0.25);
+    progress.report(Stage::Verify, 0.25);
     const TriangleMesh welded = weldByPosition(written);
-    progress.report("verify", 0.5);
-    const MeshCheck check = checkMesh(welded);
-    progress.report("verify", 1.0);
-    if (!check.printable())
+    progress.report(Stage::Verify, 0.5);
+    report.check = checkMesh(welded);
+    progress.report(Stage::Verify, 1.0);
+    if (!report.check.printable())
         throw MeshCheckError(path.string(), "mesh check", "refusing to write a mesh a slicer cannot print: " +
-                                                              check.problems());
+                                                              report.check.problems());
     file.commit();
-    return check;
+    clock.finish(Stage::Verify);
+    return report;
 }
 
 }  // namespace fp

@@ -11,6 +11,8 @@
 #include "core/segmentation/connected_components.h"
 #include "core/mesh/mesh_check.h"
 #include "core/progress.h"
+#include "core/segmentation/threshold.h"
+#include "core/stage.h"
 #include "core/mesh/smoothing.h"
 #include "core/mesh/triangle_mesh.h"
 #include "core/volume.h"
@@ -24,14 +26,21 @@ struct PipelineOptions {
     SmoothingOptions smoothing = defaultSmoothing(SmoothingMethod::Laplacian);
 };
 
-/// Extracts a surface from a mask in voxel-index coordinates with the contract of extractMarchingTetrahedra().
-/// The GPU extractor plugs in here; it may throw to ask for the CPU fallback.
-using SurfaceExtractor = std::function<TriangleMesh(const BinaryMask&, const Progress&)>;
+/// True when a and b give the same print mask (threshold, connectivity, cavity fill, and every other option that
+/// changes the mask), so a mask segmented for a can be meshed for b. Add each new mask-changing option here.
+bool sameSegmentationInputs(const PipelineOptions& a, const PipelineOptions& b);
 
-struct StageTiming {
-    std::string stage;
-    double seconds = 0.0;
+/// What the surface stage actually ran, filled in by the extractor (the GPU policy in src/gl says why not).
+struct SurfaceReport {
+    std::string extractor = "cpu";  ///< "gpu" or "cpu": what produced the mesh
+    std::string renderer;           ///< GL_RENDERER (and context) when the GPU was used or tried
+    std::string fallback_reason;    ///< why the GPU failed and the CPU reference ran instead
+    std::string skip_reason;        ///< why the GPU was passed over (e.g. a software renderer is slower)
 };
+
+/// Extracts a surface from a mask in voxel-index coordinates with the contract of extractMarchingTetrahedra(),
+/// saying in report what ran. The GPU policy (gl/extractor_policy.h) plugs in here; empty = the CPU reference.
+using SurfaceExtractor = std::function<TriangleMesh(const BinaryMask&, const Progress&, SurfaceReport& report)>;
 
 struct SegmentationResult {
     BinaryMask mask;  ///< what will print: one component, cavities filled
@@ -40,35 +49,50 @@ struct SegmentationResult {
     ComponentReport components;
     int64_t surface_split_voxels = 0;  ///< voxels dropped because 18/26-connected pieces touch only diagonally
     int64_t cavity_voxels_filled = 0;
-    std::vector<StageTiming> timings;
+    StageTimings timings;              ///< threshold, components, cavities
 };
 
 struct PrintMesh {
-    SegmentationResult segmentation;
+    SegmentationResult segmentation;  ///< the reports and timings; the mask is released once the surface exists
     TriangleMesh mesh;  ///< millimetres, outward normals
     SmoothingReport smoothing;
     MeshCheck check;    ///< of the in-memory indexed mesh
-    std::string extractor = "cpu";
-    std::vector<StageTiming> timings;  ///< all stages, segmentation included
+    SurfaceReport surface;
+    StageTimings timings;  ///< every stage this run went through, segmentation included when it ran
 };
 
-/// Threshold, keep the largest component, fill cavities. For 18/26 connectivity the kept component is further
-/// reduced to its largest piece under the surface's own connectivity, so the surface is exactly one shell.
+/// Threshold, keep the largest component, fill cavities (stages threshold, components, cavities). For 18/26
+/// connectivity the kept component is further reduced to its largest piece under the surface's own
+/// connectivity, so the surface is exactly one shell. histogram: the volume's, when the caller has it already.
 /// Throws Error (one line naming the field; see docs/bad_inputs.md) for a volume under 2 voxels along an axis,
 /// a blank, all-NaN or constant volume, a threshold above every voxel, and a threshold whose print would be the
 /// whole volume; CancelledError if cancelled.
-SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions& options, const Progress& progress = {});
+SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions& options, const Progress& progress = {},
+                                    const Histogram* histogram = nullptr);
 
-/// Runs every stage up to the checked mesh. extractor empty = the CPU reference; extractor_name is reported.
+/// The mesh stages (surface, smoothing, …, check) on a mask segmented earlier for volume with options that
+/// sameSegmentationInputs() accepts; segmentation is not run again and its mask is not copied. The result's
+/// segmentation holds segmentation's reports without the mask; its timings hold only the stages run here.
+/// Throws Error for geometry a float32 STL cannot hold (see buildPrintMesh()), CancelledError if cancelled.
+PrintMesh meshPrintMask(const Volume& volume, const SegmentationResult& segmentation, const PipelineOptions& options,
+                        const Progress& progress = {}, const SurfaceExtractor& extractor = {});
+
+/// Runs every stage from the volume to the checked mesh: segmentPrintMask(), then the mesh stages.
 /// Throws Error as segmentPrintMask() does, and for geometry a float32 STL cannot hold (a spacing that is not
 /// positive, coordinates beyond 1e6 mm, voxels too fine to keep apart where they lie); CancelledError if cancelled.
 PrintMesh buildPrintMesh(const Volume& volume, const PipelineOptions& options, const Progress& progress = {},
-                         const SurfaceExtractor& extractor = {}, const std::string& extractor_name = "cpu");
+                         const SurfaceExtractor& extractor = {});
+
+/// What an export wrote: the check of the file as a slicer reads it, and the write and verify timings.
+struct ExportReport {
+    MeshCheck check;
+    StageTimings timings;
+};
 
 /// Writes the STL atomically, then reads the temporary file back, welds it by exact float32 position as a
-/// slicer does, and checks it; only a printable file is renamed into place. Returns the check of the file.
+/// slicer does, and checks it; only a printable file is renamed into place (stages write, verify).
 /// Throws MeshCheckError (nothing written, existing file untouched), OutputError, CancelledError.
-MeshCheck exportPrintableStl(const std::filesystem::path& path, const TriangleMesh& mesh,
-                             const std::string& description, const Progress& progress = {});
+ExportReport exportPrintableStl(const std::filesystem::path& path, const TriangleMesh& mesh,
+                                const std::string& description, const Progress& progress = {});
 
 }  // namespace fp

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "core/error.h"
+#include "core/stage.h"
 
 namespace fp {
 
@@ -22,6 +23,9 @@ struct Progress {
         if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) throw CancelledError{};
         if (on_progress) on_progress(stage, fraction);
     }
+
+    /// Reports progress of a pipeline stage under its stageName(). Throws CancelledError if cancellation was requested.
+    void report(Stage stage, double fraction) const { report(stageName(stage), fraction); }
 
     /// True when cancellation was requested (for loops that check without reporting).
     bool cancelled() const { return cancel != nullptr && cancel->load(std::memory_order_relaxed); }

@@ -51,6 +51,7 @@ add_library(fetalprint_gl STATIC
   gl_buffer.cpp
   shader_program.cpp
   gpu_marching_tetrahedra.cpp
+  extractor_policy.cpp
   ${FETALPRINT_GENERATED_SHADER_DIR}/shader_sources.cpp
 )
 target_include_directories(fetalprint_gl PUBLIC ${PROJECT_SOURCE_DIR}/src ${FETALPRINT_GLCOREARB_DIR})

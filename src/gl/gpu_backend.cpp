@@ -3,7 +3,7 @@
 #include <memory>
 #include <new>
 
-#include "core/mesh/marching_tetrahedra.h"
+#include "gl/extractor_policy.h"
 #include "gl/gl_error.h"
 #include "gl/gpu_marching_tetrahedra.h"
 #ifdef FETALPRINT_HAVE_OSMESA
@@ -107,22 +107,6 @@ const char* backendName(Backend backend)
     return "?";
 }
 
-SurfaceExtractor withCpuFallback(SurfaceExtractor gpu, FallbackNotice notice)
-{
-    return [gpu = std::move(gpu), notice = std::move(notice)](const BinaryMask& mask, const Progress& progress) {
-        std::string reason;
-        try {
-            return gpu(mask, progress);
-        } catch (const GlError& error) {
-            reason = error.what();
-        } catch (const std::bad_alloc&) {
-            reason = "out of memory reading back the GPU mesh";
-        }
-        if (notice) notice("GPU surface extraction failed (" + reason + "); used the CPU reference instead");
-        return extractMarchingTetrahedra(mask, progress);
-    };
-}
-
 std::optional<GpuExtractor> makeGpuExtractor(Backend backend, std::string* notice, FallbackNotice on_fallback)
 {
     std::string unused;
@@ -143,9 +127,10 @@ std::optional<GpuExtractor> makeGpuExtractor(Backend backend, std::string* notic
         line = std::string("the GPU extractor failed to start (") + error.what() + "); using the CPU reference";
         return std::nullopt;
     }
-    SurfaceExtractor gpu = [state](const BinaryMask& mask, const Progress& progress) {
+    GpuAttempt gpu = [state](const BinaryMask& mask, const Progress& progress, SurfaceReport& report) {
+        report.renderer = state->description;
         state->makeCurrent();
-        return state->extractor->extract(mask, progress);
+        return std::optional<TriangleMesh>(state->extractor->extract(mask, progress));
     };
     return GpuExtractor{withCpuFallback(std::move(gpu), std::move(on_fallback)), "gpu (" + state->description + ")"};
 }

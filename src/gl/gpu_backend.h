@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "core/pipeline.h"
+#include "gl/extractor_policy.h"
 
 namespace fp {
 
@@ -21,16 +22,9 @@ bool parseBackend(std::string_view text, Backend& backend);
 /// "auto", "cpu" or "gpu".
 const char* backendName(Backend backend);
 
-/// Receives one line saying why the GPU was not used for an extraction and the CPU reference was used instead.
-using FallbackNotice = std::function<void(const std::string& line)>;
-
-/// Wraps a GPU extractor: when it throws GlError or std::bad_alloc, tells notice why and returns
-/// extractMarchingTetrahedra() instead, so the caller never sees a partial mesh. CancelledError passes through.
-SurfaceExtractor withCpuFallback(SurfaceExtractor gpu, FallbackNotice notice);
-
 struct GpuExtractor {
-    SurfaceExtractor extract;  ///< already wrapped by withCpuFallback(); keeps its context alive
-    std::string name;          ///< for PrintMesh::extractor, e.g. "gpu (NVIDIA H100 ..., OpenGL 4.6 ... via EGL device 0)"
+    SurfaceExtractor extract;  ///< wrapped by withCpuFallback() (gl/extractor_policy.h); keeps its context alive
+    std::string name;          ///< the renderer, e.g. "gpu (NVIDIA H100 ..., OpenGL 4.6 ... via EGL device 0)"
 };
 
 /// The GPU extractor for backend, or nullopt when the CPU reference should run; *notice then holds one line

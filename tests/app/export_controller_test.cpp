@@ -77,6 +77,39 @@ private slots:
         QCOMPARE(QDir(out.path()).entryList(QDir::Files | QDir::Hidden).size(), 2);  // no temporary left over
     }
 
+    void exportMeshesThePreviewMaskInsteadOfSegmentingAgain()
+    {
+        TestWindow t;
+        MainWindow& w = *t.window;
+        QTemporaryDir scans, out;
+        QVERIFY(openAndWait(w, writeSmallPhantom(scans.path(), QStringLiteral("scan.mha"))));
+        QVERIFY(waitForPrintMask(w));
+        const std::shared_ptr<const fp::BinaryMask> preview_mask = w.document()->printMask();
+        w.exporter()->setFolder(out.path());
+        QSignalSpy finished(w.exporter(), &ExportController::finished);
+        w.startExport();
+        QVERIFY(finished.wait(60000));
+        const ExportOutcome reused = finished.takeFirst().at(0).value<ExportOutcome>();
+        QVERIFY(reused.reused_preview_mask);
+        QVERIFY(!fp::ranStage(reused.timings, fp::Stage::Threshold));
+        QVERIFY(!fp::ranStage(reused.timings, fp::Stage::Components));
+        QVERIFY(!fp::ranStage(reused.timings, fp::Stage::Cavities));
+        QVERIFY(fp::ranStage(reused.timings, fp::Stage::Surface));
+        QVERIFY(fp::ranStage(reused.timings, fp::Stage::Verify));
+        QCOMPARE(reused.segmentation.components.kept_voxels, w.document()->printMaskSummary().kept_voxels);
+        QCOMPARE(w.document()->printMask(), preview_mask);  // the document keeps its mask
+
+        // A threshold moved after the preview: the kept mask is stale, so the export segments itself.
+        w.document()->setThreshold(w.document()->threshold() + 3);
+        QVERIFY(!w.document()->printSegmentationFor(w.document()->pipelineOptions()));
+        w.startExport();
+        QVERIFY(finished.wait(60000));
+        const ExportOutcome fresh = finished.takeFirst().at(0).value<ExportOutcome>();
+        QVERIFY(!fresh.reused_preview_mask);
+        QVERIFY(fp::ranStage(fresh.timings, fp::Stage::Threshold));
+        QVERIFY(fp::ranStage(fresh.timings, fp::Stage::Cavities));
+    }
+
     void softwareRendererUsesTheCpuReferenceByDefault()
     {
         const QByteArray forced = qgetenv("FETALPRINT_EXTRACTOR");

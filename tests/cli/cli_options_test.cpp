@@ -82,6 +82,14 @@ TEST(CliOptions, BackendDefaultsToAutoAndParsesEachChoice)
     EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--backend", "cuda"}), UsageError);
 }
 
+TEST(CliOptions, ThreadsDefaultsToEveryCoreAndIsBounded)
+{
+    EXPECT_EQ(parseCommandLine({"convert", "a.mha"}).threads, 0);
+    EXPECT_EQ(parseCommandLine({"convert", "a.mha", "--threads", "1"}).threads, 1);
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--threads", "0"}), UsageError);
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--threads", "two"}), UsageError);
+}
+
 TEST(CliOptions, DefaultOutputReplacesVolumeExtensions)
 {
     EXPECT_EQ(fp::cli::defaultOutputPath("/data/scan.nii.gz"), "scan.stl");

@@ -96,7 +96,7 @@ void expectPrintable(const fp::PrintMesh& result)
 {
     EXPECT_TRUE(result.check.printable()) << result.check.problems();
     fp::test::TempDir dir;
-    const fp::MeshCheck file = fp::exportPrintableStl(dir / "out.stl", result.mesh, "test");
+    const fp::MeshCheck file = fp::exportPrintableStl(dir / "out.stl", result.mesh, "test").check;
     EXPECT_TRUE(file.printable()) << file.problems();
 }
 

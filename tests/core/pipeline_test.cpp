@@ -11,6 +11,8 @@
 #include "core/error.h"
 #include "core/mesh/marching_tetrahedra.h"
 #include "core/io/stl.h"
+#include "core/io/volume_reader.h"
+#include "core/parallel_for.h"
 #include "support/mask_shapes.h"
 #include "support/test_support.h"
 
@@ -80,13 +82,105 @@ TEST(Pipeline, BuildsAPrintableMeshAndExportsIt)
     const fp::PrintMesh result = fp::buildPrintMesh(scene(), options);
     EXPECT_TRUE(result.check.printable()) << result.check.problems();
     EXPECT_EQ(result.check.shell_count, 1);
-    EXPECT_EQ(result.extractor, "cpu");
-    EXPECT_GE(result.timings.size(), 5u);
+    EXPECT_EQ(result.surface.extractor, "cpu");
+    std::vector<fp::Stage> ran;
+    for (const fp::StageTiming& t : result.timings) ran.push_back(t.stage);
+    EXPECT_EQ(ran, (std::vector<fp::Stage>{fp::Stage::Threshold, fp::Stage::Components, fp::Stage::Cavities,
+                                           fp::Stage::Surface, fp::Stage::Smoothing, fp::Stage::Check}));
+    EXPECT_TRUE(result.segmentation.mask.data.empty()) << "the mask is released once the surface exists";
     fp::test::TempDir dir;
-    const fp::MeshCheck file_check = fp::exportPrintableStl(dir / "fetus.stl", result.mesh, "test");
+    const fp::ExportReport report = fp::exportPrintableStl(dir / "fetus.stl", result.mesh, "test");
+    const fp::MeshCheck& file_check = report.check;
+    ASSERT_EQ(report.timings.size(), 2u);
+    EXPECT_EQ(report.timings[0].stage, fp::Stage::Write);
+    EXPECT_EQ(report.timings[1].stage, fp::Stage::Verify);
     EXPECT_TRUE(file_check.printable());
     EXPECT_EQ(file_check.triangle_count, static_cast<int64_t>(result.mesh.triangles.size()));
     EXPECT_EQ(file_check.vertex_count, result.check.vertex_count);
+}
+
+TEST(Pipeline, MeshingAKeptSegmentationGivesTheSameMeshWithoutSegmentingAgain)
+{
+    fp::PipelineOptions options;
+    options.threshold = 100;
+    const fp::Volume volume = scene();
+    const fp::PrintMesh full = fp::buildPrintMesh(volume, options);
+    const fp::SegmentationResult segmentation = fp::segmentPrintMask(volume, options);
+    const fp::PrintMesh reused = fp::meshPrintMask(volume, segmentation, options);
+    EXPECT_EQ(reused.mesh.vertices, full.mesh.vertices);
+    EXPECT_EQ(reused.mesh.triangles, full.mesh.triangles);
+    EXPECT_EQ(reused.segmentation.components.kept_voxels, full.segmentation.components.kept_voxels);
+    EXPECT_EQ(reused.segmentation.threshold, 100);
+    EXPECT_FALSE(fp::ranStage(reused.timings, fp::Stage::Threshold));
+    EXPECT_FALSE(fp::ranStage(reused.timings, fp::Stage::Components));
+    EXPECT_FALSE(fp::ranStage(reused.timings, fp::Stage::Cavities));
+    EXPECT_TRUE(fp::ranStage(reused.timings, fp::Stage::Surface));
+    EXPECT_TRUE(fp::ranStage(reused.timings, fp::Stage::Check));
+    EXPECT_EQ(segmentation.mask.countSet(), full.segmentation.components.kept_voxels +
+                                                full.segmentation.cavity_voxels_filled);
+}
+
+// Issue 9: the same STL bytes for any thread count (every parallel stage owns fixed ranges, merges in order).
+TEST(Pipeline, SameStlBytesForOneTwoAndThreeThreads)
+{
+    const fp::Volume volume = fp::readVolume(fp::test::sourceDir() / "data" / "sample-fetus.mha");
+    fp::test::TempDir dir;
+    std::vector<std::vector<uint8_t>> files;
+    for (const int threads : {1, 2, 3}) {
+        fp::setThreadLimit(threads);
+        fp::PipelineOptions options;
+        options.threshold = 60;
+        const fp::PrintMesh result = fp::buildPrintMesh(volume, options);
+        const auto path = dir / ("t" + std::to_string(threads) + ".stl");
+        fp::exportPrintableStl(path, result.mesh, "determinism");
+        files.push_back(fp::test::readFile(path));
+    }
+    fp::setThreadLimit(0);
+    ASSERT_GT(files[0].size(), 84u);
+    EXPECT_TRUE(files[0] == files[1]) << "1 and 2 threads wrote different bytes";
+    EXPECT_TRUE(files[0] == files[2]) << "1 and 3 threads wrote different bytes";
+}
+
+TEST(Pipeline, OnlyMaskChangingOptionsMakeASegmentationStale)
+{
+    fp::PipelineOptions a;
+    a.threshold = 60;
+    fp::PipelineOptions b = a;
+    b.smoothing = fp::defaultSmoothing(fp::SmoothingMethod::Taubin);
+    EXPECT_TRUE(fp::sameSegmentationInputs(a, b)) << "smoothing does not change the mask";
+    b.threshold = 61;
+    EXPECT_FALSE(fp::sameSegmentationInputs(a, b));
+    b = a;
+    b.connectivity = fp::Connectivity::TwentySix;
+    EXPECT_FALSE(fp::sameSegmentationInputs(a, b));
+    b = a;
+    b.fill_cavities = false;
+    EXPECT_FALSE(fp::sameSegmentationInputs(a, b));
+    b = a;
+    b.threshold.reset();
+    EXPECT_FALSE(fp::sameSegmentationInputs(a, b)) << "a suggested threshold is not a fixed one";
+}
+
+TEST(Pipeline, ExtractorReportsWhatRanAndUsesThePrecomputedHistogram)
+{
+    fp::PipelineOptions options;
+    options.threshold = 100;
+    const fp::Volume volume = scene();
+    fp::Histogram histogram = fp::computeHistogram(volume);
+    const fp::SegmentationResult with_histogram = fp::segmentPrintMask(volume, options, {}, &histogram);
+    EXPECT_EQ(with_histogram.mask.data, fp::segmentPrintMask(volume, options).mask.data);
+    int calls = 0;
+    const fp::SurfaceExtractor extractor = [&calls](const fp::BinaryMask& mask, const fp::Progress& progress,
+                                                    fp::SurfaceReport& report) {
+        ++calls;
+        report.extractor = "gpu";
+        report.renderer = "test";
+        return fp::extractMarchingTetrahedra(mask, progress);
+    };
+    const fp::PrintMesh result = fp::meshPrintMask(volume, with_histogram, options, {}, extractor);
+    EXPECT_EQ(calls, 1);
+    EXPECT_EQ(result.surface.extractor, "gpu");
+    EXPECT_EQ(result.surface.renderer, "test");
 }
 
 TEST(Pipeline, DiagonallyTouchingPiecesStillGiveOneShellUnderTwentySix)

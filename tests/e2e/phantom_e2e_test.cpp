@@ -51,7 +51,7 @@ TEST(PhantomEndToEnd, PrintedVolumeMatchesTheTruthForEverySmoothing)
         EXPECT_EQ(result.check.shell_count, 1);
         EXPECT_NEAR(result.check.volume_mm3, truth, tolerance * truth);
         fp::test::TempDir dir;
-        const fp::MeshCheck file = fp::exportPrintableStl(dir / "fetus.stl", result.mesh, "e2e");
+        const fp::MeshCheck file = fp::exportPrintableStl(dir / "fetus.stl", result.mesh, "e2e").check;
         EXPECT_TRUE(file.printable()) << file.problems();
         EXPECT_EQ(file.vertex_count, result.check.vertex_count);  // no two vertices merged by float32 welding
     }

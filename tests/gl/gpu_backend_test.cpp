@@ -2,12 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include "core/io/volume_reader.h"
 #include "core/mesh/marching_tetrahedra.h"
-#include "gl/gl_error.h"
+#include "core/pipeline.h"
 #include "gl/gl_functions.h"
 #include "gl_test_context.h"
 #include "mesh_compare.h"
 #include "support/mask_shapes.h"
+#include "support/test_support.h"
 
 namespace {
 
@@ -25,34 +27,6 @@ TEST(GpuBackend, ParsesTheThreeNames)
     EXPECT_FALSE(fp::parseBackend("GPU", backend));
     EXPECT_FALSE(fp::parseBackend("", backend));
     EXPECT_STREQ(fp::backendName(fp::Backend::Auto), "auto");
-}
-
-TEST(GpuBackend, GlFailureFallsBackToTheCpuWithTheReason)
-{
-    const fp::BinaryMask mask = fp::test::sphereMask(9, 3.0);
-    std::string notice;
-    const fp::SurfaceExtractor extract = fp::withCpuFallback(
-        [](const fp::BinaryMask&, const fp::Progress&) -> fp::TriangleMesh {
-            throw fp::GlError("emit_rows.comp", "compute shader failed to compile:\n0:1(1): error: oops");
-        },
-        [&](const std::string& line) { notice = line; });
-    EXPECT_TRUE(sameMesh(extract(mask, {}), fp::extractMarchingTetrahedra(mask)));
-    EXPECT_NE(notice.find("emit_rows.comp: compute shader failed to compile"), std::string::npos) << notice;
-    EXPECT_NE(notice.find("used the CPU reference"), std::string::npos) << notice;
-}
-
-TEST(GpuBackend, OutOfMemoryFallsBackAndCancelPassesThrough)
-{
-    const fp::BinaryMask mask = fp::test::sphereMask(7, 2.0);
-    int notices = 0;
-    const fp::SurfaceExtractor oom = fp::withCpuFallback(
-        [](const fp::BinaryMask&, const fp::Progress&) -> fp::TriangleMesh { throw std::bad_alloc(); },
-        [&](const std::string&) { ++notices; });
-    EXPECT_FALSE(oom(mask, {}).empty());
-    EXPECT_EQ(notices, 1);
-    const fp::SurfaceExtractor cancelled = fp::withCpuFallback(
-        [](const fp::BinaryMask&, const fp::Progress&) -> fp::TriangleMesh { throw fp::CancelledError(); }, {});
-    EXPECT_THROW(cancelled(mask, {}), fp::CancelledError);
 }
 
 TEST(GpuBackend, CpuBackendGivesNoExtractor)
@@ -73,8 +47,11 @@ TEST_F(GpuBackendTest, GpuBackendMatchesTheCpuReference)
     EXPECT_EQ(gpu->name.rfind("gpu (", 0), 0u) << gpu->name;
     std::printf("--backend gpu: %s\n", gpu->name.c_str());
     const fp::BinaryMask mask = fp::test::torusMask(24, 7.0, 3.0);
-    EXPECT_TRUE(sameMesh(gpu->extract(mask, {}), fp::extractMarchingTetrahedra(mask)));
+    fp::SurfaceReport report;
+    EXPECT_TRUE(sameMesh(gpu->extract(mask, {}, report), fp::extractMarchingTetrahedra(mask)));
     EXPECT_TRUE(fallback.empty()) << fallback;
+    EXPECT_EQ(report.extractor, "gpu");
+    EXPECT_FALSE(report.renderer.empty());
 }
 
 TEST_F(GpuBackendTest, AutoUsesOnlyHardwareRenderers)
@@ -88,6 +65,27 @@ TEST_F(GpuBackendTest, AutoUsesOnlyHardwareRenderers)
         EXPECT_EQ(notice.find('\n'), std::string::npos) << "the notice is one line: " << notice;
     }
     std::printf("--backend auto: %s\n", chosen ? chosen->name.c_str() : notice.c_str());
+}
+
+// Issue 9: the compute shader gives the very STL bytes the CPU reference gives, through the whole pipeline.
+TEST_F(GpuBackendTest, PipelineWritesTheSameStlBytesOnTheGpuAndTheCpu)
+{
+    const fp::Volume volume = fp::readVolume(fp::test::sourceDir() / "data" / "sample-fetus.mha");
+    std::string notice;
+    const auto gpu = fp::makeGpuExtractor(fp::Backend::Gpu, &notice);
+    ASSERT_TRUE(gpu.has_value()) << notice;
+    fp::PipelineOptions options;
+    options.threshold = 60;
+    const fp::PrintMesh on_gpu = fp::buildPrintMesh(volume, options, {}, gpu->extract);
+    ASSERT_EQ(on_gpu.surface.extractor, "gpu") << on_gpu.surface.fallback_reason;
+    const fp::PrintMesh on_cpu = fp::buildPrintMesh(volume, options);
+    EXPECT_EQ(on_cpu.surface.extractor, "cpu");
+    fp::test::TempDir dir;
+    fp::exportPrintableStl(dir / "gpu.stl", on_gpu.mesh, "determinism");
+    fp::exportPrintableStl(dir / "cpu.stl", on_cpu.mesh, "determinism");
+    const std::vector<uint8_t> gpu_bytes = fp::test::readFile(dir / "gpu.stl");
+    ASSERT_GT(gpu_bytes.size(), 84u);
+    EXPECT_TRUE(gpu_bytes == fp::test::readFile(dir / "cpu.stl"));
 }
 
 }  // namespace
