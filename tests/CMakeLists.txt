@@ -12,6 +12,7 @@ add_executable(fetalprint_core_tests
   core/error_test.cpp
   core/segmentation/threshold_test.cpp
   core/segmentation/connected_components_test.cpp
+  core/segmentation/mask_runs_test.cpp
   core/mesh/tetrahedra_table_test.cpp
   core/mesh/marching_tetrahedra_test.cpp
   core/mesh/mesh_check_test.cpp
@@ -32,7 +33,7 @@ add_executable(fetalprint_core_tests
   core/io/volume_reader_test.cpp
   core/degenerate_inputs_test.cpp
 )
-target_link_libraries(fetalprint_core_tests PRIVATE fetalprint_core fetalprint_test_support GTest::gtest_main ZLIB::ZLIB fetalprint_warnings)
+target_link_libraries(fetalprint_core_tests PRIVATE fetalprint_core fetalprint_phantom fetalprint_test_support GTest::gtest_main ZLIB::ZLIB fetalprint_warnings)
 target_compile_definitions(fetalprint_core_tests PRIVATE ${FETALPRINT_TEST_DEFS})
 gtest_discover_tests(fetalprint_core_tests PROPERTIES LABELS core TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 

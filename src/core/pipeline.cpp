@@ -162,22 +162,20 @@ SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions&
                     "no voxel is at or above the threshold " + std::to_string(result.threshold) +
                         "; choose a lower threshold (the brightest voxel is " + std::to_string(brightest) + ")");
     if (result.threshold <= darkest) refuseWholeVolume(result.threshold, darkest, histogram, false);
-    result.mask = thresholdVolume(volume, result.threshold, progress);
-    timer.finish("threshold");
-
-    result.components = keepLargestComponent(result.mask, options.connectivity, progress);
+    LargestComponentMask segmented = segmentLargestComponent(volume, result.threshold, options.connectivity,
+                                                             options.fill_cavities, progress);
+    result.mask = std::move(segmented.mask);
+    result.components = std::move(segmented.components);
+    result.surface_split_voxels = segmented.surface_split_voxels;
+    result.cavity_voxels_filled = segmented.cavity_voxels_filled;
     assert(result.components.kept_voxels > 0);  // the threshold is at most the brightest voxel
-    if (options.connectivity != Connectivity::Six) {
-        const ComponentReport split = keepLargestComponent(result.mask, Connectivity::Tetrahedral14, progress);
-        result.surface_split_voxels = split.discarded_voxels;
-        result.components.kept_voxels = split.kept_voxels;
-    }
-    timer.finish("components");
-
-    if (options.fill_cavities) result.cavity_voxels_filled = fillCavities(result.mask, progress);
+    timer.finish("threshold");
+    // The fused call times its own phases; the histogram and checks before it count as threshold.
+    result.timings.back().seconds -= segmented.components_seconds + segmented.cavities_seconds;
+    result.timings.push_back({"components", segmented.components_seconds});
+    result.timings.push_back({"cavities", segmented.cavities_seconds});
     if (result.components.kept_voxels + result.cavity_voxels_filled == volume.voxelCount())
         refuseWholeVolume(result.threshold, darkest, histogram, true);
-    timer.finish("cavities");
     return result;
 }
 

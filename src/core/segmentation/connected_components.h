@@ -1,11 +1,12 @@
 #pragma once
-// Breadth-first connected-component selection and cavity filling on binary masks. Linear in the voxel count
-// however many components there are (each voxel is queued at most twice).
+// Connected-component selection and cavity filling on binary masks, by union-find over x-runs (see
+// mask_runs.h): linear in the voxel count, on all cores, with memory per run rather than per voxel.
 #include <cstdint>
 #include <vector>
 
 #include "core/binary_mask.h"
 #include "core/progress.h"
+#include "core/volume.h"
 
 namespace fp {
 
@@ -29,5 +30,25 @@ ComponentReport keepLargestComponent(BinaryMask& mask, Connectivity connectivity
 /// cavities (one closed shell). Returns the number of voxels filled. Throws CancelledError if cancelled.
 /// Precondition: as for keepLargestComponent().
 int64_t fillCavities(BinaryMask& mask, const Progress& progress = {});
+
+/// What segmentLargestComponent() produces.
+struct LargestComponentMask {
+    BinaryMask mask;               ///< the kept component, cavities filled when asked
+    ComponentReport components;    ///< the selection under the connectivity; kept_voxels after the split
+    int64_t surface_split_voxels = 0;  ///< voxels dropped because 18/26-connected pieces touch only diagonally
+    int64_t cavity_voxels_filled = 0;
+    double threshold_seconds = 0.0;   ///< reading the volume into labelled runs (threshold and first pass)
+    double components_seconds = 0.0;  ///< merging, selecting, the split, writing the mask
+    double cavities_seconds = 0.0;
+};
+
+/// thresholdVolume(), keepLargestComponent() and fillCavities() fused: the same mask as those calls in
+/// sequence, in one read of the volume, without a mask-sized intermediate. For Eighteen and TwentySix the kept
+/// component is further reduced to its largest Tetrahedral14 piece (so its surface is exactly one shell), as
+/// a second keepLargestComponent(..., Tetrahedral14) would. Reports stages "threshold", "components", "cavities".
+/// Precondition: as for keepLargestComponent(). An all-background result is empty (component_count 0).
+/// Throws CancelledError if progress is cancelled.
+LargestComponentMask segmentLargestComponent(const Volume& volume, uint8_t threshold, Connectivity connectivity,
+                                             bool fill_cavities, const Progress& progress = {});
 
 }  // namespace fp

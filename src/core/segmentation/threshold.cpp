@@ -1,13 +1,31 @@
 #include "core/segmentation/threshold.h"
 
 #include <algorithm>
+#include <mutex>
+
+#include "core/parallel_for.h"
 
 namespace fp {
 
 Histogram computeHistogram(const Volume& volume)
 {
     Histogram histogram{};
-    for (uint8_t v : volume.voxels) ++histogram[v];
+    std::mutex merge;
+    parallelFor(static_cast<int64_t>(volume.voxels.size()), [&](int64_t begin, int64_t end) {
+        // Four sub-histograms, so runs of equal voxels do not serialise on one counter.
+        std::array<Histogram, 4> local{};
+        const uint8_t* v = volume.voxels.data();
+        int64_t i = begin;
+        for (; i + 4 <= end; i += 4) {
+            ++local[0][v[i]];
+            ++local[1][v[i + 1]];
+            ++local[2][v[i + 2]];
+            ++local[3][v[i + 3]];
+        }
+        for (; i < end; ++i) ++local[0][v[i]];
+        const std::lock_guard lock(merge);
+        for (int b = 0; b < 256; ++b) histogram[b] += local[0][b] + local[1][b] + local[2][b] + local[3][b];
+    }, int64_t{1} << 20);
     return histogram;
 }
 
@@ -57,15 +75,16 @@ uint8_t histogramPercentile(const Histogram& histogram, double fraction)
 
 BinaryMask thresholdVolume(const Volume& volume, uint8_t threshold, const Progress& progress)
 {
+    progress.report("threshold", 0.0);
     BinaryMask mask(volume.dims);
-    const size_t slice = static_cast<size_t>(volume.dims[0] * volume.dims[1]);
-    const int64_t depth = volume.dims[2];
-    for (int64_t z = 0; z < depth; ++z) {
-        if ((z & 15) == 0) progress.report("threshold", static_cast<double>(z) / static_cast<double>(depth));
-        const uint8_t* in = volume.voxels.data() + static_cast<size_t>(z) * slice;
-        uint8_t* out = mask.data.data() + static_cast<size_t>(z) * slice;
-        for (size_t i = 0; i < slice; ++i) out[i] = in[i] >= threshold ? 1 : 0;
-    }
+    const auto slice = static_cast<size_t>(volume.dims[0] * volume.dims[1]);
+    parallelFor(volume.dims[2], [&](int64_t z_begin, int64_t z_end) {
+        for (int64_t z = z_begin; z < z_end && !progress.cancelled(); ++z) {
+            const uint8_t* in = volume.voxels.data() + static_cast<size_t>(z) * slice;
+            uint8_t* out = mask.data.data() + static_cast<size_t>(z) * slice;
+            for (size_t i = 0; i < slice; ++i) out[i] = in[i] >= threshold ? 1 : 0;
+        }
+    }, 8);
     progress.report("threshold", 1.0);
     return mask;
 }

@@ -21,7 +21,7 @@ uint8_t suggestThreshold(const Histogram& histogram);
 /// The intensity below which the given fraction (0..1) of voxels lie.
 uint8_t histogramPercentile(const Histogram& histogram, double fraction);
 
-/// Mask of voxels with intensity >= threshold (candidate tissue).
+/// Mask of voxels with intensity >= threshold (candidate tissue), on all cores. Throws CancelledError if cancelled.
 BinaryMask thresholdVolume(const Volume& volume, uint8_t threshold, const Progress& progress = {});
 
 }  // namespace fp
