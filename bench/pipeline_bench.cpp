@@ -83,6 +83,17 @@ void BM_FillCavities(benchmark::State& state)
     }
 }
 
+// Threshold + largest component + cavity fill in one fused call (what segmentPrintMask() runs).
+void BM_SegmentLargestComponent(benchmark::State& state)
+{
+    const auto& p = phantom(state.range(0));
+    const uint8_t threshold = state.range(1) == 0 ? p.suggested_threshold : static_cast<uint8_t>(state.range(1));
+    int64_t kept = 0;
+    for (auto _ : state)
+        kept = fp::segmentLargestComponent(p.volume, threshold, fp::Connectivity::Six, true).components.kept_voxels;
+    state.counters["kept"] = static_cast<double>(kept);
+}
+
 void BM_MarchingTetrahedra(benchmark::State& state)
 {
     const auto& mask = segmentation(state.range(0)).mask;
@@ -131,6 +142,7 @@ constexpr auto kTaubin = static_cast<int64_t>(fp::SmoothingMethod::Taubin);
 BENCHMARK(BM_Threshold)->Arg(128)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Components)->Args({128, 0})->Args({300, 0})->Args({300, 32})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FillCavities)->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SegmentLargestComponent)->Args({300, 0})->Args({300, 32})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MarchingTetrahedra)->Arg(128)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Smoothing)->Args({300, kLaplacian})->Args({300, kTaubin})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MeshCheck)->Arg(300)->Unit(benchmark::kMillisecond);

@@ -78,10 +78,13 @@ BinaryMask thresholdVolume(const Volume& volume, uint8_t threshold, const Progre
     progress.report("threshold", 0.0);
     BinaryMask mask(volume.dims);
     const auto slice = static_cast<size_t>(volume.dims[0] * volume.dims[1]);
-    parallelFor(volume.dims[2], [&](int64_t z_begin, int64_t z_end) {
+    const uint8_t* voxels = volume.voxels.data();
+    uint8_t* bits = mask.data.data();
+    // By-value captures: a uint8_t store could alias a by-reference threshold and stop the vectoriser.
+    parallelFor(volume.dims[2], [=, &progress](int64_t z_begin, int64_t z_end) {
         for (int64_t z = z_begin; z < z_end && !progress.cancelled(); ++z) {
-            const uint8_t* in = volume.voxels.data() + static_cast<size_t>(z) * slice;
-            uint8_t* out = mask.data.data() + static_cast<size_t>(z) * slice;
+            const uint8_t* in = voxels + static_cast<size_t>(z) * slice;
+            uint8_t* out = bits + static_cast<size_t>(z) * slice;
             for (size_t i = 0; i < slice; ++i) out[i] = in[i] >= threshold ? 1 : 0;
         }
     }, 8);
