@@ -1,120 +1,268 @@
 #include "core/mesh/marching_tetrahedra.h"
 
+#include <algorithm>
+#include <bit>
+#include <cstring>
+#include <mutex>
 #include <utility>
 
 #include "core/mesh/tetrahedra_table.h"
+#include "core/parallel_for.h"
 
 namespace fp {
 namespace {
 
-// The mask with one empty voxel around it, so every cube index is in range without bounds checks.
-struct PaddedMask {
-    std::array<int64_t, 3> dims;
-    std::vector<uint8_t> data;
+// Per cube code (bit c = corner c inside), derived from tetrahedra_table.h: the owned edges the surface
+// crosses (bit t = edge type t) and the triangles the six tetrahedra emit.
+struct CodeTables {
+    std::array<uint8_t, 256> crossed{};
+    std::array<uint8_t, 256> triangles{};
 };
 
-PaddedMask padMask(const BinaryMask& mask)
+constexpr CodeTables makeCodeTables()
 {
-    PaddedMask padded;
-    padded.dims = {mask.dims[0] + 2, mask.dims[1] + 2, mask.dims[2] + 2};
-    const int64_t nx = padded.dims[0];
-    const int64_t slice = nx * padded.dims[1];
-    padded.data.assign(static_cast<size_t>(slice * padded.dims[2]), 0);
-    for (int64_t z = 0; z < mask.dims[2]; ++z)
-        for (int64_t y = 0; y < mask.dims[1]; ++y) {
-            const uint8_t* src = mask.data.data() + mask.index(0, y, z);
-            uint8_t* dst = padded.data.data() + (z + 1) * slice + (y + 1) * nx + 1;
-            std::copy(src, src + mask.dims[0], dst);
+    CodeTables tables;
+    for (int code = 0; code < 256; ++code) {
+        for (int t = 1; t <= tet::kEdgeTypeCount; ++t)
+            if (((code >> t) & 1) != (code & 1)) tables.crossed[code] |= static_cast<uint8_t>(1 << t);
+        for (int t = 0; t < tet::kTetrahedronCount; ++t) {
+            int m = 0;
+            for (int i = 0; i < 4; ++i) m |= ((code >> tet::kTetCorners[t][i]) & 1) << i;
+            tables.triangles[code] += tet::kCases[t][m].triangle_count;
         }
-    return padded;
+    }
+    return tables;
 }
 
-// Cube codes (bit c = corner c inside) of one row of cells, x = 0 .. count-1. Moving one cell along x, the
-// corners with x-bit 0 are the previous cube's corners with x-bit 1, so each cell loads only four values.
-void rowCodes(const uint8_t* row, int64_t count, int64_t px, int64_t slice, uint8_t* codes)
+constexpr CodeTables kCodeTables = makeCodeTables();
+
+// The cells that can hold surface: cube corner 0 at mask point (lo + c) for c in [0, count) per axis, i.e.
+// the set voxels' bounding box grown by one point below. Every other cell of the padded grid has code 0.
+struct CellBox {
+    std::array<int64_t, 3> lo{};
+    std::array<int64_t, 3> count{};
+};
+
+int64_t firstNonZero(const uint8_t* row, int64_t n)
 {
+    int64_t x = 0;
+    for (uint64_t word = 0; x + 8 <= n; x += 8) {
+        std::memcpy(&word, row + x, 8);
+        if (word != 0) break;
+    }
+    while (x < n && row[x] == 0) ++x;
+    return x;
+}
+
+int64_t lastNonZero(const uint8_t* row, int64_t n)
+{
+    int64_t x = n;
+    for (uint64_t word = 0; x >= 8; x -= 8) {
+        std::memcpy(&word, row + x - 8, 8);
+        if (word != 0) break;
+    }
+    while (x > 0 && row[x - 1] == 0) --x;
+    return x - 1;
+}
+
+// False when no voxel is set.
+bool surfaceCells(const BinaryMask& mask, CellBox& cells)
+{
+    std::array<int64_t, 3> lo{mask.dims[0], mask.dims[1], mask.dims[2]};
+    std::array<int64_t, 3> hi{-1, -1, -1};
+    std::mutex merge;
+    parallelFor(
+        mask.dims[2],
+        [&](int64_t z_begin, int64_t z_end) {
+            std::array<int64_t, 3> l{mask.dims[0], mask.dims[1], mask.dims[2]};
+            std::array<int64_t, 3> h{-1, -1, -1};
+            for (int64_t z = z_begin; z < z_end; ++z)
+                for (int64_t y = 0; y < mask.dims[1]; ++y) {
+                    const uint8_t* row = mask.data.data() + mask.index(0, y, z);
+                    const int64_t first = firstNonZero(row, mask.dims[0]);
+                    if (first == mask.dims[0]) continue;
+                    l = {std::min(l[0], first), std::min(l[1], y), std::min(l[2], z)};
+                    h = {std::max(h[0], lastNonZero(row, mask.dims[0])), std::max(h[1], y), std::max(h[2], z)};
+                }
+            const std::lock_guard lock(merge);
+            for (int a = 0; a < 3; ++a) {
+                lo[a] = std::min(lo[a], l[a]);
+                hi[a] = std::max(hi[a], h[a]);
+            }
+        },
+        8);
+    if (hi[0] < 0) return false;
+    for (int a = 0; a < 3; ++a) {
+        cells.lo[a] = lo[a] - 1;
+        cells.count[a] = hi[a] - lo[a] + 2;
+    }
+    return true;
+}
+
+// Cube codes of one row of cells (cell row y, layer z of the box). The four mask rows the cubes touch are
+// copied, zero-padded to the box, into `lines`; moving one cell along x, the corners with x-bit 0 are the
+// previous cube's corners with x-bit 1, so each cell loads only four values.
+void rowCodes(const BinaryMask& mask, const CellBox& cells, int64_t y, int64_t z, std::vector<uint8_t>& lines,
+              uint8_t* codes)
+{
+    const int64_t width = cells.count[0] + 1;
+    lines.assign(static_cast<size_t>(4 * width), 0);
+    for (int k = 0; k < 4; ++k) {
+        const int64_t my = cells.lo[1] + y + (k & 1);
+        const int64_t mz = cells.lo[2] + z + (k >> 1);
+        if (my < 0 || my >= mask.dims[1] || mz < 0 || mz >= mask.dims[2]) continue;
+        const int64_t x0 = std::max<int64_t>(0, cells.lo[0]);
+        const int64_t x1 = std::min(mask.dims[0], cells.lo[0] + width);
+        std::memcpy(lines.data() + k * width + (x0 - cells.lo[0]), mask.data.data() + mask.index(x0, my, mz),
+                    static_cast<size_t>(x1 - x0));
+    }
+    const uint8_t* p = lines.data();
     auto high = [&](int64_t x) {
-        const uint8_t* p = row + x;
-        return (p[0] << 1) | (p[px] << 3) | (p[slice] << 5) | (p[px + slice] << 7);
+        return (p[x] << 1) | (p[width + x] << 3) | (p[2 * width + x] << 5) | (p[3 * width + x] << 7);
     };
     int code = high(0);  // as if the previous cube's x-bit-1 corners were the row's first points
-    for (int64_t x = 0; x < count; ++x) {
+    for (int64_t x = 0; x < cells.count[0]; ++x) {
         code = ((code >> 1) & 0x55) | high(x + 1);
         codes[x] = static_cast<uint8_t>(code);
     }
+}
+
+// Codes of one cell layer, and the id of each cell's first vertex (ids numbered from first_vertex in cell
+// order, within a cell by edge type); writes the vertices when `write` is set. Returns the next free id.
+uint32_t numberLayer(const BinaryMask& mask, const CellBox& cells, int64_t z, uint32_t first_vertex, bool write,
+                     std::vector<uint8_t>& lines, uint8_t* codes, uint32_t* first_ids, TriangleMesh& mesh)
+{
+    uint32_t next = first_vertex;
+    const int64_t cx = cells.count[0];
+    for (int64_t y = 0; y < cells.count[1]; ++y) {
+        rowCodes(mask, cells, y, z, lines, codes + y * cx);
+        for (int64_t x = 0; x < cx; ++x) {
+            const int code = codes[y * cx + x];
+            first_ids[y * cx + x] = next;
+            if (code == 0 || code == 0xff) continue;
+            const int crossed = kCodeTables.crossed[code];
+            if (write) {
+                const auto px = static_cast<float>(cells.lo[0] + x);
+                const auto py = static_cast<float>(cells.lo[1] + y);
+                const auto pz = static_cast<float>(cells.lo[2] + z);
+                std::array<float, 3>* out = mesh.vertices.data() + next;
+                // The vertex is the edge midpoint, computed as the former full-grid loop did (same floats).
+                for (int t = 1; t <= tet::kEdgeTypeCount; ++t)
+                    if ((crossed >> t) & 1)
+                        *out++ = {px + 0.5f * static_cast<float>(t & 1), py + 0.5f * static_cast<float>((t >> 1) & 1),
+                                  pz + 0.5f * static_cast<float>((t >> 2) & 1)};
+            }
+            next += static_cast<uint32_t>(std::popcount(static_cast<unsigned>(crossed)));
+        }
+    }
+    return next;
+}
+
+struct Layer {
+    std::vector<uint8_t> codes;
+    std::vector<uint32_t> first_ids;
+};
+
+// Writes the triangles of cell layer z from triangle index `first`; `layers` holds layers z and z + 1.
+void emitLayer(const CellBox& cells, int64_t z, const std::array<Layer, 2>& layers, size_t first, TriangleMesh& mesh)
+{
+    const int64_t cx = cells.count[0];
+    const Layer& layer = layers[z & 1];
+    std::array<uint32_t, 3>* out = mesh.triangles.data() + first;
+    for (int64_t y = 0; y < cells.count[1]; ++y)
+        for (int64_t x = 0; x < cx; ++x) {
+            const int code = layer.codes[y * cx + x];
+            if (code == 0 || code == 0xff) continue;
+            for (int t = 0; t < tet::kTetrahedronCount; ++t) {
+                int m = 0;
+                for (int i = 0; i < 4; ++i) m |= ((code >> tet::kTetCorners[t][i]) & 1) << i;
+                const tet::TetCase& tet_case = tet::kCases[t][m];
+                for (int k = 0; k < tet_case.triangle_count; ++k) {
+                    std::array<uint32_t, 3>& triangle = *out++;
+                    for (int v = 0; v < 3; ++v) {
+                        const uint8_t edge = tet_case.triangles[k][v];
+                        const int p = tet::edgeCorner(edge);
+                        const Layer& owner_layer = layers[(z + ((p >> 2) & 1)) & 1];
+                        const size_t owner = static_cast<size_t>((y + ((p >> 1) & 1)) * cx + x + (p & 1));
+                        const unsigned below = (1u << tet::edgeType(edge)) - 1;  // the owner's earlier edge types
+                        triangle[v] = owner_layer.first_ids[owner] +
+                                      static_cast<uint32_t>(std::popcount(kCodeTables.crossed[owner_layer.codes[owner]] & below));
+                    }
+                }
+            }
+        }
 }
 
 }  // namespace
 
 TriangleMesh extractMarchingTetrahedra(const BinaryMask& mask, const Progress& progress)
 {
-    const PaddedMask padded = padMask(mask);
-    const int64_t px = padded.dims[0];
-    const int64_t slice = px * padded.dims[1];
-    // Cells are the cubes whose corner 0 is a padded point with every coordinate below the last.
-    const int64_t cx = padded.dims[0] - 1;
-    const int64_t cy = padded.dims[1] - 1;
-    const int64_t cz = padded.dims[2] - 1;
-    const size_t layer_slots = static_cast<size_t>(cx * cy * 8);
-    // Vertex ids of the edges owned by two consecutive cell layers (slot = cell * 8 + edge type).
-    std::array<std::vector<uint32_t>, 2> ids{std::vector<uint32_t>(layer_slots), std::vector<uint32_t>(layer_slots)};
-    const size_t layer_cells = static_cast<size_t>(cx * cy);
-    std::array<std::vector<uint8_t>, 2> codes{std::vector<uint8_t>(layer_cells), std::vector<uint8_t>(layer_cells)};
+    progress.report("surface", 0.0);
     TriangleMesh mesh;
+    CellBox cells;
+    if (!surfaceCells(mask, cells)) {
+        progress.report("surface", 1.0);
+        return mesh;
+    }
+    const int64_t cz = cells.count[2];
+    const auto layer_cells = static_cast<size_t>(cells.count[0] * cells.count[1]);
 
-    auto numberLayer = [&](int64_t z) {
-        uint32_t* layer_ids = ids[z & 1].data();
-        uint8_t* layer_codes = codes[z & 1].data();
-        for (int64_t y = 0; y < cy; ++y) {
-            rowCodes(padded.data.data() + z * slice + y * px, cx, px, slice, layer_codes + y * cx);
-            for (int64_t x = 0; x < cx; ++x) {
-                const int code = layer_codes[y * cx + x];
-                if (code == 0 || code == 0xff) continue;
-                uint32_t* slot = layer_ids + (y * cx + x) * 8;
-                for (int t = 1; t <= tet::kEdgeTypeCount; ++t) {
-                    if (((code >> t) & 1) == (code & 1)) continue;
-                    slot[t] = static_cast<uint32_t>(mesh.vertices.size());
-                    // Padded point (x,y,z) is voxel (x-1, y-1, z-1); the vertex is the edge midpoint.
-                    mesh.vertices.push_back({static_cast<float>(x - 1) + 0.5f * static_cast<float>(t & 1),
-                                             static_cast<float>(y - 1) + 0.5f * static_cast<float>((t >> 1) & 1),
-                                             static_cast<float>(z - 1) + 0.5f * static_cast<float>((t >> 2) & 1)});
-                }
-            }
-        }
-    };
-
-    auto emitLayer = [&](int64_t z) {
-        const uint8_t* layer_codes = codes[z & 1].data();
-        for (int64_t y = 0; y < cy; ++y)
-            for (int64_t x = 0; x < cx; ++x) {
-                const int code = layer_codes[y * cx + x];
-                if (code == 0 || code == 0xff) continue;
-                for (int t = 0; t < tet::kTetrahedronCount; ++t) {
-                    int m = 0;
-                    for (int i = 0; i < 4; ++i) m |= ((code >> tet::kTetCorners[t][i]) & 1) << i;
-                    const tet::TetCase& tet_case = tet::kCases[t][m];
-                    for (int k = 0; k < tet_case.triangle_count; ++k) {
-                        std::array<uint32_t, 3> triangle{};
-                        for (int v = 0; v < 3; ++v) {
-                            const uint8_t edge = tet_case.triangles[k][v];
-                            const int p = tet::edgeCorner(edge);
-                            const int64_t ox = x + (p & 1);
-                            const int64_t oy = y + ((p >> 1) & 1);
-                            const int64_t oz = z + ((p >> 2) & 1);
-                            triangle[v] = ids[oz & 1][(oy * cx + ox) * 8 + tet::edgeType(edge)];
-                        }
-                        mesh.triangles.push_back(triangle);
+    // Pass 1, count: vertices and triangles per cell layer, on all cores.
+    std::vector<uint32_t> layer_vertices(static_cast<size_t>(cz) + 1, 0);
+    std::vector<uint64_t> layer_triangles(static_cast<size_t>(cz) + 1, 0);
+    parallelFor(
+        cz,
+        [&](int64_t z_begin, int64_t z_end) {
+            std::vector<uint8_t> lines;
+            std::vector<uint8_t> codes(static_cast<size_t>(cells.count[0]));
+            for (int64_t z = z_begin; z < z_end && !progress.cancelled(); ++z) {
+                uint32_t vertices = 0;
+                uint64_t triangles = 0;
+                for (int64_t y = 0; y < cells.count[1]; ++y) {
+                    rowCodes(mask, cells, y, z, lines, codes.data());
+                    for (const uint8_t code : codes) {
+                        vertices += static_cast<uint32_t>(std::popcount(static_cast<unsigned>(kCodeTables.crossed[code])));
+                        triangles += kCodeTables.triangles[code];
                     }
                 }
+                layer_vertices[static_cast<size_t>(z) + 1] = vertices;
+                layer_triangles[static_cast<size_t>(z) + 1] = triangles;
             }
-    };
+        },
+        4);
+    progress.report("surface", 0.3);
 
-    numberLayer(0);
-    for (int64_t z = 0; z < cz; ++z) {
-        if ((z & 7) == 0) progress.report("surface", static_cast<double>(z) / static_cast<double>(cz));
-        if (z + 1 < cz) numberLayer(z + 1);
-        emitLayer(z);
+    // Prefix sums: where each layer's vertices and triangles start.
+    for (size_t z = 1; z < layer_vertices.size(); ++z) {
+        layer_vertices[z] += layer_vertices[z - 1];
+        layer_triangles[z] += layer_triangles[z - 1];
     }
+    mesh.vertices.resize(layer_vertices.back());
+    mesh.triangles.resize(layer_triangles.back());
+    progress.report("surface", 0.4);
+
+    // Pass 2, generate: each z slab numbers its layers from the counted offsets (and the next slab's first
+    // layer without writing it), so the output is the single-threaded one, byte for byte.
+    parallelFor(
+        cz,
+        [&](int64_t z_begin, int64_t z_end) {
+            std::vector<uint8_t> lines;
+            std::array<Layer, 2> layers;
+            for (Layer& layer : layers) {
+                layer.codes.resize(layer_cells);
+                layer.first_ids.resize(layer_cells);
+            }
+            auto number = [&](int64_t z, bool write) {
+                numberLayer(mask, cells, z, layer_vertices[static_cast<size_t>(z)], write, lines,
+                            layers[z & 1].codes.data(), layers[z & 1].first_ids.data(), mesh);
+            };
+            number(z_begin, true);
+            for (int64_t z = z_begin; z < z_end && !progress.cancelled(); ++z) {
+                if (z + 1 < cz) number(z + 1, z + 1 < z_end);
+                emitLayer(cells, z, layers, static_cast<size_t>(layer_triangles[static_cast<size_t>(z)]), mesh);
+            }
+        },
+        4);
     progress.report("surface", 1.0);
     return mesh;
 }
