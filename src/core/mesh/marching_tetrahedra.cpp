@@ -38,9 +38,11 @@ constexpr CodeTables kCodeTables = makeCodeTables();
 
 // The cells that can hold surface: cube corner 0 at mask point (lo + c) for c in [0, count) per axis, i.e.
 // the set voxels' bounding box grown by one point below. Every other cell of the padded grid has code 0.
+// Per mask row, the extent of its set voxels bounds the cells of a cell row that can be non-zero.
 struct CellBox {
     std::array<int64_t, 3> lo{};
     std::array<int64_t, 3> count{};
+    std::vector<std::array<int32_t, 2>> extents;  ///< per mask row: first and last set x; first > last if none
 };
 
 int64_t firstNonZero(const uint8_t* row, int64_t n)
@@ -70,6 +72,7 @@ bool surfaceCells(const BinaryMask& mask, CellBox& cells)
 {
     std::array<int64_t, 3> lo{mask.dims[0], mask.dims[1], mask.dims[2]};
     std::array<int64_t, 3> hi{-1, -1, -1};
+    cells.extents.assign(static_cast<size_t>(mask.dims[1] * mask.dims[2]), {1, 0});
     std::mutex merge;
     parallelFor(
         mask.dims[2],
@@ -81,8 +84,11 @@ bool surfaceCells(const BinaryMask& mask, CellBox& cells)
                     const uint8_t* row = mask.data.data() + mask.index(0, y, z);
                     const int64_t first = firstNonZero(row, mask.dims[0]);
                     if (first == mask.dims[0]) continue;
+                    const int64_t last = lastNonZero(row, mask.dims[0]);
+                    cells.extents[static_cast<size_t>(z * mask.dims[1] + y)] = {static_cast<int32_t>(first),
+                                                                               static_cast<int32_t>(last)};
                     l = {std::min(l[0], first), std::min(l[1], y), std::min(l[2], z)};
-                    h = {std::max(h[0], lastNonZero(row, mask.dims[0])), std::max(h[1], y), std::max(h[2], z)};
+                    h = {std::max(h[0], last), std::max(h[1], y), std::max(h[2], z)};
                 }
             const std::lock_guard lock(merge);
             for (int a = 0; a < 3; ++a) {
@@ -99,44 +105,74 @@ bool surfaceCells(const BinaryMask& mask, CellBox& cells)
     return true;
 }
 
-// Cube codes of one row of cells (cell row y, layer z of the box). The four mask rows the cubes touch are
-// copied, zero-padded to the box, into `lines`; moving one cell along x, the corners with x-bit 0 are the
-// previous cube's corners with x-bit 1, so each cell loads only four values.
-void rowCodes(const BinaryMask& mask, const CellBox& cells, int64_t y, int64_t z, std::vector<uint8_t>& lines,
-              uint8_t* codes)
+// Cube codes of one row of cells (cell row y, layer z of the box), 0 outside the returned cell range
+// [begin, end). The four mask rows the cubes touch are copied, zero-padded, into `lines` over their joint
+// extent; moving one cell along x, the corners with x-bit 0 are the previous cube's corners with x-bit 1,
+// so each cell loads only four values.
+std::pair<int64_t, int64_t> rowCodes(const BinaryMask& mask, const CellBox& cells, int64_t y, int64_t z,
+                                     std::vector<uint8_t>& lines, uint8_t* codes)
 {
-    const int64_t width = cells.count[0] + 1;
-    lines.assign(static_cast<size_t>(4 * width), 0);
+    int64_t first = mask.dims[0];
+    int64_t last = -1;
+    std::array<int64_t, 4> rows{-1, -1, -1, -1};
     for (int k = 0; k < 4; ++k) {
         const int64_t my = cells.lo[1] + y + (k & 1);
         const int64_t mz = cells.lo[2] + z + (k >> 1);
         if (my < 0 || my >= mask.dims[1] || mz < 0 || mz >= mask.dims[2]) continue;
-        const int64_t x0 = std::max<int64_t>(0, cells.lo[0]);
-        const int64_t x1 = std::min(mask.dims[0], cells.lo[0] + width);
-        std::memcpy(lines.data() + k * width + (x0 - cells.lo[0]), mask.data.data() + mask.index(x0, my, mz),
-                    static_cast<size_t>(x1 - x0));
+        const int64_t r = mz * mask.dims[1] + my;
+        const auto& extent = cells.extents[static_cast<size_t>(r)];
+        if (extent[0] > extent[1]) continue;
+        rows[k] = r;
+        first = std::min<int64_t>(first, extent[0]);
+        last = std::max<int64_t>(last, extent[1]);
     }
+    const int64_t cx = cells.count[0];
+    if (last < 0) {
+        std::memset(codes, 0, static_cast<size_t>(cx));
+        return {0, 0};
+    }
+    // Points first - 1 .. last + 1 (local 0 .. width - 1); cells with corner 0 at first - 1 .. last.
+    const int64_t width = last - first + 3;
+    lines.assign(static_cast<size_t>(4 * width), 0);
+    for (int k = 0; k < 4; ++k)
+        if (rows[k] >= 0)
+            std::memcpy(lines.data() + k * width + 1, mask.data.data() + static_cast<size_t>(rows[k] * mask.dims[0] + first),
+                        static_cast<size_t>(last - first + 1));
     const uint8_t* p = lines.data();
-    auto high = [&](int64_t x) {
-        return (p[x] << 1) | (p[width + x] << 3) | (p[2 * width + x] << 5) | (p[3 * width + x] << 7);
+    auto high = [&](int64_t i) {
+        return (p[i] << 1) | (p[width + i] << 3) | (p[2 * width + i] << 5) | (p[3 * width + i] << 7);
     };
+    const int64_t begin = first - 1 - cells.lo[0];
+    const int64_t end = last + 1 - cells.lo[0];
+    std::memset(codes, 0, static_cast<size_t>(begin));
+    std::memset(codes + end, 0, static_cast<size_t>(cx - end));
     int code = high(0);  // as if the previous cube's x-bit-1 corners were the row's first points
-    for (int64_t x = 0; x < cells.count[0]; ++x) {
-        code = ((code >> 1) & 0x55) | high(x + 1);
-        codes[x] = static_cast<uint8_t>(code);
+    for (int64_t i = 0; i < end - begin; ++i) {
+        code = ((code >> 1) & 0x55) | high(i + 1);
+        codes[begin + i] = static_cast<uint8_t>(code);
     }
+    return {begin, end};
 }
 
 // Codes of one cell layer, and the id of each cell's first vertex (ids numbered from first_vertex in cell
 // order, within a cell by edge type); writes the vertices when `write` is set. Returns the next free id.
+struct Layer {
+    std::vector<uint8_t> codes;
+    std::vector<uint32_t> first_ids;  ///< valid inside each row's range
+    std::vector<std::pair<int64_t, int64_t>> ranges;  ///< per cell row: the cells that may be non-zero
+};
+
 uint32_t numberLayer(const BinaryMask& mask, const CellBox& cells, int64_t z, uint32_t first_vertex, bool write,
-                     std::vector<uint8_t>& lines, uint8_t* codes, uint32_t* first_ids, TriangleMesh& mesh)
+                     std::vector<uint8_t>& lines, Layer& layer, TriangleMesh& mesh)
 {
     uint32_t next = first_vertex;
     const int64_t cx = cells.count[0];
+    uint8_t* codes = layer.codes.data();
+    uint32_t* first_ids = layer.first_ids.data();
     for (int64_t y = 0; y < cells.count[1]; ++y) {
-        rowCodes(mask, cells, y, z, lines, codes + y * cx);
-        for (int64_t x = 0; x < cx; ++x) {
+        const auto range = rowCodes(mask, cells, y, z, lines, codes + y * cx);
+        layer.ranges[static_cast<size_t>(y)] = range;
+        for (int64_t x = range.first; x < range.second; ++x) {
             const int code = codes[y * cx + x];
             first_ids[y * cx + x] = next;
             if (code == 0 || code == 0xff) continue;
@@ -158,11 +194,6 @@ uint32_t numberLayer(const BinaryMask& mask, const CellBox& cells, int64_t z, ui
     return next;
 }
 
-struct Layer {
-    std::vector<uint8_t> codes;
-    std::vector<uint32_t> first_ids;
-};
-
 // Writes the triangles of cell layer z from triangle index `first`; `layers` holds layers z and z + 1.
 void emitLayer(const CellBox& cells, int64_t z, const std::array<Layer, 2>& layers, size_t first, TriangleMesh& mesh)
 {
@@ -170,7 +201,7 @@ void emitLayer(const CellBox& cells, int64_t z, const std::array<Layer, 2>& laye
     const Layer& layer = layers[z & 1];
     std::array<uint32_t, 3>* out = mesh.triangles.data() + first;
     for (int64_t y = 0; y < cells.count[1]; ++y)
-        for (int64_t x = 0; x < cx; ++x) {
+        for (int64_t x = layer.ranges[static_cast<size_t>(y)].first; x < layer.ranges[static_cast<size_t>(y)].second; ++x) {
             const int code = layer.codes[y * cx + x];
             if (code == 0 || code == 0xff) continue;
             for (int t = 0; t < tet::kTetrahedronCount; ++t) {
@@ -219,8 +250,9 @@ TriangleMesh extractMarchingTetrahedra(const BinaryMask& mask, const Progress& p
                 uint32_t vertices = 0;
                 uint64_t triangles = 0;
                 for (int64_t y = 0; y < cells.count[1]; ++y) {
-                    rowCodes(mask, cells, y, z, lines, codes.data());
-                    for (const uint8_t code : codes) {
+                    const auto range = rowCodes(mask, cells, y, z, lines, codes.data());
+                    for (int64_t x = range.first; x < range.second; ++x) {
+                        const uint8_t code = codes[static_cast<size_t>(x)];
                         vertices += static_cast<uint32_t>(std::popcount(static_cast<unsigned>(kCodeTables.crossed[code])));
                         triangles += kCodeTables.triangles[code];
                     }
@@ -251,10 +283,10 @@ TriangleMesh extractMarchingTetrahedra(const BinaryMask& mask, const Progress& p
             for (Layer& layer : layers) {
                 layer.codes.resize(layer_cells);
                 layer.first_ids.resize(layer_cells);
+                layer.ranges.resize(static_cast<size_t>(cells.count[1]));
             }
             auto number = [&](int64_t z, bool write) {
-                numberLayer(mask, cells, z, layer_vertices[static_cast<size_t>(z)], write, lines,
-                            layers[z & 1].codes.data(), layers[z & 1].first_ids.data(), mesh);
+                numberLayer(mask, cells, z, layer_vertices[static_cast<size_t>(z)], write, lines, layers[z & 1], mesh);
             };
             number(z_begin, true);
             for (int64_t z = z_begin; z < z_end && !progress.cancelled(); ++z) {
