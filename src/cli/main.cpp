@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/cli_options.h"
+#include "core/conversion_memory.h"
 #include "core/error.h"
 #include "core/pipeline.h"
 #include "core/segmentation/threshold.h"
@@ -79,6 +80,26 @@ void printGeometry(const fp::Volume& volume)
                 volume.mirrored() ? " (direction matrix mirrors space; normals are corrected)" : "");
 }
 
+// Bytes per sample of the file's type ("uint8", "int16 big endian", "float32", ...).
+int64_t sourceSampleBytes(const std::string& type)
+{
+    if (type.find("64") != std::string::npos) return 8;
+    if (type.find("32") != std::string::npos) return 4;
+    if (type.find("16") != std::string::npos) return 2;
+    return 1;
+}
+
+void printMemoryEstimate(const fp::Volume& volume)
+{
+    const fp::ConversionMemory m =
+        fp::estimateConversionMemory(volume.dims, sourceSampleBytes(volume.mapping.source_type));
+    auto mb = [](int64_t bytes) { return static_cast<double>(bytes) / 1e6; };
+    std::printf("memory to convert: about %.0f MB at the peak (volume %.0f MB, mask %.0f MB, segmentation %.0f MB; "
+                "for a mesh of ~%.2f M triangles: %.0f MB + %.0f MB for smoothing, check and write)\n",
+                mb(m.peakBytes()), mb(m.volume_bytes), mb(m.mask_bytes), mb(m.segmentation_bytes),
+                static_cast<double>(m.expected_triangles) / 1e6, mb(m.mesh_bytes), mb(m.mesh_stage_bytes));
+}
+
 int runInfo(const fp::cli::CliOptions& options, const fp::Progress& progress)
 {
     const fp::Volume volume = fp::readVolume(options.input, options.read, progress);
@@ -94,6 +115,7 @@ int runInfo(const fp::cli::CliOptions& options, const fp::Progress& progress)
     std::printf("suggested threshold (Otsu, non-zero voxels): %d", t);
     if (!volume.mapping.identity()) std::printf(" (file value %.6g)", volume.mapping.toSource(t));
     std::printf("\n");
+    printMemoryEstimate(volume);
     return fp::cli::kExitOk;
 }
 

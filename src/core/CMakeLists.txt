@@ -12,6 +12,7 @@ add_library(fetalprint_core STATIC
   io/atomic_file.cpp
   io/stl.cpp
   pipeline.cpp
+  conversion_memory.cpp
   io/kretz_reader.cpp
   io/header_text.cpp
   io/data_file.cpp

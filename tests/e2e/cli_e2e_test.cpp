@@ -91,6 +91,7 @@ TEST(CliEndToEnd, InfoPrintsGeometryAndSuggestedThreshold)
     EXPECT_NE(r.output.find("dimensions:"), std::string::npos);
     EXPECT_NE(r.output.find("suggested threshold"), std::string::npos);
     EXPECT_NE(r.output.find("p50="), std::string::npos);
+    EXPECT_NE(r.output.find("memory to convert: about "), std::string::npos);
 }
 
 TEST(CliEndToEnd, ExitCodesDistinguishUsageInputAndOutputErrors)
