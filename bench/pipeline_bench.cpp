@@ -11,6 +11,8 @@
 #include "core/mesh/smoothing.h"
 #include "core/io/stl.h"
 #include "core/segmentation/threshold.h"
+#include "core/io/metaimage_writer.h"
+#include "core/io/volume_reader.h"
 #include "phantom/fetal_phantom.h"
 
 namespace {
@@ -45,6 +47,17 @@ const fp::TriangleMesh& surface(int64_t size)
         it = cache.emplace(size, std::move(mesh)).first;
     }
     return it->second;
+}
+
+// Reading the phantom from an uncompressed .mha (range(1) = 1: zlib-compressed), from the page cache.
+void BM_ReadMetaImage(benchmark::State& state)
+{
+    const bool compress = state.range(1) != 0;
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("fetalprint-bench-" + std::to_string(state.range(0)) + (compress ? "-zlib" : "-raw") + ".mha");
+    fp::writeMetaImage(path, phantom(state.range(0)).volume, compress);
+    for (auto _ : state) benchmark::DoNotOptimize(fp::readVolume(path).voxels.data());
+    std::filesystem::remove(path);
 }
 
 void BM_Threshold(benchmark::State& state)
@@ -139,6 +152,7 @@ void BM_WholePipeline(benchmark::State& state)
 constexpr auto kLaplacian = static_cast<int64_t>(fp::SmoothingMethod::Laplacian);
 constexpr auto kTaubin = static_cast<int64_t>(fp::SmoothingMethod::Taubin);
 
+BENCHMARK(BM_ReadMetaImage)->Args({300, 0})->Args({300, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Threshold)->Arg(128)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Components)->Args({128, 0})->Args({300, 0})->Args({300, 32})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FillCavities)->Arg(300)->Unit(benchmark::kMillisecond);
