@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/huge_pages.h"
+
 namespace fp {
 
 struct BinaryMask {
@@ -12,9 +14,9 @@ struct BinaryMask {
     std::vector<uint8_t> data;  ///< 0 or 1, x fastest, dims[0] * dims[1] * dims[2] values
 
     BinaryMask() = default;
-    explicit BinaryMask(std::array<int64_t, 3> d)
-        : dims(d), data(static_cast<size_t>(d[0] * d[1] * d[2]), 0)
+    explicit BinaryMask(std::array<int64_t, 3> d) : dims(d)
     {
+        resizeOnHugePages(data, static_cast<size_t>(d[0] * d[1] * d[2]));
     }
     int64_t voxelCount() const { return dims[0] * dims[1] * dims[2]; }
     size_t index(int64_t x, int64_t y, int64_t z) const

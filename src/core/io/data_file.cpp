@@ -4,6 +4,7 @@
 #include <array>
 
 #include "core/error.h"
+#include "core/huge_pages.h"
 #include "core/io/inflate.h"
 
 namespace fp {
@@ -39,7 +40,8 @@ std::vector<uint8_t> readRaw(std::ifstream& in, const DataFile& data, uint64_t o
         throw InputError(file, data.field,
                          "the data is short: expected " + std::to_string(size) + " bytes at offset " +
                              std::to_string(offset) + ", but the file has " + std::to_string(file_size) + " bytes");
-    std::vector<uint8_t> bytes(size);
+    std::vector<uint8_t> bytes;
+    resizeOnHugePages(bytes, size);
     in.seekg(static_cast<std::streamoff>(offset));
     for (size_t done = 0; done < size;) {
         progress.report("read", 0.5 * static_cast<double>(done) / static_cast<double>(size));
