@@ -11,6 +11,8 @@
 #include "core/mesh/smoothing.h"
 #include "core/io/stl.h"
 #include "core/segmentation/threshold.h"
+#include "core/io/metaimage_writer.h"
+#include "core/io/volume_reader.h"
 #include "phantom/fetal_phantom.h"
 
 namespace {
@@ -47,6 +49,17 @@ const fp::TriangleMesh& surface(int64_t size)
     return it->second;
 }
 
+// Reading the phantom from an uncompressed .mha (range(1) = 1: zlib-compressed), from the page cache.
+void BM_ReadMetaImage(benchmark::State& state)
+{
+    const bool compress = state.range(1) != 0;
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("fetalprint-bench-" + std::to_string(state.range(0)) + (compress ? "-zlib" : "-raw") + ".mha");
+    fp::writeMetaImage(path, phantom(state.range(0)).volume, compress);
+    for (auto _ : state) benchmark::DoNotOptimize(fp::readVolume(path).voxels.data());
+    std::filesystem::remove(path);
+}
+
 void BM_Threshold(benchmark::State& state)
 {
     const auto& p = phantom(state.range(0));
@@ -81,6 +94,17 @@ void BM_FillCavities(benchmark::State& state)
         state.ResumeTiming();
         benchmark::DoNotOptimize(fp::fillCavities(work));
     }
+}
+
+// Threshold + largest component + cavity fill in one fused call (what segmentPrintMask() runs).
+void BM_SegmentLargestComponent(benchmark::State& state)
+{
+    const auto& p = phantom(state.range(0));
+    const uint8_t threshold = state.range(1) == 0 ? p.suggested_threshold : static_cast<uint8_t>(state.range(1));
+    int64_t kept = 0;
+    for (auto _ : state)
+        kept = fp::segmentLargestComponent(p.volume, threshold, fp::Connectivity::Six, true).components.kept_voxels;
+    state.counters["kept"] = static_cast<double>(kept);
 }
 
 void BM_MarchingTetrahedra(benchmark::State& state)
@@ -128,9 +152,11 @@ void BM_WholePipeline(benchmark::State& state)
 constexpr auto kLaplacian = static_cast<int64_t>(fp::SmoothingMethod::Laplacian);
 constexpr auto kTaubin = static_cast<int64_t>(fp::SmoothingMethod::Taubin);
 
+BENCHMARK(BM_ReadMetaImage)->Args({300, 0})->Args({300, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Threshold)->Arg(128)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Components)->Args({128, 0})->Args({300, 0})->Args({300, 32})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FillCavities)->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SegmentLargestComponent)->Args({300, 0})->Args({300, 32})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MarchingTetrahedra)->Arg(128)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Smoothing)->Args({300, kLaplacian})->Args({300, kTaubin})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MeshCheck)->Arg(300)->Unit(benchmark::kMillisecond);

@@ -5,6 +5,7 @@ add_library(fetalprint_core STATIC
   volume.cpp
   segmentation/threshold.cpp
   segmentation/connected_components.cpp
+  segmentation/mask_runs.cpp
   mesh/marching_tetrahedra.cpp
   mesh/mesh_check.cpp
   mesh/smoothing.cpp
@@ -12,6 +13,7 @@ add_library(fetalprint_core STATIC
   io/stl.cpp
   pipeline.cpp
   stage.cpp
+  conversion_memory.cpp
   io/kretz_reader.cpp
   io/header_text.cpp
   io/data_file.cpp
