@@ -16,6 +16,7 @@ add_executable(fetalprint_core_tests
   core/mesh/marching_tetrahedra_test.cpp
   core/mesh/mesh_check_test.cpp
   core/mesh/smoothing_test.cpp
+  core/mesh/vertex_rings_test.cpp
   core/io/stl_test.cpp
   core/pipeline_test.cpp
   core/io/atomic_file_test.cpp

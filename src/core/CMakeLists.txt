@@ -8,6 +8,7 @@ add_library(fetalprint_core STATIC
   mesh/marching_tetrahedra.cpp
   mesh/mesh_check.cpp
   mesh/smoothing.cpp
+  mesh/vertex_rings.cpp
   io/atomic_file.cpp
   io/stl.cpp
   pipeline.cpp

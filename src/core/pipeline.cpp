@@ -211,13 +211,16 @@ MeshCheck exportPrintableStl(const std::filesystem::path& path, const TriangleMe
     AtomicFile file(path);
     writeStl(file, mesh, stlHeader(description), progress);
     file.finishWriting();
-    // Reports between the steps: on a large mesh each takes a good fraction of a second.
+    // The file as written is checked as a slicer reads it: welded by float32 position. When its facets are the
+    // mesh's triangles vertex for vertex and no two mesh vertices share a position, that weld is the mesh
+    // itself, so the mesh is checked without a second copy; otherwise the file is read back and welded.
     progress.report("verify", 0.0);
-    const TriangleMesh written = readStl(file.tempPath());
-    progress.report("verify", 0.25);
-    const TriangleMesh welded = weldByPosition(written);
+    std::vector<char> coincident;
+    const bool weld_is_the_mesh =
+        stlMatchesMesh(file.tempPath(), mesh, progress) && markCoincidentVertices(mesh.vertices, coincident) == 0;
+    coincident = {};
     progress.report("verify", 0.5);
-    const MeshCheck check = checkMesh(welded);
+    const MeshCheck check = weld_is_the_mesh ? checkMesh(mesh) : checkMesh(weldByPosition(readStl(file.tempPath())));
     progress.report("verify", 1.0);
     if (!check.printable())
         throw MeshCheckError(path.string(), "mesh check", "refusing to write a mesh a slicer cannot print: " +

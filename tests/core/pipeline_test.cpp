@@ -191,4 +191,30 @@ TEST(Pipeline, ProcessKilledWhileVerifyingALargeExportLeavesNoTraceAndTheOldFile
     expectKillDuringExportLeavesTheOldFile("verify", 0.0);
 }
 
+TEST(Pipeline, ExportReportsTheCheckOfTheFileAsASlicerWeldsIt)
+{
+    const fp::TriangleMesh& mesh = largeMesh();
+    fp::test::TempDir dir;
+    const fp::MeshCheck check = fp::exportPrintableStl(dir / "fetus.stl", mesh, "test");
+    const fp::MeshCheck slicer = fp::checkMesh(fp::weldByPosition(fp::readStl(dir / "fetus.stl")));
+    EXPECT_EQ(check.summary(), slicer.summary());
+    EXPECT_EQ(check.vertex_count, slicer.vertex_count);
+    EXPECT_EQ(check.edge_count, slicer.edge_count);
+    EXPECT_EQ(check.volume_mm3, slicer.volume_mm3);
+    EXPECT_EQ(check.area_mm2, slicer.area_mm2);
+}
+
+TEST(Pipeline, ExportWeldsTheFileWhenAnUnusedVertexSharesAPosition)
+{
+    // The shortcut (the file's weld is the mesh itself) does not apply; the file is welded and checked, and is fine.
+    fp::BinaryMask voxel({1, 1, 1});
+    voxel.data[0] = 1;
+    fp::TriangleMesh mesh = fp::extractMarchingTetrahedra(voxel);
+    mesh.vertices.push_back(mesh.vertices[0]);
+    fp::test::TempDir dir;
+    const fp::MeshCheck check = fp::exportPrintableStl(dir / "m.stl", mesh, "");
+    EXPECT_TRUE(check.printable());
+    EXPECT_EQ(check.vertex_count, static_cast<int64_t>(mesh.vertices.size()) - 1);
+}
+
 }  // namespace

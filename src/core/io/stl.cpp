@@ -1,12 +1,20 @@
 #include "core/io/stl.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
+#include <bit>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <vector>
 
 #include "core/error.h"
+#include "core/parallel_for.h"
 
 namespace fp {
 namespace {
@@ -14,18 +22,32 @@ namespace {
 constexpr size_t kHeaderBytes = 80;
 constexpr size_t kFacetBytes = 50;
 
-void putFloat(uint8_t* out, float value)
+uint32_t canonicalBits(float value)
 {
     if (value == 0.0f) value = 0.0f;  // -0.0 → +0.0
     uint32_t bits = 0;
     std::memcpy(&bits, &value, 4);
-    for (int i = 0; i < 4; ++i) out[i] = static_cast<uint8_t>(bits >> (8 * i));
+    return bits;
+}
+
+void putFloat(uint8_t* out, float value)
+{
+    const uint32_t bits = canonicalBits(value);
+    if constexpr (std::endian::native == std::endian::little) std::memcpy(out, &bits, 4);
+    else
+        for (int i = 0; i < 4; ++i) out[i] = static_cast<uint8_t>(bits >> (8 * i));
+}
+
+uint32_t getBits(const uint8_t* in)
+{
+    uint32_t bits = 0;
+    for (int i = 0; i < 4; ++i) bits |= uint32_t{in[i]} << (8 * i);
+    return bits;
 }
 
 float getFloat(const uint8_t* in)
 {
-    uint32_t bits = 0;
-    for (int i = 0; i < 4; ++i) bits |= uint32_t{in[i]} << (8 * i);
+    const uint32_t bits = getBits(in);
     float value = 0.0f;
     std::memcpy(&value, &bits, 4);
     return value;
@@ -41,6 +63,37 @@ std::array<float, 3> facetNormal(const std::array<float, 3>& p, const std::array
     if (length == 0.0) return {0, 0, 0};
     return {float(n[0] / length), float(n[1] / length), float(n[2] / length)};
 }
+
+void serialiseFacets(const TriangleMesh& mesh, size_t first, size_t last, uint8_t* out)
+{
+    for (size_t f = first; f < last; ++f, out += kFacetBytes) {
+        const auto& t = mesh.triangles[f];
+        const auto n = facetNormal(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+        for (int a = 0; a < 3; ++a) putFloat(out + 4 * a, n[a]);
+        for (int v = 0; v < 3; ++v)
+            for (int a = 0; a < 3; ++a) putFloat(out + 12 + 12 * v + 4 * a, mesh.vertices[t[v]][a]);
+        out[48] = 0;
+        out[49] = 0;
+    }
+}
+
+// Facets per group: serialised (or compared) on all cores, then written (or read) at once; progress between.
+constexpr size_t kFacetsPerGroup = size_t{1} << 16;
+
+// Reads exactly size bytes at offset; false on error or end of file.
+bool readAt(int fd, uint8_t* out, size_t size, uint64_t offset)
+{
+    while (size > 0) {
+        const ssize_t got = ::pread(fd, out, size, static_cast<off_t>(offset));
+        if (got < 0 && errno == EINTR) continue;
+        if (got <= 0) return false;
+        out += got;
+        size -= static_cast<size_t>(got);
+        offset += static_cast<uint64_t>(got);
+    }
+    return true;
+}
+
 
 }  // namespace
 
@@ -60,22 +113,16 @@ void writeStl(AtomicFile& file, const TriangleMesh& mesh, const std::string& hea
     const auto count = static_cast<uint32_t>(mesh.triangles.size());
     const uint8_t count_bytes[4] = {uint8_t(count), uint8_t(count >> 8), uint8_t(count >> 16), uint8_t(count >> 24)};
     file.write(count_bytes, 4);
-    constexpr size_t kFacetsPerChunk = 8192;
-    std::vector<uint8_t> chunk(kFacetsPerChunk * kFacetBytes);
-    for (size_t first = 0; first < mesh.triangles.size(); first += kFacetsPerChunk) {
-        progress.report("write", static_cast<double>(first) / static_cast<double>(mesh.triangles.size()));
-        const size_t last = std::min(mesh.triangles.size(), first + kFacetsPerChunk);
-        uint8_t* out = chunk.data();
-        for (size_t f = first; f < last; ++f, out += kFacetBytes) {
-            const auto& t = mesh.triangles[f];
-            const auto n = facetNormal(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
-            for (int a = 0; a < 3; ++a) putFloat(out + 4 * a, n[a]);
-            for (int v = 0; v < 3; ++v)
-                for (int a = 0; a < 3; ++a) putFloat(out + 12 + 12 * v + 4 * a, mesh.vertices[t[v]][a]);
-            out[48] = 0;
-            out[49] = 0;
-        }
-        file.write(chunk.data(), (last - first) * kFacetBytes);
+    const size_t total = mesh.triangles.size();
+    std::vector<uint8_t> buffer(std::min(total, kFacetsPerGroup) * kFacetBytes);
+    for (size_t first = 0; first < total; first += kFacetsPerGroup) {
+        progress.report("write", static_cast<double>(first) / static_cast<double>(total));
+        const size_t last = std::min(total, first + kFacetsPerGroup);
+        parallelFor(static_cast<int64_t>(last - first), [&](int64_t begin, int64_t end) {
+            serialiseFacets(mesh, first + static_cast<size_t>(begin), first + static_cast<size_t>(end),
+                            buffer.data() + static_cast<size_t>(begin) * kFacetBytes);
+        });
+        file.write(buffer.data(), (last - first) * kFacetBytes);
     }
     progress.report("write", 1.0);
 }
@@ -86,6 +133,44 @@ void writeStl(const std::filesystem::path& path, const TriangleMesh& mesh, const
     AtomicFile file(path);
     writeStl(file, mesh, header, progress);
     file.commit();
+}
+
+bool stlMatchesMesh(const std::filesystem::path& path, const TriangleMesh& mesh, const Progress& progress)
+{
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return false;
+    struct Closer {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{fd};
+    const size_t total = mesh.triangles.size();
+    struct stat info{};
+    uint8_t head[kHeaderBytes + 4];
+    if (::fstat(fd, &info) != 0 || static_cast<uint64_t>(info.st_size) != kHeaderBytes + 4 + uint64_t{total} * kFacetBytes ||
+        !readAt(fd, head, sizeof head, 0) || getBits(head + kHeaderBytes) != total)
+        return false;
+    std::vector<uint8_t> buffer(std::min(total, kFacetsPerGroup) * kFacetBytes);
+    std::atomic<bool> same{true};
+    for (size_t first = 0; first < total && same; first += kFacetsPerGroup) {
+        progress.report("verify", 0.5 * static_cast<double>(first) / static_cast<double>(total));
+        const size_t last = std::min(total, first + kFacetsPerGroup);
+        parallelFor(static_cast<int64_t>(last - first), [&](int64_t begin, int64_t end) {
+            uint8_t* bytes = buffer.data() + static_cast<size_t>(begin) * kFacetBytes;
+            const size_t from = first + static_cast<size_t>(begin);
+            const size_t to = first + static_cast<size_t>(end);
+            if (!readAt(fd, bytes, (to - from) * kFacetBytes, kHeaderBytes + 4 + uint64_t{from} * kFacetBytes)) {
+                same = false;
+                return;
+            }
+            bool equal = true;
+            for (size_t f = from; f < to; ++f, bytes += kFacetBytes)
+                for (int v = 0; v < 3; ++v)
+                    for (int a = 0; a < 3; ++a)
+                        equal &= getBits(bytes + 12 + 12 * v + 4 * a) == canonicalBits(mesh.vertices[mesh.triangles[f][v]][a]);
+            if (!equal) same = false;
+        });
+    }
+    return same;
 }
 
 TriangleMesh readStl(const std::filesystem::path& path, std::string* header)

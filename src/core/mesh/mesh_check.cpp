@@ -1,74 +1,227 @@
 #include "core/mesh/mesh_check.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <mutex>
 #include <numeric>
 #include <vector>
+
+#include "core/mesh/vertex_rings.h"
+#include "core/parallel_for.h"
 
 namespace fp {
 namespace {
 
-struct DirectedEdge {
-    uint64_t key;  // (min << 32) | max
-    bool forward;  // traversed min → max
+// Area, volume and degenerate count of the triangles [begin, end), summed in triangle order.
+struct TriangleSums {
+    double area = 0.0;
+    double volume6 = 0.0;
+    int64_t degenerate = 0;
 };
 
-int64_t countNonManifoldVertices(const TriangleMesh& mesh, int64_t vertex_count)
+TriangleSums sumTriangles(const TriangleMesh& mesh, int64_t begin, int64_t end)
 {
-    // Vertex → triangles (CSR). A manifold vertex's triangles, linked through their shared edges, form one fan.
-    std::vector<uint32_t> start(static_cast<size_t>(vertex_count) + 1, 0);
-    for (const auto& t : mesh.triangles)
-        for (uint32_t v : t) ++start[v + 1];
-    std::partial_sum(start.begin(), start.end(), start.begin());
-    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-    std::vector<uint32_t> incident(start.back());
-    for (uint32_t f = 0; f < mesh.triangles.size(); ++f)
-        for (uint32_t v : mesh.triangles[f]) incident[fill[v]++] = f;
-
-    int64_t bad = 0;
-    std::vector<std::pair<uint32_t, uint32_t>> link;  // (next, prev) around v, one per incident triangle
-    std::vector<char> used;
-    for (int64_t v = 0; v < vertex_count; ++v) {
-        const uint32_t begin = start[v];
-        const uint32_t end = start[v + 1];
-        if (begin == end) continue;
-        link.clear();
-        for (uint32_t k = begin; k < end; ++k) {
-            const auto& t = mesh.triangles[incident[k]];
-            const int i = t[0] == v ? 0 : t[1] == v ? 1 : 2;
-            link.emplace_back(t[(i + 1) % 3], t[(i + 2) % 3]);
-        }
-        // Walk the fan from the first triangle: follow next → the triangle whose prev equals it.
-        used.assign(link.size(), 0);
-        size_t visited = 1;
-        used[0] = 1;
-        uint32_t current = link[0].first;
-        for (;;) {
-            size_t found = link.size();
-            for (size_t j = 0; j < link.size(); ++j)
-                if (!used[j] && link[j].second == current) {
-                    found = j;
-                    break;
-                }
-            if (found == link.size()) break;
-            used[found] = 1;
-            ++visited;
-            current = link[found].first;
-        }
-        if (visited != link.size()) ++bad;
+    TriangleSums sums;
+    for (int64_t f = begin; f < end; ++f) {
+        const auto& t = mesh.triangles[f];
+        const auto& p = mesh.vertices[t[0]];
+        const auto& q = mesh.vertices[t[1]];
+        const auto& r = mesh.vertices[t[2]];
+        const double u[3] = {double(q[0]) - p[0], double(q[1]) - p[1], double(q[2]) - p[2]};
+        const double w[3] = {double(r[0]) - p[0], double(r[1]) - p[1], double(r[2]) - p[2]};
+        const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+        const double twice_area = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        sums.area += 0.5 * twice_area;
+        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || twice_area == 0.0) ++sums.degenerate;
+        sums.volume6 += double(p[0]) * (double(q[1]) * r[2] - double(q[2]) * r[1]) -
+                        double(p[1]) * (double(q[0]) * r[2] - double(q[2]) * r[0]) +
+                        double(p[2]) * (double(q[0]) * r[1] - double(q[1]) * r[0]);
     }
-    return bad;
+    return sums;
 }
 
-uint32_t findRoot(std::vector<uint32_t>& parent, uint32_t v)
-{
-    while (parent[v] != v) {
-        parent[v] = parent[parent[v]];
-        v = parent[v];
+// What the per-vertex pass counts; merged across threads by addition, min and max (order-independent).
+struct VertexCounts {
+    int64_t vertices = 0;
+    int64_t edges = 0;
+    int64_t boundary = 0;
+    int64_t nonmanifold_edges = 0;
+    int64_t misoriented = 0;
+    int64_t nonmanifold_vertices = 0;
+    bool any = false;
+    std::array<float, 3> min{0, 0, 0};
+    std::array<float, 3> max{0, 0, 0};
+
+    void merge(const VertexCounts& other)
+    {
+        vertices += other.vertices;
+        edges += other.edges;
+        boundary += other.boundary;
+        nonmanifold_edges += other.nonmanifold_edges;
+        misoriented += other.misoriented;
+        nonmanifold_vertices += other.nonmanifold_vertices;
+        for (int a = 0; a < 3 && other.any; ++a) {
+            min[a] = any ? std::min(min[a], other.min[a]) : other.min[a];
+            max[a] = any ? std::max(max[a], other.max[a]) : other.max[a];
+        }
+        any = any || other.any;
     }
-    return v;
+};
+
+struct VertexScratch {
+    std::vector<uint64_t> edge_keys;                  // (other end << 1) | traversed low → high
+    std::vector<std::pair<uint32_t, uint32_t>> link;  // (next, prev) around v, one per incident corner
+    std::vector<char> used;
+};
+
+// The undirected edges whose lower end is v, each classified once: every directed edge a → b of the mesh is
+// listed at min(a, b), as v's outgoing edge (v → w, w >= v) or incoming edge (u → v, u > v).
+void classifyEdges(const TriangleMesh& mesh, const VertexRings& rings, uint32_t v, VertexScratch& scratch,
+                   VertexCounts& counts)
+{
+    auto& keys = scratch.edge_keys;
+    keys.clear();
+    for (uint32_t k = rings.start[v]; k < rings.start[v + 1]; ++k) {
+        const uint32_t c = rings.corners[k];
+        const auto& t = mesh.triangles[c / 3];
+        const uint32_t w = t[(c % 3 + 1) % 3];
+        const uint32_t u = t[(c % 3 + 2) % 3];
+        if (w >= v) keys.push_back((uint64_t{w} << 1) | (v < w ? 1u : 0u));
+        if (u > v) keys.push_back(uint64_t{u} << 1);
+    }
+    std::sort(keys.begin(), keys.end());
+    for (size_t i = 0; i < keys.size();) {
+        size_t j = i;
+        int forward = 0;
+        while (j < keys.size() && (keys[j] >> 1) == (keys[i] >> 1)) forward += static_cast<int>(keys[j++] & 1);
+        const size_t uses = j - i;
+        ++counts.edges;
+        if (uses == 1) ++counts.boundary;
+        else if (uses > 2) ++counts.nonmanifold_edges;
+        else if (forward != 1) ++counts.misoriented;
+        i = j;
+    }
+}
+
+// A manifold vertex's triangles, linked through their shared edges, form one fan.
+bool formsOneFan(const TriangleMesh& mesh, const VertexRings& rings, uint32_t v, VertexScratch& scratch)
+{
+    auto& link = scratch.link;
+    link.clear();
+    for (uint32_t k = rings.start[v]; k < rings.start[v + 1]; ++k) {
+        const auto& t = mesh.triangles[rings.corners[k] / 3];
+        const int i = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+        link.emplace_back(t[(i + 1) % 3], t[(i + 2) % 3]);
+    }
+    // Walk the fan from the first triangle: follow next → the triangle whose prev equals it.
+    scratch.used.assign(link.size(), 0);
+    size_t visited = 1;
+    scratch.used[0] = 1;
+    uint32_t current = link[0].first;
+    for (;;) {
+        size_t found = link.size();
+        for (size_t j = 0; j < link.size(); ++j)
+            if (!scratch.used[j] && link[j].second == current) {
+                found = j;
+                break;
+            }
+        if (found == link.size()) break;
+        scratch.used[found] = 1;
+        ++visited;
+        current = link[found].first;
+    }
+    return visited == link.size();
+}
+
+void examineVertex(const TriangleMesh& mesh, const VertexRings& rings, uint32_t v, VertexScratch& scratch,
+                   VertexCounts& counts)
+{
+    if (rings.start[v] == rings.start[v + 1]) return;  // not referenced
+    ++counts.vertices;
+    for (int a = 0; a < 3; ++a) {
+        float c = mesh.vertices[v][a];
+        if (std::isnan(c)) continue;
+        if (c == 0.0f) c = 0.0f;  // one zero, so min and max do not depend on the visiting order
+        counts.min[a] = counts.any ? std::min(counts.min[a], c) : c;
+        counts.max[a] = counts.any ? std::max(counts.max[a], c) : c;
+    }
+    counts.any = true;
+    classifyEdges(mesh, rings, v, scratch, counts);
+    if (!formsOneFan(mesh, rings, v, scratch)) ++counts.nonmanifold_vertices;
+}
+
+// Lock-free union-find: a root is only ever linked under a smaller root, so the roots, and their number, are
+// the same whatever the order of the unions.
+uint32_t findRoot(std::vector<std::atomic<uint32_t>>& parent, uint32_t v)
+{
+    for (;;) {
+        uint32_t p = parent[v].load(std::memory_order_relaxed);
+        if (p == v) return v;
+        const uint32_t g = parent[p].load(std::memory_order_relaxed);
+        if (g != p) parent[v].compare_exchange_weak(p, g, std::memory_order_relaxed);
+        v = g;
+    }
+}
+
+void unite(std::vector<std::atomic<uint32_t>>& parent, uint32_t a, uint32_t b)
+{
+    for (;;) {
+        a = findRoot(parent, a);
+        b = findRoot(parent, b);
+        if (a == b) return;
+        if (a < b) std::swap(a, b);
+        uint32_t expected = a;
+        if (parent[a].compare_exchange_strong(expected, b)) return;
+    }
+}
+
+int64_t countShells(const TriangleMesh& mesh, const VertexRings& rings)
+{
+    const auto vertex_count = static_cast<int64_t>(mesh.vertices.size());
+    std::vector<std::atomic<uint32_t>> parent(mesh.vertices.size());
+    parallelFor(vertex_count, [&](int64_t begin, int64_t end) {
+        for (int64_t v = begin; v < end; ++v) parent[v].store(static_cast<uint32_t>(v), std::memory_order_relaxed);
+    });
+    parallelFor(static_cast<int64_t>(mesh.triangles.size()), [&](int64_t begin, int64_t end) {
+        for (int64_t f = begin; f < end; ++f) {
+            const auto& t = mesh.triangles[f];
+            unite(parent, t[0], t[1]);
+            unite(parent, t[0], t[2]);
+        }
+    });
+    std::atomic<int64_t> shells{0};
+    parallelFor(vertex_count, [&](int64_t begin, int64_t end) {
+        int64_t local = 0;
+        for (int64_t v = begin; v < end; ++v)
+            if (rings.start[v] != rings.start[v + 1] && parent[v].load(std::memory_order_relaxed) == v) ++local;
+        shells += local;
+    });
+    return shells;
+}
+
+uint32_t canonicalBits(float value)
+{
+    if (value == 0.0f) value = 0.0f;
+    uint32_t bits = 0;
+    std::memcpy(&bits, &value, sizeof bits);
+    return bits;
+}
+
+uint64_t positionHash(const std::array<float, 3>& p)
+{
+    uint64_t h = canonicalBits(p[0]) * 0x9E3779B97F4A7C15ull;
+    h = (h ^ (h >> 29) ^ canonicalBits(p[1])) * 0xBF58476D1CE4E5B9ull;
+    h = (h ^ (h >> 32) ^ canonicalBits(p[2])) * 0x94D049BB133111EBull;
+    return h ^ (h >> 31);
+}
+
+bool samePosition(const std::array<float, 3>& a, const std::array<float, 3>& b)
+{
+    return canonicalBits(a[0]) == canonicalBits(b[0]) && canonicalBits(a[1]) == canonicalBits(b[1]) &&
+           canonicalBits(a[2]) == canonicalBits(b[2]);
 }
 
 }  // namespace
@@ -116,72 +269,87 @@ MeshCheck checkMesh(const TriangleMesh& mesh)
     MeshCheck check;
     check.triangle_count = static_cast<int64_t>(mesh.triangles.size());
     if (mesh.triangles.empty()) return check;
-    const auto vertex_total = static_cast<uint32_t>(mesh.vertices.size());
 
-    std::vector<DirectedEdge> edges;
-    edges.reserve(mesh.triangles.size() * 3);
-    std::vector<char> referenced(vertex_total, 0);
+    constexpr int64_t kBlock = 1 << 15;
+    const int64_t block_count = (check.triangle_count + kBlock - 1) / kBlock;
+    std::vector<TriangleSums> blocks(static_cast<size_t>(block_count));
+    parallelFor(block_count, [&](int64_t begin, int64_t end) {
+        for (int64_t b = begin; b < end; ++b)
+            blocks[b] = sumTriangles(mesh, b * kBlock, std::min(check.triangle_count, (b + 1) * kBlock));
+    }, 1);
     double volume6 = 0.0;
-    for (const auto& t : mesh.triangles) {
-        for (int i = 0; i < 3; ++i) {
-            const uint32_t a = t[i];
-            const uint32_t b = t[(i + 1) % 3];
-            referenced[a] = 1;
-            const uint32_t lo = std::min(a, b);
-            const uint32_t hi = std::max(a, b);
-            edges.push_back({(uint64_t{lo} << 32) | hi, a < b});
-        }
-        const auto& p = mesh.vertices[t[0]];
-        const auto& q = mesh.vertices[t[1]];
-        const auto& r = mesh.vertices[t[2]];
-        const double u[3] = {double(q[0]) - p[0], double(q[1]) - p[1], double(q[2]) - p[2]};
-        const double w[3] = {double(r[0]) - p[0], double(r[1]) - p[1], double(r[2]) - p[2]};
-        const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-        const double twice_area = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-        check.area_mm2 += 0.5 * twice_area;
-        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || twice_area == 0.0) ++check.degenerate_triangles;
-        volume6 += double(p[0]) * (double(q[1]) * r[2] - double(q[2]) * r[1]) -
-                   double(p[1]) * (double(q[0]) * r[2] - double(q[2]) * r[0]) +
-                   double(p[2]) * (double(q[0]) * r[1] - double(q[1]) * r[0]);
+    for (const TriangleSums& sums : blocks) {
+        check.area_mm2 += sums.area;
+        volume6 += sums.volume6;
+        check.degenerate_triangles += sums.degenerate;
     }
     check.volume_mm3 = volume6 / 6.0;
 
-    std::sort(edges.begin(), edges.end(), [](const DirectedEdge& a, const DirectedEdge& b) { return a.key < b.key; });
-    for (size_t i = 0; i < edges.size();) {
-        size_t j = i;
-        int forward = 0;
-        while (j < edges.size() && edges[j].key == edges[i].key) forward += edges[j++].forward;
-        const size_t uses = j - i;
-        ++check.edge_count;
-        if (uses == 1) ++check.boundary_edges;
-        else if (uses > 2) ++check.nonmanifold_edges;
-        else if (forward != 1) ++check.misoriented_edges;
-        i = j;
-    }
-
-    std::vector<uint32_t> parent(vertex_total);
-    std::iota(parent.begin(), parent.end(), 0u);
-    for (const auto& t : mesh.triangles)
-        for (int i = 1; i < 3; ++i) {
-            const uint32_t a = findRoot(parent, t[0]);
-            const uint32_t b = findRoot(parent, t[i]);
-            if (a != b) parent[std::max(a, b)] = std::min(a, b);
-        }
-    bool first = true;
-    for (uint32_t v = 0; v < vertex_total; ++v) {
-        if (!referenced[v]) continue;
-        ++check.vertex_count;
-        if (findRoot(parent, v) == v) ++check.shell_count;
-        for (int a = 0; a < 3; ++a) {
-            const float c = mesh.vertices[v][a];
-            check.min[a] = first ? c : std::min(check.min[a], c);
-            check.max[a] = first ? c : std::max(check.max[a], c);
-        }
-        first = false;
-    }
+    const VertexRings rings = buildVertexRings(mesh);
+    VertexCounts counts;
+    std::mutex merge;
+    parallelFor(static_cast<int64_t>(mesh.vertices.size()), [&](int64_t begin, int64_t end) {
+        VertexScratch scratch;
+        VertexCounts local;
+        for (int64_t v = begin; v < end; ++v) examineVertex(mesh, rings, static_cast<uint32_t>(v), scratch, local);
+        const std::lock_guard<std::mutex> lock(merge);
+        counts.merge(local);
+    });
+    check.vertex_count = counts.vertices;
+    check.edge_count = counts.edges;
+    check.boundary_edges = counts.boundary;
+    check.nonmanifold_edges = counts.nonmanifold_edges;
+    check.misoriented_edges = counts.misoriented;
+    check.nonmanifold_vertices = counts.nonmanifold_vertices;
+    check.min = counts.min;
+    check.max = counts.max;
+    check.shell_count = countShells(mesh, rings);
     check.euler_characteristic = check.vertex_count - check.edge_count + check.triangle_count;
-    check.nonmanifold_vertices = countNonManifoldVertices(mesh, vertex_total);
     return check;
+}
+
+int64_t markCoincidentVertices(const std::vector<std::array<float, 3>>& positions, std::vector<char>& marked)
+{
+    const auto count = static_cast<int64_t>(positions.size());
+    marked.assign(positions.size(), 0);
+    std::vector<uint64_t> hashes(positions.size());
+    parallelFor(count, [&](int64_t begin, int64_t end) {
+        for (int64_t v = begin; v < end; ++v) hashes[v] = positionHash(positions[v]);
+    });
+    // The hash's top bits split the positions into partitions, each searched on its own (open addressing):
+    // equal positions share a partition, so the marks do not depend on which thread took which.
+    constexpr int kPartitionBits = 3;
+    std::atomic<int64_t> total{0};
+    parallelFor(int64_t{1} << kPartitionBits, [&](int64_t first, int64_t last) {
+        std::vector<uint32_t> table;
+        int64_t local = 0;
+        for (int64_t partition = first; partition < last; ++partition) {
+            auto inPartition = [&](int64_t v) { return static_cast<int64_t>(hashes[v] >> (64 - kPartitionBits)) == partition; };
+            size_t members = 0;
+            for (int64_t v = 0; v < count; ++v) members += inPartition(v);
+            size_t size = 16;
+            while (size < 2 * members) size *= 2;
+            table.assign(size, UINT32_MAX);
+            const size_t mask = size - 1;
+            for (int64_t v = 0; v < count; ++v) {
+                if (!inPartition(v)) continue;
+                for (size_t slot = hashes[v] & mask;; slot = (slot + 1) & mask) {
+                    const uint32_t other = table[slot];
+                    if (other == UINT32_MAX) {
+                        table[slot] = static_cast<uint32_t>(v);
+                        break;
+                    }
+                    if (hashes[other] == hashes[v] && samePosition(positions[other], positions[v])) {
+                        local += marked[other] ? 1 : 2;
+                        marked[other] = marked[v] = 1;
+                        break;
+                    }
+                }
+            }
+        }
+        total += local;
+    }, 1);
+    return total;
 }
 
 TriangleMesh weldByPosition(const TriangleMesh& mesh)

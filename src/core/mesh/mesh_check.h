@@ -2,6 +2,7 @@
 // Print-readiness checks of a triangle mesh: what a slicer needs to print it on the first try.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/mesh/triangle_mesh.h"
 
@@ -34,8 +35,15 @@ struct MeshCheck {
     std::string summary() const;
 };
 
-/// Checks topology (by vertex index) and geometry of the mesh. Never throws; an empty mesh is not printable.
+/// Checks topology (by vertex index) and geometry of the mesh on all cores. Never throws; an empty mesh is not
+/// printable. The result is the same for any thread count (area and volume are summed in fixed blocks of
+/// triangles, in order). Precondition: every index < mesh.vertices.size(); 3 * triangle count < 2^32.
 MeshCheck checkMesh(const TriangleMesh& mesh);
+
+/// Sets marked[v] to 1 for every vertex whose float32 position equals another vertex's bit for bit (with -0
+/// read as +0, as the STL writer writes it), else 0; returns how many are marked. Runs on all cores; the
+/// result does not depend on the thread count.
+int64_t markCoincidentVertices(const std::vector<std::array<float, 3>>& positions, std::vector<char>& marked);
 
 /// Merges vertices with bit-identical float coordinates, as every slicer does with an STL. Triangle order kept.
 TriangleMesh weldByPosition(const TriangleMesh& mesh);

@@ -5,58 +5,54 @@
 #include <cassert>
 #include <cmath>
 #include <cstring>
-#include <numeric>
 #include <vector>
 
+#include "core/mesh/mesh_check.h"
+#include "core/mesh/vertex_rings.h"
 #include "core/parallel_for.h"
 
 namespace fp {
 namespace {
 
 using Vec3 = std::array<double, 3>;
+// A position padded to 16 bytes: one aligned load and one SIMD add per neighbour (GCC/Clang vector extension;
+// without SIMD it compiles to the same per-lane float arithmetic, so results are identical everywhere).
+typedef float Float4 __attribute__((vector_size(16)));
 
-// Neighbours of each vertex (CSR). In a closed oriented manifold every edge a–b appears exactly once as the
-// directed edge a → b, so the directed triangle edges list each neighbour once.
-struct Adjacency {
-    std::vector<uint32_t> start;
-    std::vector<uint32_t> neighbours;
-};
-
-Adjacency buildAdjacency(const TriangleMesh& mesh)
+// The one-ring of each vertex as the vertex that follows it in each incident triangle, in triangle order. In
+// a closed oriented manifold every edge a–b appears exactly once as the directed edge a → b, so this lists each
+// neighbour once. Shares VertexRings::start.
+std::vector<uint32_t> followingVertices(const TriangleMesh& mesh, const VertexRings& rings)
 {
-    Adjacency adjacency;
-    adjacency.start.assign(mesh.vertices.size() + 1, 0);
-    for (const auto& t : mesh.triangles)
-        for (int i = 0; i < 3; ++i) ++adjacency.start[t[i] + 1];
-    std::partial_sum(adjacency.start.begin(), adjacency.start.end(), adjacency.start.begin());
-    std::vector<uint32_t> fill(adjacency.start.begin(), adjacency.start.end() - 1);
-    adjacency.neighbours.resize(adjacency.start.back());
-    for (const auto& t : mesh.triangles)
-        for (int i = 0; i < 3; ++i) adjacency.neighbours[fill[t[i]]++] = t[(i + 1) % 3];
-    return adjacency;
+    std::vector<uint32_t> next(rings.corners.size());
+    parallelFor(static_cast<int64_t>(next.size()), [&](int64_t begin, int64_t end) {
+        for (int64_t k = begin; k < end; ++k) {
+            const uint32_t c = rings.corners[k];
+            next[k] = mesh.triangles[c / 3][(c % 3 + 1) % 3];
+        }
+    });
+    return next;
 }
 
-void umbrellaStep(const Adjacency& adjacency, const std::vector<Vec3>& in, std::vector<Vec3>& out, double factor)
+// One Jacobi sweep of the umbrella operator: out = in + factor (mean of neighbours − in). Each vertex reads only
+// `in`, so the result is the same for any thread count.
+void umbrellaStep(const VertexRings& rings, const std::vector<uint32_t>& next, const std::vector<Float4>& in,
+                  std::vector<Float4>& out, float factor)
 {
     parallelFor(static_cast<int64_t>(in.size()), [&](int64_t begin, int64_t end) {
         for (int64_t v = begin; v < end; ++v) {
-            const uint32_t first = adjacency.start[v];
-            const uint32_t last = adjacency.start[v + 1];
+            const uint32_t first = rings.start[v];
+            const uint32_t last = rings.start[v + 1];
             if (first == last) {
                 out[v] = in[v];
                 continue;
             }
-            Vec3 sum{0, 0, 0};
-            for (uint32_t k = first; k < last; ++k) {
-                const Vec3& n = in[adjacency.neighbours[k]];
-                sum[0] += n[0];
-                sum[1] += n[1];
-                sum[2] += n[2];
-            }
-            const double inv = 1.0 / static_cast<double>(last - first);
-            for (int a = 0; a < 3; ++a) out[v][a] = in[v][a] + factor * (sum[a] * inv - in[v][a]);
+            Float4 sum = {0, 0, 0, 0};
+            for (uint32_t k = first; k < last; ++k) sum += in[next[k]];
+            const float inv = 1.0f / static_cast<float>(last - first);
+            out[v] = in[v] + factor * (sum * inv - in[v]);
         }
-    });
+    }, 1 << 14);
 }
 
 Vec3 normalOf(const std::array<float, 3>& p, const std::array<float, 3>& q, const std::array<float, 3>& r)
@@ -68,116 +64,201 @@ Vec3 normalOf(const std::array<float, 3>& p, const std::array<float, 3>& q, cons
 
 double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-// Per-triangle normals (unnormalised) and, per triangle, the summed normals of the triangles around it.
-// Buffers are reused across the safety rounds, so a round allocates nothing.
-struct NormalScratch {
-    std::vector<Vec3> normals;
-    std::vector<Vec3> around;
-    std::vector<Vec3> vertex_normals;
-    std::vector<char> unsound;
+// The safety pass's view of a mesh: per-triangle normals (unnormalised) and per-vertex sums of them. A triangle
+// is unsound when smoothing collapsed it (area below 1/1000 of the unsmoothed triangle's) or folded it over
+// (normal against the summed normals of the triangles around it, where the unsmoothed triangle was not).
+// After vertices move, only the triangles within two rings of them are recomputed; every value is computed by
+// the same expression, in the same order, as a full pass would, so incremental and full agree bit for bit.
+class SurfaceState {
+public:
+    SurfaceState(const TriangleMesh& mesh, const VertexRings& rings)
+        : m_mesh(mesh), m_rings(rings), m_normals(mesh.triangles.size()), m_vertex_normals(mesh.vertices.size()),
+          m_triangle_stamp(mesh.triangles.size(), 0), m_vertex_stamp(mesh.vertices.size(), 0)
+    {
+    }
+
+    void computeAll()
+    {
+        parallelFor(triangleCount(), [&](int64_t begin, int64_t end) {
+            for (int64_t f = begin; f < end; ++f) updateNormal(static_cast<uint32_t>(f));
+        });
+        parallelFor(static_cast<int64_t>(m_vertex_normals.size()), [&](int64_t begin, int64_t end) {
+            for (int64_t v = begin; v < end; ++v) updateVertexNormal(static_cast<uint32_t>(v));
+        });
+    }
+
+    /// Recomputes what depends on the moved vertices; returns the triangles whose soundness may have changed.
+    const std::vector<uint32_t>& update(const std::vector<uint32_t>& moved)
+    {
+        ++m_epoch;
+        m_triangles.clear();
+        for (uint32_t v : moved) addIncident(v, m_triangles);
+        for (uint32_t f : m_triangles) updateNormal(f);
+        m_vertices.clear();
+        for (uint32_t f : m_triangles)
+            for (uint32_t v : m_mesh.triangles[f])
+                if (m_vertex_stamp[v] != m_epoch) {
+                    m_vertex_stamp[v] = m_epoch;
+                    m_vertices.push_back(v);
+                }
+        for (uint32_t v : m_vertices) updateVertexNormal(v);
+        ++m_epoch;
+        m_triangles.clear();
+        for (uint32_t v : m_vertices) addIncident(v, m_triangles);
+        return m_triangles;
+    }
+
+    const Vec3& normal(uint32_t f) const { return m_normals[f]; }
+    /// The summed normals of the triangles that share a vertex with f (f counted once per shared vertex).
+    Vec3 around(uint32_t f) const
+    {
+        Vec3 sum{0, 0, 0};
+        for (uint32_t v : m_mesh.triangles[f])
+            for (int a = 0; a < 3; ++a) sum[a] += m_vertex_normals[v][a] - m_normals[f][a];
+        return sum;
+    }
+    int64_t triangleCount() const { return static_cast<int64_t>(m_normals.size()); }
+
+private:
+    void updateNormal(uint32_t f)
+    {
+        const auto& t = m_mesh.triangles[f];
+        m_normals[f] = normalOf(m_mesh.vertices[t[0]], m_mesh.vertices[t[1]], m_mesh.vertices[t[2]]);
+    }
+    void updateVertexNormal(uint32_t v)
+    {
+        Vec3 sum{0, 0, 0};
+        for (uint32_t k = m_rings.start[v]; k < m_rings.start[v + 1]; ++k)
+            for (int a = 0; a < 3; ++a) sum[a] += m_normals[m_rings.corners[k] / 3][a];
+        m_vertex_normals[v] = sum;
+    }
+    void addIncident(uint32_t v, std::vector<uint32_t>& out)
+    {
+        for (uint32_t k = m_rings.start[v]; k < m_rings.start[v + 1]; ++k) {
+            const uint32_t f = m_rings.corners[k] / 3;
+            if (m_triangle_stamp[f] == m_epoch) continue;
+            m_triangle_stamp[f] = m_epoch;
+            out.push_back(f);
+        }
+    }
+
+    const TriangleMesh& m_mesh;
+    const VertexRings& m_rings;
+    std::vector<Vec3> m_normals;
+    std::vector<Vec3> m_vertex_normals;
+    std::vector<uint32_t> m_triangle_stamp;
+    std::vector<uint32_t> m_vertex_stamp;
+    uint32_t m_epoch = 0;
+    std::vector<uint32_t> m_triangles;
+    std::vector<uint32_t> m_vertices;
 };
 
-void surfaceNormals(const TriangleMesh& mesh, NormalScratch& scratch)
+// What the unsmoothed mesh looked like, per triangle: its squared doubled area and whether it was folded already.
+struct OriginalShape {
+    std::vector<double> area_squared;
+    std::vector<char> folded;
+};
+
+OriginalShape originalShape(const SurfaceState& state)
 {
-    const auto triangle_count = static_cast<int64_t>(mesh.triangles.size());
-    scratch.normals.resize(mesh.triangles.size());
-    scratch.around.resize(mesh.triangles.size());
-    scratch.vertex_normals.assign(mesh.vertices.size(), Vec3{0, 0, 0});
-    parallelFor(triangle_count, [&](int64_t begin, int64_t end) {
+    OriginalShape shape;
+    shape.area_squared.resize(static_cast<size_t>(state.triangleCount()));
+    shape.folded.resize(shape.area_squared.size());
+    parallelFor(state.triangleCount(), [&](int64_t begin, int64_t end) {
         for (int64_t f = begin; f < end; ++f) {
-            const auto& t = mesh.triangles[f];
-            scratch.normals[f] = normalOf(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+            const auto t = static_cast<uint32_t>(f);
+            shape.area_squared[f] = dot(state.normal(t), state.normal(t));
+            shape.folded[f] = dot(state.normal(t), state.around(t)) <= 0.0;
         }
     });
-    for (size_t f = 0; f < mesh.triangles.size(); ++f)
-        for (uint32_t v : mesh.triangles[f])
-            for (int a = 0; a < 3; ++a) scratch.vertex_normals[v][a] += scratch.normals[f][a];
-    parallelFor(triangle_count, [&](int64_t begin, int64_t end) {
-        for (int64_t f = begin; f < end; ++f) {
-            Vec3 sum{0, 0, 0};
-            for (uint32_t v : mesh.triangles[f])
-                for (int a = 0; a < 3; ++a) sum[a] += scratch.vertex_normals[v][a] - scratch.normals[f][a];
-            scratch.around[f] = sum;
-        }
-    });
+    return shape;
 }
 
-// Marks vertices of triangles that smoothing collapsed (area below 1/1000 of the unsmoothed triangle's) or
-// folded over (normal against the surrounding surface's, where the unsmoothed triangle was not), and vertices
-// that share their exact float32 position with another vertex (searched only once no triangle is unsound).
-// The unsmoothed mesh itself marks nothing, so pulling vertices back always ends. Returns how many were marked.
-int64_t markUnsafeVertices(const TriangleMesh& smoothed, const std::vector<Vec3>& original_normals,
-                           const std::vector<char>& original_folded, NormalScratch& scratch, std::vector<char>& bad)
+bool unsound(const SurfaceState& state, const OriginalShape& original, uint32_t f)
 {
-    bad.assign(smoothed.vertices.size(), 0);
-    surfaceNormals(smoothed, scratch);
-    scratch.unsound.assign(smoothed.triangles.size(), 0);
-    parallelFor(static_cast<int64_t>(smoothed.triangles.size()), [&](int64_t begin, int64_t end) {
-        for (int64_t f = begin; f < end; ++f) {
-            const Vec3& n = scratch.normals[f];
-            const bool collapsed = dot(n, n) <= 1e-6 * dot(original_normals[f], original_normals[f]);
-            const bool folded = !original_folded[f] && dot(n, scratch.around[f]) <= 0.0;
-            scratch.unsound[f] = collapsed || folded;
-        }
-    });
-    for (size_t f = 0; f < smoothed.triangles.size(); ++f)
-        if (scratch.unsound[f])
-            for (uint32_t v : smoothed.triangles[f]) bad[v] = 1;
-    const auto marked = std::count(bad.begin(), bad.end(), 1);
-    if (marked > 0) return marked;
-    // Only a mesh whose triangles are all sound is searched for coincident vertices (a sort: the costly part).
-    std::vector<uint32_t> order(smoothed.vertices.size());
-    std::iota(order.begin(), order.end(), 0u);
-    auto bits = [&](uint32_t i) {
-        std::array<uint32_t, 3> b{};
-        std::memcpy(b.data(), smoothed.vertices[i].data(), sizeof b);
-        return b;
-    };
-    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return bits(a) < bits(b); });
-    for (size_t k = 1; k < order.size(); ++k)
-        if (bits(order[k]) == bits(order[k - 1])) bad[order[k]] = bad[order[k - 1]] = 1;
-    return std::count(bad.begin(), bad.end(), 1);
+    const Vec3& n = state.normal(f);
+    const bool collapsed = dot(n, n) <= 1e-6 * original.area_squared[f];
+    const bool folded = !original.folded[f] && dot(n, state.around(f)) <= 0.0;
+    return collapsed || folded;
 }
 
-SmoothingReport makePrintSafe(TriangleMesh& mesh, const TriangleMesh& original, const std::vector<Vec3>& smoothed,
-                              const Adjacency& adjacency, const Progress& progress)
+// The unsound triangles among all (in ascending order).
+std::vector<uint32_t> allUnsound(const SurfaceState& state, const OriginalShape& original)
+{
+    std::vector<char> flag(static_cast<size_t>(state.triangleCount()));
+    parallelFor(state.triangleCount(), [&](int64_t begin, int64_t end) {
+        for (int64_t f = begin; f < end; ++f) flag[f] = unsound(state, original, static_cast<uint32_t>(f));
+    });
+    std::vector<uint32_t> list;
+    for (size_t f = 0; f < flag.size(); ++f)
+        if (flag[f]) list.push_back(static_cast<uint32_t>(f));
+    return list;
+}
+
+// Wherever smoothing collapsed or folded a triangle, or made two vertices coincide in float32, pulls the
+// vertices involved and their one-rings back toward the unsmoothed positions: the weight is halved for
+// kHalvingRounds rounds, then dropped. The unsmoothed mesh itself marks nothing, so this always ends.
+SmoothingReport makePrintSafe(TriangleMesh& mesh, const std::vector<std::array<float, 3>>& original,
+                              const std::vector<Float4>& smoothed, const VertexRings& rings,
+                              const std::vector<uint32_t>& next, const OriginalShape& original_shape,
+                              SurfaceState& state, const Progress& progress)
 {
     SmoothingReport report;
-    NormalScratch scratch;
-    surfaceNormals(original, scratch);
-    const std::vector<Vec3> original_normals = scratch.normals;
-    std::vector<char> original_folded(original.triangles.size());
-    for (size_t f = 0; f < original_folded.size(); ++f)
-        original_folded[f] = dot(scratch.normals[f], scratch.around[f]) <= 0.0;
-
-    std::vector<float> weight(mesh.vertices.size(), 1.0f);
-    std::vector<char> bad;
-    std::vector<char> touched;
-    std::vector<char> restored(mesh.vertices.size(), 0);
+    const size_t vertex_count = mesh.vertices.size();
+    std::vector<uint32_t> unsound_triangles = allUnsound(state, original_shape);
+    std::vector<float> weight(vertex_count, 1.0f);
+    std::vector<char> restored(vertex_count, 0);
+    std::vector<uint32_t> mark(vertex_count, 0);  // round + 1 where marked bad or touched in that round
+    std::vector<uint32_t> touch(vertex_count, 0);
+    std::vector<char> coincident;
+    std::vector<uint32_t> bad;
+    std::vector<uint32_t> moved;
     constexpr int kHalvingRounds = 6;
     constexpr int kMaxRounds = 64;
     for (int round = 0;; ++round) {
         progress.report("smoothing", 1.0);
-        if (markUnsafeVertices(mesh, original_normals, original_folded, scratch, bad) == 0) break;
+        const auto stamp = static_cast<uint32_t>(round + 1);
+        bad.clear();
+        for (uint32_t f : unsound_triangles)
+            for (uint32_t v : mesh.triangles[f])
+                if (mark[v] != stamp) {
+                    mark[v] = stamp;
+                    bad.push_back(v);
+                }
+        // Only a mesh whose triangles are all sound is searched for coincident vertices (the costly part).
+        if (bad.empty() && markCoincidentVertices(mesh.vertices, coincident) > 0)
+            for (uint32_t v = 0; v < vertex_count; ++v)
+                if (coincident[v]) bad.push_back(v);
+        if (bad.empty()) break;
         report.safety_rounds = round + 1;
         // Past kMaxRounds every vertex is back at its unsmoothed position; what is still marked (coincident or
         // zero-area input, e.g. from a spacing too fine for float32) is the input's, for the mesh check to report.
         if (round > kMaxRounds) break;
-        // Pull back each unsafe vertex and its one-ring: halve the smoothing weight, then drop it altogether.
-        touched.assign(bad.size(), 0);
-        for (size_t v = 0; v < bad.size(); ++v) {
-            if (!bad[v] && round < kMaxRounds) continue;
-            touched[v] = 1;
-            for (uint32_t k = adjacency.start[v]; k < adjacency.start[v + 1]; ++k) touched[adjacency.neighbours[k]] = 1;
+        moved.clear();
+        auto touchVertex = [&](uint32_t v) {
+            if (touch[v] == stamp) return;
+            touch[v] = stamp;
+            moved.push_back(v);
+        };
+        if (round < kMaxRounds) {
+            for (uint32_t v : bad) {
+                touchVertex(v);
+                for (uint32_t k = rings.start[v]; k < rings.start[v + 1]; ++k) touchVertex(next[k]);
+            }
+        } else {
+            for (uint32_t v = 0; v < vertex_count; ++v) touchVertex(v);
         }
-        for (size_t v = 0; v < touched.size(); ++v) {
-            if (!touched[v]) continue;
+        for (uint32_t v : moved) {
             weight[v] = round < kHalvingRounds ? weight[v] * 0.5f : 0.0f;
             restored[v] = 1;
-            const auto& o = original.vertices[v];
+            const auto& o = original[v];
             for (int a = 0; a < 3; ++a)
-                mesh.vertices[v][a] = static_cast<float>(o[a] + weight[v] * (smoothed[v][a] - o[a]));
+                mesh.vertices[v][a] = static_cast<float>(o[a] + weight[v] * (double(smoothed[v][a]) - o[a]));
         }
+        // Every unsound triangle had its vertices moved, so the only candidates are those near moved vertices.
+        unsound_triangles.clear();
+        for (uint32_t f : state.update(moved))
+            if (unsound(state, original_shape, f)) unsound_triangles.push_back(f);
     }
     report.vertices_restored = std::count(restored.begin(), restored.end(), 1);
     return report;
@@ -218,20 +299,28 @@ SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, 
     assert(options.lambda > 0.0 && options.lambda <= 1.0);
     if (options.method == SmoothingMethod::None || options.iterations == 0 || mesh.vertices.empty()) return {};
     assert(options.method != SmoothingMethod::Taubin || options.mu < 0.0);
-    const Adjacency adjacency = buildAdjacency(mesh);
-    std::vector<Vec3> a(mesh.vertices.size());
-    for (size_t v = 0; v < a.size(); ++v) a[v] = {mesh.vertices[v][0], mesh.vertices[v][1], mesh.vertices[v][2]};
-    std::vector<Vec3> b(a.size());
+    const VertexRings rings = buildVertexRings(mesh);
+    const std::vector<uint32_t> next = followingVertices(mesh, rings);
+    std::vector<Float4> a(mesh.vertices.size());
+    for (size_t v = 0; v < a.size(); ++v) a[v] = Float4{mesh.vertices[v][0], mesh.vertices[v][1], mesh.vertices[v][2], 0};
+    std::vector<Float4> b(a.size());
+    const auto lambda = static_cast<float>(options.lambda);
+    const auto mu = static_cast<float>(options.mu);
     for (int i = 0; i < options.iterations; ++i) {
         progress.report("smoothing", 0.95 * static_cast<double>(i) / options.iterations);
-        umbrellaStep(adjacency, a, b, options.lambda);
-        if (options.method == SmoothingMethod::Taubin) umbrellaStep(adjacency, b, a, options.mu);
+        umbrellaStep(rings, next, a, b, lambda);
+        if (options.method == SmoothingMethod::Taubin) umbrellaStep(rings, next, b, a, mu);
         else std::swap(a, b);
     }
-    const TriangleMesh original = mesh;
+    b = {};
+    SurfaceState state(mesh, rings);
+    state.computeAll();
+    const OriginalShape original_shape = originalShape(state);
+    const std::vector<std::array<float, 3>> original = mesh.vertices;
     for (size_t v = 0; v < a.size(); ++v)
-        for (int k = 0; k < 3; ++k) mesh.vertices[v][k] = static_cast<float>(a[v][k]);
-    return makePrintSafe(mesh, original, a, adjacency, progress);
+        for (int k = 0; k < 3; ++k) mesh.vertices[v][k] = a[v][k];
+    state.computeAll();
+    return makePrintSafe(mesh, original, a, rings, next, original_shape, state, progress);
 }
 
 }  // namespace fp

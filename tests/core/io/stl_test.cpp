@@ -4,7 +4,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <atomic>
 #include <filesystem>
+#include <string_view>
+#include <vector>
 
 #include "core/error.h"
 #include "core/mesh/marching_tetrahedra.h"
@@ -95,6 +98,96 @@ TEST(Stl, ReaderRejectsTruncatedFiles)
         fp::test::writeFile(dir / "t.stl", std::vector<uint8_t>(bytes.begin(), bytes.begin() + length));
         EXPECT_THROW(fp::readStl(dir / "t.stl"), fp::InputError) << length << " bytes";
     }
+}
+
+// Binary STL as the format defines it, one facet at a time: normal, three vertices, zero attribute.
+std::vector<uint8_t> referenceStl(const fp::TriangleMesh& mesh, const std::string& header)
+{
+    std::vector<uint8_t> bytes(header.begin(), header.end());
+    bytes.resize(80, ' ');
+    auto put32 = [&](uint32_t value) {
+        for (int i = 0; i < 4; ++i) bytes.push_back(static_cast<uint8_t>(value >> (8 * i)));
+    };
+    auto putFloat = [&](float value) {
+        uint32_t bits = 0;
+        value = value == 0.0f ? 0.0f : value;
+        std::memcpy(&bits, &value, 4);
+        put32(bits);
+    };
+    put32(static_cast<uint32_t>(mesh.triangles.size()));
+    for (const auto& t : mesh.triangles) {
+        const auto& p = mesh.vertices[t[0]];
+        const auto& q = mesh.vertices[t[1]];
+        const auto& r = mesh.vertices[t[2]];
+        const double u[3] = {double(q[0]) - p[0], double(q[1]) - p[1], double(q[2]) - p[2]};
+        const double w[3] = {double(r[0]) - p[0], double(r[1]) - p[1], double(r[2]) - p[2]};
+        const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+        const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        for (int a = 0; a < 3; ++a) putFloat(length == 0.0 ? 0.0f : float(n[a] / length));
+        for (uint32_t v : t)
+            for (int a = 0; a < 3; ++a) putFloat(mesh.vertices[v][a]);
+        bytes.push_back(0);
+        bytes.push_back(0);
+    }
+    return bytes;
+}
+
+// A mesh of several write groups, with a signed zero and a degenerate facet.
+fp::TriangleMesh largeMesh()
+{
+    fp::TriangleMesh mesh = fp::extractMarchingTetrahedra(fp::test::sphereMask(90, 40.0));
+    mesh.vertices[0][1] = -0.0f;
+    mesh.triangles[5] = {mesh.triangles[5][0], mesh.triangles[5][0], mesh.triangles[5][1]};
+    return mesh;
+}
+
+TEST(Stl, LargeMeshIsWrittenExactlyAsTheFormatDefines)
+{
+    fp::test::TempDir dir;
+    const fp::TriangleMesh mesh = largeMesh();
+    ASSERT_GT(mesh.triangles.size(), 2u * 65536u);
+    fp::writeStl(dir / "a.stl", mesh, fp::stlHeader("big"));
+    EXPECT_TRUE(fp::test::readFile(dir / "a.stl") == referenceStl(mesh, fp::stlHeader("big")));
+}
+
+TEST(Stl, MatchesMeshOnlyForTheFileOfThatMesh)
+{
+    fp::test::TempDir dir;
+    const fp::TriangleMesh mesh = largeMesh();
+    fp::writeStl(dir / "a.stl", mesh, fp::stlHeader(""));
+    EXPECT_TRUE(fp::stlMatchesMesh(dir / "a.stl", mesh));
+    auto bytes = fp::test::readFile(dir / "a.stl");
+    const size_t last_coordinate = bytes.size() - 2 - 4;
+    bytes[last_coordinate] ^= 1;  // one bit of the last facet's last coordinate
+    fp::test::writeFile(dir / "b.stl", bytes);
+    EXPECT_FALSE(fp::stlMatchesMesh(dir / "b.stl", mesh));
+    bytes[last_coordinate] ^= 1;
+    bytes[84] ^= 1;  // a normal: not compared
+    fp::test::writeFile(dir / "c.stl", bytes);
+    EXPECT_TRUE(fp::stlMatchesMesh(dir / "c.stl", mesh));
+    bytes.resize(bytes.size() - 50);
+    fp::test::writeFile(dir / "d.stl", bytes);
+    EXPECT_FALSE(fp::stlMatchesMesh(dir / "d.stl", mesh));
+    EXPECT_FALSE(fp::stlMatchesMesh(dir / "missing.stl", mesh));
+    fp::TriangleMesh other = mesh;
+    std::swap(other.triangles[100], other.triangles[150000]);
+    EXPECT_FALSE(fp::stlMatchesMesh(dir / "a.stl", other));
+}
+
+TEST(Stl, VerifyingReportsProgressAndHonoursCancellation)
+{
+    fp::test::TempDir dir;
+    const fp::TriangleMesh mesh = largeMesh();
+    fp::writeStl(dir / "a.stl", mesh, fp::stlHeader(""));
+    std::atomic<bool> cancel{false};
+    int reports = 0;
+    const fp::Progress progress{[&](std::string_view stage, double) {
+                                    EXPECT_EQ(stage, "verify");
+                                    if (++reports == 2) cancel = true;
+                                },
+                                &cancel};
+    EXPECT_THROW(fp::stlMatchesMesh(dir / "a.stl", mesh, progress), fp::CancelledError);
+    EXPECT_EQ(reports, 2);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 #include "core/mesh/marching_tetrahedra.h"
 #include "core/mesh/mesh_check.h"
@@ -118,6 +120,99 @@ TEST(Smoothing, ParsesMethodNames)
     EXPECT_STREQ(fp::smoothingMethodName(fp::SmoothingMethod::Laplacian), "laplacian");
     EXPECT_EQ(fp::defaultSmoothing(fp::SmoothingMethod::Taubin).iterations, 50);
     EXPECT_EQ(fp::defaultSmoothing(fp::SmoothingMethod::Laplacian).iterations, 40);
+}
+
+// Laplacian smoothing as smoothing.h documents it, serial and plain: float32 Jacobi sweeps, each vertex moved
+// toward the mean of its one-ring (the vertex after it in each incident triangle, in triangle order).
+std::vector<std::array<float, 3>> referenceLaplacian(const fp::TriangleMesh& mesh, int iterations, float lambda)
+{
+    std::vector<std::vector<uint32_t>> ring(mesh.vertices.size());
+    for (const auto& t : mesh.triangles)
+        for (int i = 0; i < 3; ++i) ring[t[i]].push_back(t[(i + 1) % 3]);
+    std::vector<std::array<float, 3>> in = mesh.vertices;
+    std::vector<std::array<float, 3>> out(in.size());
+    for (int step = 0; step < iterations; ++step) {
+        for (size_t v = 0; v < in.size(); ++v) {
+            std::array<float, 3> sum{0, 0, 0};
+            for (uint32_t n : ring[v])
+                for (int a = 0; a < 3; ++a) sum[a] += in[n][a];
+            const float inv = 1.0f / static_cast<float>(ring[v].size());
+            for (int a = 0; a < 3; ++a) out[v][a] = in[v][a] + lambda * (sum[a] * inv - in[v][a]);
+        }
+        std::swap(in, out);
+    }
+    return in;
+}
+
+TEST(Smoothing, LaplacianIsAJacobiSweepOfTheNeighbourMean)
+{
+    // A mesh large enough that each sweep runs split over threads; a few gentle steps leave the safety pass
+    // nothing to do, so the result is the sweeps' alone and must match the serial reference bit for bit.
+    const fp::TriangleMesh input = fp::extractMarchingTetrahedra(fp::test::sphereMask(90, 40.0));
+    ASSERT_GT(input.vertices.size(), 70000u);
+    fp::TriangleMesh mesh = input;
+    const fp::SmoothingReport report = fp::smoothMesh(mesh, {fp::SmoothingMethod::Laplacian, 3, 0.5, -0.53});
+    ASSERT_EQ(report.vertices_restored, 0);
+    EXPECT_EQ(mesh.vertices, referenceLaplacian(input, 3, 0.5f));
+}
+
+TEST(Smoothing, SafetyPassLeavesNoCollapsedFoldedOrCoincidentTriangle)
+{
+    // The guarantees of smoothing.h, checked triangle by triangle against the unsmoothed mesh.
+    fp::BinaryMask mask({24, 12, 12});
+    for (int64_t x = 2; x < 22; ++x) mask.set(x, 6, 6, 1);
+    for (int64_t y = 2; y < 10; ++y)
+        for (int64_t z = 2; z < 10; ++z) mask.set(3, y, z, 1);
+    const fp::TriangleMesh input = fp::extractMarchingTetrahedra(mask);
+    fp::TriangleMesh mesh = input;
+    const fp::SmoothingReport report = fp::smoothMesh(mesh, {fp::SmoothingMethod::Laplacian, 200, 1.0, -0.53});
+    ASSERT_GT(report.vertices_restored, 0);
+    using Vec = std::array<double, 3>;
+    auto normals = [](const fp::TriangleMesh& m) {
+        std::vector<Vec> n(m.triangles.size());
+        std::vector<Vec> at_vertex(m.vertices.size(), Vec{0, 0, 0});
+        for (size_t f = 0; f < m.triangles.size(); ++f) {
+            const auto& p = m.vertices[m.triangles[f][0]];
+            const auto& q = m.vertices[m.triangles[f][1]];
+            const auto& r = m.vertices[m.triangles[f][2]];
+            const double u[3] = {double(q[0]) - p[0], double(q[1]) - p[1], double(q[2]) - p[2]};
+            const double w[3] = {double(r[0]) - p[0], double(r[1]) - p[1], double(r[2]) - p[2]};
+            n[f] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+            for (uint32_t v : m.triangles[f])
+                for (int a = 0; a < 3; ++a) at_vertex[v][a] += n[f][a];
+        }
+        std::vector<std::pair<double, double>> area_and_fold(m.triangles.size());
+        for (size_t f = 0; f < m.triangles.size(); ++f) {
+            Vec around{0, 0, 0};
+            for (uint32_t v : m.triangles[f])
+                for (int a = 0; a < 3; ++a) around[a] += at_vertex[v][a] - n[f][a];
+            area_and_fold[f] = {n[f][0] * n[f][0] + n[f][1] * n[f][1] + n[f][2] * n[f][2],
+                                n[f][0] * around[0] + n[f][1] * around[1] + n[f][2] * around[2]};
+        }
+        return area_and_fold;
+    };
+    const auto before = normals(input);
+    const auto after = normals(mesh);
+    for (size_t f = 0; f < after.size(); ++f) {
+        EXPECT_GT(after[f].first, 1e-6 * before[f].first) << "collapsed triangle " << f;
+        if (before[f].second > 0.0) {
+            EXPECT_GT(after[f].second, 0.0) << "folded triangle " << f;
+        }
+    }
+    std::vector<char> coincident;
+    EXPECT_EQ(fp::markCoincidentVertices(mesh.vertices, coincident), 0);
+}
+
+TEST(Smoothing, TaubinGivesTheSameBytesEveryRun)
+{
+    const fp::TriangleMesh input = fp::extractMarchingTetrahedra(fp::test::sphereMask(90, 40.0));
+    fp::TriangleMesh first = input;
+    fp::TriangleMesh second = input;
+    fp::smoothMesh(first, fp::defaultSmoothing(fp::SmoothingMethod::Taubin));
+    fp::smoothMesh(second, fp::defaultSmoothing(fp::SmoothingMethod::Taubin));
+    ASSERT_EQ(first.vertices.size(), second.vertices.size());
+    EXPECT_EQ(std::memcmp(first.vertices.data(), second.vertices.data(), first.vertices.size() * 12), 0);
+    EXPECT_NE(first.vertices, input.vertices);
 }
 
 }  // namespace

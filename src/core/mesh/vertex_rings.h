@@ -1,0 +1,21 @@
+#pragma once
+// Vertex → corner incidence (CSR) of an indexed triangle mesh, built once and shared by smoothing and checks.
+#include <cstdint>
+#include <vector>
+
+#include "core/mesh/triangle_mesh.h"
+
+namespace fp {
+
+/// For each vertex v, the corners (3 * triangle + slot) where it occurs, in ascending triangle order:
+/// corners[start[v]] .. corners[start[v + 1] - 1]. A triangle that repeats a vertex lists it once per slot.
+struct VertexRings {
+    std::vector<uint32_t> start;    ///< vertex count + 1 offsets
+    std::vector<uint32_t> corners;  ///< 3 * triangle count entries
+};
+
+/// Builds the rings in two passes (count, prefix sum, fill), both over all cores; the result does not depend
+/// on the thread count. Preconditions: every index < mesh.vertices.size(); 3 * triangle count < 2^32.
+VertexRings buildVertexRings(const TriangleMesh& mesh);
+
+}  // namespace fp

@@ -1,0 +1,57 @@
+#include "core/mesh/vertex_rings.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace {
+
+// The rings as the header defines them, built the obvious way.
+fp::VertexRings referenceRings(const fp::TriangleMesh& mesh)
+{
+    fp::VertexRings rings;
+    std::vector<std::vector<uint32_t>> lists(mesh.vertices.size());
+    for (uint32_t f = 0; f < mesh.triangles.size(); ++f)
+        for (uint32_t i = 0; i < 3; ++i) lists[mesh.triangles[f][i]].push_back(3 * f + i);
+    rings.start.push_back(0);
+    for (const auto& list : lists) {
+        rings.corners.insert(rings.corners.end(), list.begin(), list.end());
+        rings.start.push_back(static_cast<uint32_t>(rings.corners.size()));
+    }
+    return rings;
+}
+
+TEST(VertexRings, ListsCornersPerSlotInTriangleOrder)
+{
+    fp::TriangleMesh mesh;
+    mesh.vertices.resize(5);  // vertex 4 is not referenced
+    mesh.triangles = {{0, 1, 2}, {2, 1, 3}, {3, 3, 0}};
+    const fp::VertexRings rings = fp::buildVertexRings(mesh);
+    EXPECT_EQ(rings.start, (std::vector<uint32_t>{0, 2, 4, 6, 9, 9}));
+    EXPECT_EQ(rings.corners, (std::vector<uint32_t>{0, 8, 1, 4, 2, 3, 5, 6, 7}));
+}
+
+TEST(VertexRings, LargeRandomMeshMatchesTheReference)
+{
+    // Enough vertices that the build runs split over threads.
+    fp::TriangleMesh mesh;
+    mesh.vertices.resize(300000);
+    std::mt19937 random(7);
+    std::uniform_int_distribution<uint32_t> index(0, 299999);
+    for (int f = 0; f < 400000; ++f) mesh.triangles.push_back({index(random), index(random), index(random)});
+    const fp::VertexRings rings = fp::buildVertexRings(mesh);
+    const fp::VertexRings reference = referenceRings(mesh);
+    EXPECT_EQ(rings.start, reference.start);
+    EXPECT_EQ(rings.corners, reference.corners);
+}
+
+TEST(VertexRings, EmptyMeshHasEmptyRings)
+{
+    fp::TriangleMesh mesh;
+    mesh.vertices.resize(3);
+    const fp::VertexRings rings = fp::buildVertexRings(mesh);
+    EXPECT_EQ(rings.start, (std::vector<uint32_t>{0, 0, 0, 0}));
+    EXPECT_TRUE(rings.corners.empty());
+}
+
+}  // namespace
