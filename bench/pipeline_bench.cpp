@@ -1,8 +1,14 @@
 // Per-stage benchmarks of the core pipeline on the synthetic 300³ fetal phantom (and 128³ for scale).
 #include <benchmark/benchmark.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "core/segmentation/connected_components.h"
 #include "core/mesh/marching_tetrahedra.h"
@@ -45,6 +51,25 @@ const fp::TriangleMesh& surface(int64_t size)
         it = cache.emplace(size, std::move(mesh)).first;
     }
     return it->second;
+}
+
+// Kernel's resident-set counters of this process, in MB: "VmRSS" (now) or "VmHWM" (peak since the last reset).
+double statusMegabytes(const std::string& field)
+{
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);)
+        if (line.rfind(field + ":", 0) == 0) return std::stod(line.substr(field.size() + 1)) / 1024.0;
+    return 0.0;
+}
+
+// Peak memory that body adds on top of what the process holds now (resets the kernel's high-water mark).
+template <typename Body>
+double peakExtraMegabytes(Body&& body)
+{
+    std::ofstream("/proc/self/clear_refs") << "5";
+    const double before = statusMegabytes("VmRSS");
+    body();
+    return statusMegabytes("VmHWM") - before;
 }
 
 void BM_Threshold(benchmark::State& state)
@@ -95,25 +120,92 @@ void BM_Smoothing(benchmark::State& state)
 {
     const auto method = static_cast<fp::SmoothingMethod>(state.range(1));
     const auto& mesh = surface(state.range(0));
+    fp::SmoothingReport report;
     for (auto _ : state) {
         state.PauseTiming();
         fp::TriangleMesh work = mesh;
         state.ResumeTiming();
-        fp::smoothMesh(work, fp::defaultSmoothing(method));
+        report = fp::smoothMesh(work, fp::defaultSmoothing(method));
     }
+    state.counters["safety_rounds"] = report.safety_rounds;
+    state.counters["restored"] = static_cast<double>(report.vertices_restored);
+}
+
+// The pipeline's mesh: the surface after Laplacian 40 (what check and export see).
+const fp::TriangleMesh& smoothedSurface(int64_t size)
+{
+    static std::map<int64_t, fp::TriangleMesh> cache;
+    auto it = cache.find(size);
+    if (it == cache.end()) {
+        fp::TriangleMesh mesh = surface(size);
+        fp::smoothMesh(mesh, fp::defaultSmoothing(fp::SmoothingMethod::Laplacian));
+        it = cache.emplace(size, std::move(mesh)).first;
+    }
+    return it->second;
 }
 
 void BM_MeshCheck(benchmark::State& state)
 {
-    const auto& mesh = surface(state.range(0));
+    const auto& mesh = smoothedSurface(state.range(0));
     for (auto _ : state) benchmark::DoNotOptimize(fp::checkMesh(mesh).euler_characteristic);
 }
 
+// Write + fsync + read-back verification + rename of the STL; peak_extra_MB is the memory it adds at its peak.
 void BM_ExportVerified(benchmark::State& state)
 {
-    const auto& mesh = surface(state.range(0));
+    const auto& mesh = smoothedSurface(state.range(0));
     const auto path = std::filesystem::temp_directory_path() / "fetalprint-bench.stl";
+    state.counters["peak_extra_MB"] = peakExtraMegabytes([&] { fp::exportPrintableStl(path, mesh, "bench"); });
     for (auto _ : state) fp::exportPrintableStl(path, mesh, "bench");
+    state.counters["MB"] = static_cast<double>(std::filesystem::file_size(path)) / 1e6;
+    std::filesystem::remove(path);
+}
+
+// Serialisation and write() into the temporary file only: no fsync, no verification, never committed.
+void BM_StlWrite(benchmark::State& state)
+{
+    const auto& mesh = smoothedSurface(state.range(0));
+    const auto path = std::filesystem::temp_directory_path() / "fetalprint-bench-write.stl";
+    for (auto _ : state) {
+        fp::AtomicFile file(path);
+        fp::writeStl(file, mesh, fp::stlHeader("bench"));
+        std::fflush(file.stream());
+    }
+}
+
+// The fsync of a freshly written file of the STL's size (what AtomicFile::finishWriting adds), alone.
+void BM_FsyncOfTheStl(benchmark::State& state)
+{
+    const auto& mesh = smoothedSurface(state.range(0));
+    const std::vector<char> bytes(84 + 50 * mesh.triangles.size(), 'x');
+    const auto path = std::filesystem::temp_directory_path() / "fetalprint-bench-fsync.bin";
+    for (auto _ : state) {
+        state.PauseTiming();
+        const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (fd < 0 || ::write(fd, bytes.data(), bytes.size()) != static_cast<ssize_t>(bytes.size())) {
+            state.SkipWithError("cannot write the file");
+            break;
+        }
+        state.ResumeTiming();
+        ::fsync(fd);
+        state.PauseTiming();
+        ::close(fd);
+        state.ResumeTiming();
+    }
+    std::filesystem::remove(path);
+}
+
+// The verification of a written STL as exportPrintableStl does it (read back, weld shortcut, check).
+void BM_StlVerify(benchmark::State& state)
+{
+    const auto& mesh = smoothedSurface(state.range(0));
+    const auto path = std::filesystem::temp_directory_path() / "fetalprint-bench-verify.stl";
+    fp::writeStl(path, mesh, fp::stlHeader("bench"));
+    for (auto _ : state) {
+        std::vector<char> coincident;
+        const bool same = fp::stlMatchesMesh(path, mesh) && fp::markCoincidentVertices(mesh.vertices, coincident) == 0;
+        benchmark::DoNotOptimize(same ? fp::checkMesh(mesh).edge_count : 0);
+    }
     std::filesystem::remove(path);
 }
 
@@ -135,6 +227,9 @@ BENCHMARK(BM_MarchingTetrahedra)->Arg(128)->Arg(300)->Unit(benchmark::kMilliseco
 BENCHMARK(BM_Smoothing)->Args({300, kLaplacian})->Args({300, kTaubin})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MeshCheck)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ExportVerified)->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StlWrite)->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FsyncOfTheStl)->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StlVerify)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WholePipeline)->Arg(128)->Arg(300)->Unit(benchmark::kMillisecond);
 
 }  // namespace

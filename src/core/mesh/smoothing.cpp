@@ -64,130 +64,128 @@ Vec3 normalOf(const std::array<float, 3>& p, const std::array<float, 3>& q, cons
 
 double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-// The safety pass's view of a mesh: per-triangle normals (unnormalised) and per-vertex sums of them. A triangle
-// is unsound when smoothing collapsed it (area below 1/1000 of the unsmoothed triangle's) or folded it over
-// (normal against the summed normals of the triangles around it, where the unsmoothed triangle was not).
-// After vertices move, only the triangles within two rings of them are recomputed; every value is computed by
-// the same expression, in the same order, as a full pass would, so incremental and full agree bit for bit.
+// Sorts and deduplicates a small list (the sets the safety pass grows round by round).
+void sortUnique(std::vector<uint32_t>& list)
+{
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+}
+
+// The safety pass's view of a mesh: per-vertex sums of the (unnormalised) normals of its triangles, triangle
+// normals computed when needed. A triangle is unsound when smoothing collapsed it (area below 1/1000 of the
+// unsmoothed triangle's) or folded it over (normal against the summed normals of the triangles around it,
+// where the unsmoothed triangle was not). After vertices move, only the vertex sums within one ring of them
+// are recomputed; every value comes from the same expression in the same order as in a full pass, so the
+// incremental and the full pass agree bit for bit.
 class SurfaceState {
 public:
     SurfaceState(const TriangleMesh& mesh, const VertexRings& rings)
-        : m_mesh(mesh), m_rings(rings), m_normals(mesh.triangles.size()), m_vertex_normals(mesh.vertices.size()),
-          m_triangle_stamp(mesh.triangles.size(), 0), m_vertex_stamp(mesh.vertices.size(), 0)
+        : m_mesh(mesh), m_rings(rings), m_vertex_normals(mesh.vertices.size())
     {
     }
 
     void computeAll()
     {
-        parallelFor(triangleCount(), [&](int64_t begin, int64_t end) {
-            for (int64_t f = begin; f < end; ++f) updateNormal(static_cast<uint32_t>(f));
-        });
         parallelFor(static_cast<int64_t>(m_vertex_normals.size()), [&](int64_t begin, int64_t end) {
             for (int64_t v = begin; v < end; ++v) updateVertexNormal(static_cast<uint32_t>(v));
         });
     }
 
-    /// Recomputes what depends on the moved vertices; returns the triangles whose soundness may have changed.
+    /// Recomputes what depends on the moved vertices; returns the triangles whose soundness may have changed
+    /// (those within one ring of a moved vertex), ascending.
     const std::vector<uint32_t>& update(const std::vector<uint32_t>& moved)
     {
-        ++m_epoch;
-        m_triangles.clear();
-        for (uint32_t v : moved) addIncident(v, m_triangles);
-        for (uint32_t f : m_triangles) updateNormal(f);
+        incidentTriangles(moved, m_triangles);
         m_vertices.clear();
         for (uint32_t f : m_triangles)
-            for (uint32_t v : m_mesh.triangles[f])
-                if (m_vertex_stamp[v] != m_epoch) {
-                    m_vertex_stamp[v] = m_epoch;
-                    m_vertices.push_back(v);
-                }
+            for (uint32_t v : m_mesh.triangles[f]) m_vertices.push_back(v);
+        sortUnique(m_vertices);
         for (uint32_t v : m_vertices) updateVertexNormal(v);
-        ++m_epoch;
-        m_triangles.clear();
-        for (uint32_t v : m_vertices) addIncident(v, m_triangles);
+        incidentTriangles(m_vertices, m_triangles);
         return m_triangles;
     }
 
-    const Vec3& normal(uint32_t f) const { return m_normals[f]; }
+    Vec3 normal(uint32_t f) const
+    {
+        const auto& t = m_mesh.triangles[f];
+        return normalOf(m_mesh.vertices[t[0]], m_mesh.vertices[t[1]], m_mesh.vertices[t[2]]);
+    }
     /// The summed normals of the triangles that share a vertex with f (f counted once per shared vertex).
-    Vec3 around(uint32_t f) const
+    Vec3 around(uint32_t f, const Vec3& n) const
     {
         Vec3 sum{0, 0, 0};
         for (uint32_t v : m_mesh.triangles[f])
-            for (int a = 0; a < 3; ++a) sum[a] += m_vertex_normals[v][a] - m_normals[f][a];
+            for (int a = 0; a < 3; ++a) sum[a] += m_vertex_normals[v][a] - n[a];
         return sum;
     }
-    int64_t triangleCount() const { return static_cast<int64_t>(m_normals.size()); }
+    int64_t triangleCount() const { return static_cast<int64_t>(m_mesh.triangles.size()); }
 
 private:
-    void updateNormal(uint32_t f)
-    {
-        const auto& t = m_mesh.triangles[f];
-        m_normals[f] = normalOf(m_mesh.vertices[t[0]], m_mesh.vertices[t[1]], m_mesh.vertices[t[2]]);
-    }
     void updateVertexNormal(uint32_t v)
     {
         Vec3 sum{0, 0, 0};
-        for (uint32_t k = m_rings.start[v]; k < m_rings.start[v + 1]; ++k)
-            for (int a = 0; a < 3; ++a) sum[a] += m_normals[m_rings.corners[k] / 3][a];
+        for (uint32_t k = m_rings.start[v]; k < m_rings.start[v + 1]; ++k) {
+            const Vec3 n = normal(m_rings.corners[k] / 3);
+            for (int a = 0; a < 3; ++a) sum[a] += n[a];
+        }
         m_vertex_normals[v] = sum;
     }
-    void addIncident(uint32_t v, std::vector<uint32_t>& out)
+    void incidentTriangles(const std::vector<uint32_t>& vertices, std::vector<uint32_t>& out) const
     {
-        for (uint32_t k = m_rings.start[v]; k < m_rings.start[v + 1]; ++k) {
-            const uint32_t f = m_rings.corners[k] / 3;
-            if (m_triangle_stamp[f] == m_epoch) continue;
-            m_triangle_stamp[f] = m_epoch;
-            out.push_back(f);
-        }
+        out.clear();
+        for (uint32_t v : vertices)
+            for (uint32_t k = m_rings.start[v]; k < m_rings.start[v + 1]; ++k) out.push_back(m_rings.corners[k] / 3);
+        sortUnique(out);
     }
 
     const TriangleMesh& m_mesh;
     const VertexRings& m_rings;
-    std::vector<Vec3> m_normals;
     std::vector<Vec3> m_vertex_normals;
-    std::vector<uint32_t> m_triangle_stamp;
-    std::vector<uint32_t> m_vertex_stamp;
-    uint32_t m_epoch = 0;
     std::vector<uint32_t> m_triangles;
     std::vector<uint32_t> m_vertices;
 };
 
-// What the unsmoothed mesh looked like, per triangle: its squared doubled area and whether it was folded already.
+// The unsmoothed mesh, for comparison: its positions (areas are recomputed from them) and which of its
+// triangles were folded already.
 struct OriginalShape {
-    std::vector<double> area_squared;
+    std::vector<std::array<float, 3>> positions;
     std::vector<char> folded;
 };
 
-OriginalShape originalShape(const SurfaceState& state)
+double areaSquared(const TriangleMesh& mesh, const std::vector<std::array<float, 3>>& positions, uint32_t f)
 {
-    OriginalShape shape;
-    shape.area_squared.resize(static_cast<size_t>(state.triangleCount()));
-    shape.folded.resize(shape.area_squared.size());
-    parallelFor(state.triangleCount(), [&](int64_t begin, int64_t end) {
-        for (int64_t f = begin; f < end; ++f) {
-            const auto t = static_cast<uint32_t>(f);
-            shape.area_squared[f] = dot(state.normal(t), state.normal(t));
-            shape.folded[f] = dot(state.normal(t), state.around(t)) <= 0.0;
-        }
-    });
-    return shape;
+    const auto& t = mesh.triangles[f];
+    const Vec3 n = normalOf(positions[t[0]], positions[t[1]], positions[t[2]]);
+    return dot(n, n);
 }
 
-bool unsound(const SurfaceState& state, const OriginalShape& original, uint32_t f)
+// Call with the state of the unsmoothed mesh.
+std::vector<char> foldedTriangles(const SurfaceState& state)
 {
-    const Vec3& n = state.normal(f);
-    const bool collapsed = dot(n, n) <= 1e-6 * original.area_squared[f];
-    const bool folded = !original.folded[f] && dot(n, state.around(f)) <= 0.0;
+    std::vector<char> folded(static_cast<size_t>(state.triangleCount()));
+    parallelFor(state.triangleCount(), [&](int64_t begin, int64_t end) {
+        for (int64_t f = begin; f < end; ++f) {
+            const Vec3 n = state.normal(static_cast<uint32_t>(f));
+            folded[f] = dot(n, state.around(static_cast<uint32_t>(f), n)) <= 0.0;
+        }
+    });
+    return folded;
+}
+
+bool unsound(const TriangleMesh& mesh, const SurfaceState& state, const OriginalShape& original, uint32_t f)
+{
+    const Vec3 n = state.normal(f);
+    const bool collapsed = dot(n, n) <= 1e-6 * areaSquared(mesh, original.positions, f);
+    const bool folded = !original.folded[f] && dot(n, state.around(f, n)) <= 0.0;
     return collapsed || folded;
 }
 
-// The unsound triangles among all (in ascending order).
-std::vector<uint32_t> allUnsound(const SurfaceState& state, const OriginalShape& original)
+// The unsound triangles among all, ascending.
+std::vector<uint32_t> allUnsound(const TriangleMesh& mesh, const SurfaceState& state, const OriginalShape& original)
 {
     std::vector<char> flag(static_cast<size_t>(state.triangleCount()));
     parallelFor(state.triangleCount(), [&](int64_t begin, int64_t end) {
-        for (int64_t f = begin; f < end; ++f) flag[f] = unsound(state, original, static_cast<uint32_t>(f));
+        for (int64_t f = begin; f < end; ++f) flag[f] = unsound(mesh, state, original, static_cast<uint32_t>(f));
     });
     std::vector<uint32_t> list;
     for (size_t f = 0; f < flag.size(); ++f)
@@ -198,18 +196,13 @@ std::vector<uint32_t> allUnsound(const SurfaceState& state, const OriginalShape&
 // Wherever smoothing collapsed or folded a triangle, or made two vertices coincide in float32, pulls the
 // vertices involved and their one-rings back toward the unsmoothed positions: the weight is halved for
 // kHalvingRounds rounds, then dropped. The unsmoothed mesh itself marks nothing, so this always ends.
-SmoothingReport makePrintSafe(TriangleMesh& mesh, const std::vector<std::array<float, 3>>& original,
-                              const std::vector<Float4>& smoothed, const VertexRings& rings,
-                              const std::vector<uint32_t>& next, const OriginalShape& original_shape,
-                              SurfaceState& state, const Progress& progress)
+SmoothingReport makePrintSafe(TriangleMesh& mesh, const OriginalShape& original, const std::vector<Float4>& smoothed,
+                              const VertexRings& rings, SurfaceState& state, const Progress& progress)
 {
     SmoothingReport report;
     const size_t vertex_count = mesh.vertices.size();
-    std::vector<uint32_t> unsound_triangles = allUnsound(state, original_shape);
-    std::vector<float> weight(vertex_count, 1.0f);
-    std::vector<char> restored(vertex_count, 0);
-    std::vector<uint32_t> mark(vertex_count, 0);  // round + 1 where marked bad or touched in that round
-    std::vector<uint32_t> touch(vertex_count, 0);
+    std::vector<uint32_t> unsound_triangles = allUnsound(mesh, state, original);
+    std::vector<float> weight(vertex_count, 1.0f);  // below 1 once restored
     std::vector<char> coincident;
     std::vector<uint32_t> bad;
     std::vector<uint32_t> moved;
@@ -217,14 +210,10 @@ SmoothingReport makePrintSafe(TriangleMesh& mesh, const std::vector<std::array<f
     constexpr int kMaxRounds = 64;
     for (int round = 0;; ++round) {
         progress.report("smoothing", 1.0);
-        const auto stamp = static_cast<uint32_t>(round + 1);
         bad.clear();
         for (uint32_t f : unsound_triangles)
-            for (uint32_t v : mesh.triangles[f])
-                if (mark[v] != stamp) {
-                    mark[v] = stamp;
-                    bad.push_back(v);
-                }
+            for (uint32_t v : mesh.triangles[f]) bad.push_back(v);
+        sortUnique(bad);
         // Only a mesh whose triangles are all sound is searched for coincident vertices (the costly part).
         if (bad.empty() && markCoincidentVertices(mesh.vertices, coincident) > 0)
             for (uint32_t v = 0; v < vertex_count; ++v)
@@ -235,32 +224,31 @@ SmoothingReport makePrintSafe(TriangleMesh& mesh, const std::vector<std::array<f
         // zero-area input, e.g. from a spacing too fine for float32) is the input's, for the mesh check to report.
         if (round > kMaxRounds) break;
         moved.clear();
-        auto touchVertex = [&](uint32_t v) {
-            if (touch[v] == stamp) return;
-            touch[v] = stamp;
-            moved.push_back(v);
-        };
         if (round < kMaxRounds) {
             for (uint32_t v : bad) {
-                touchVertex(v);
-                for (uint32_t k = rings.start[v]; k < rings.start[v + 1]; ++k) touchVertex(next[k]);
+                moved.push_back(v);
+                for (uint32_t k = rings.start[v]; k < rings.start[v + 1]; ++k) {
+                    const uint32_t c = rings.corners[k];
+                    moved.push_back(mesh.triangles[c / 3][(c % 3 + 1) % 3]);
+                }
             }
+            sortUnique(moved);
         } else {
-            for (uint32_t v = 0; v < vertex_count; ++v) touchVertex(v);
+            moved.resize(vertex_count);
+            for (uint32_t v = 0; v < vertex_count; ++v) moved[v] = v;
         }
         for (uint32_t v : moved) {
             weight[v] = round < kHalvingRounds ? weight[v] * 0.5f : 0.0f;
-            restored[v] = 1;
-            const auto& o = original[v];
+            const auto& o = original.positions[v];
             for (int a = 0; a < 3; ++a)
                 mesh.vertices[v][a] = static_cast<float>(o[a] + weight[v] * (double(smoothed[v][a]) - o[a]));
         }
         // Every unsound triangle had its vertices moved, so the only candidates are those near moved vertices.
         unsound_triangles.clear();
         for (uint32_t f : state.update(moved))
-            if (unsound(state, original_shape, f)) unsound_triangles.push_back(f);
+            if (unsound(mesh, state, original, f)) unsound_triangles.push_back(f);
     }
-    report.vertices_restored = std::count(restored.begin(), restored.end(), 1);
+    report.vertices_restored = std::count_if(weight.begin(), weight.end(), [](float w) { return w < 1.0f; });
     return report;
 }
 
@@ -300,7 +288,7 @@ SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, 
     if (options.method == SmoothingMethod::None || options.iterations == 0 || mesh.vertices.empty()) return {};
     assert(options.method != SmoothingMethod::Taubin || options.mu < 0.0);
     const VertexRings rings = buildVertexRings(mesh);
-    const std::vector<uint32_t> next = followingVertices(mesh, rings);
+    std::vector<uint32_t> next = followingVertices(mesh, rings);
     std::vector<Float4> a(mesh.vertices.size());
     for (size_t v = 0; v < a.size(); ++v) a[v] = Float4{mesh.vertices[v][0], mesh.vertices[v][1], mesh.vertices[v][2], 0};
     std::vector<Float4> b(a.size());
@@ -313,14 +301,15 @@ SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, 
         else std::swap(a, b);
     }
     b = {};
+    next = {};
+    // The unsmoothed state first (mesh.vertices still hold the input), then the smoothed one.
     SurfaceState state(mesh, rings);
     state.computeAll();
-    const OriginalShape original_shape = originalShape(state);
-    const std::vector<std::array<float, 3>> original = mesh.vertices;
+    OriginalShape original{mesh.vertices, foldedTriangles(state)};
     for (size_t v = 0; v < a.size(); ++v)
         for (int k = 0; k < 3; ++k) mesh.vertices[v][k] = a[v][k];
     state.computeAll();
-    return makePrintSafe(mesh, original, a, rings, next, original_shape, state, progress);
+    return makePrintSafe(mesh, original, a, rings, state, progress);
 }
 
 }  // namespace fp
