@@ -2,6 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include <fcntl.h>
+#include <malloc.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -62,10 +63,12 @@ double statusMegabytes(const std::string& field)
     return 0.0;
 }
 
-// Peak memory that body adds on top of what the process holds now (resets the kernel's high-water mark).
+// Peak memory that body adds on top of what the process holds now: free heap memory goes back to the system
+// first, then the kernel's high-water mark is reset.
 template <typename Body>
 double peakExtraMegabytes(Body&& body)
 {
+    ::malloc_trim(0);
     std::ofstream("/proc/self/clear_refs") << "5";
     const double before = statusMegabytes("VmRSS");
     body();
@@ -121,6 +124,10 @@ void BM_Smoothing(benchmark::State& state)
     const auto method = static_cast<fp::SmoothingMethod>(state.range(1));
     const auto& mesh = surface(state.range(0));
     fp::SmoothingReport report;
+    state.counters["peak_extra_MB"] = peakExtraMegabytes([&] {
+        fp::TriangleMesh work = mesh;
+        fp::smoothMesh(work, fp::defaultSmoothing(method));
+    }) - 12.0 * static_cast<double>(mesh.vertices.size() + mesh.triangles.size()) / (1 << 20);
     for (auto _ : state) {
         state.PauseTiming();
         fp::TriangleMesh work = mesh;
@@ -147,6 +154,7 @@ const fp::TriangleMesh& smoothedSurface(int64_t size)
 void BM_MeshCheck(benchmark::State& state)
 {
     const auto& mesh = smoothedSurface(state.range(0));
+    state.counters["peak_extra_MB"] = peakExtraMegabytes([&] { benchmark::DoNotOptimize(fp::checkMesh(mesh).edge_count); });
     for (auto _ : state) benchmark::DoNotOptimize(fp::checkMesh(mesh).euler_characteristic);
 }
 

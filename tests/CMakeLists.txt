@@ -10,6 +10,7 @@ target_compile_definitions(fetalprint_test_support PRIVATE ${FETALPRINT_TEST_DEF
 
 add_executable(fetalprint_core_tests
   core/error_test.cpp
+  core/huge_page_allocator_test.cpp
   core/segmentation/threshold_test.cpp
   core/segmentation/connected_components_test.cpp
   core/mesh/tetrahedra_table_test.cpp

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/huge_page_allocator.h"
 #include "core/parallel_for.h"
 
 namespace fp {
@@ -114,7 +115,7 @@ void writeStl(AtomicFile& file, const TriangleMesh& mesh, const std::string& hea
     const uint8_t count_bytes[4] = {uint8_t(count), uint8_t(count >> 8), uint8_t(count >> 16), uint8_t(count >> 24)};
     file.write(count_bytes, 4);
     const size_t total = mesh.triangles.size();
-    std::vector<uint8_t> buffer(std::min(total, kFacetsPerGroup) * kFacetBytes);
+    LargeVector<uint8_t> buffer(std::min(total, kFacetsPerGroup) * kFacetBytes);
     for (size_t first = 0; first < total; first += kFacetsPerGroup) {
         progress.report("write", static_cast<double>(first) / static_cast<double>(total));
         const size_t last = std::min(total, first + kFacetsPerGroup);
@@ -149,7 +150,7 @@ bool stlMatchesMesh(const std::filesystem::path& path, const TriangleMesh& mesh,
     if (::fstat(fd, &info) != 0 || static_cast<uint64_t>(info.st_size) != kHeaderBytes + 4 + uint64_t{total} * kFacetBytes ||
         !readAt(fd, head, sizeof head, 0) || getBits(head + kHeaderBytes) != total)
         return false;
-    std::vector<uint8_t> buffer(std::min(total, kFacetsPerGroup) * kFacetBytes);
+    LargeVector<uint8_t> buffer(std::min(total, kFacetsPerGroup) * kFacetBytes);
     std::atomic<bool> same{true};
     for (size_t first = 0; first < total && same; first += kFacetsPerGroup) {
         progress.report("verify", 0.5 * static_cast<double>(first) / static_cast<double>(total));

@@ -9,6 +9,7 @@
 #include <numeric>
 #include <vector>
 
+#include "core/huge_page_allocator.h"
 #include "core/mesh/vertex_rings.h"
 #include "core/parallel_for.h"
 
@@ -155,7 +156,7 @@ void examineVertex(const TriangleMesh& mesh, const VertexRings& rings, uint32_t 
 
 // Lock-free union-find: a root is only ever linked under a smaller root, so the roots, and their number, are
 // the same whatever the order of the unions.
-uint32_t findRoot(std::vector<std::atomic<uint32_t>>& parent, uint32_t v)
+uint32_t findRoot(LargeVector<std::atomic<uint32_t>>& parent, uint32_t v)
 {
     for (;;) {
         uint32_t p = parent[v].load(std::memory_order_relaxed);
@@ -166,7 +167,7 @@ uint32_t findRoot(std::vector<std::atomic<uint32_t>>& parent, uint32_t v)
     }
 }
 
-void unite(std::vector<std::atomic<uint32_t>>& parent, uint32_t a, uint32_t b)
+void unite(LargeVector<std::atomic<uint32_t>>& parent, uint32_t a, uint32_t b)
 {
     for (;;) {
         a = findRoot(parent, a);
@@ -181,7 +182,7 @@ void unite(std::vector<std::atomic<uint32_t>>& parent, uint32_t a, uint32_t b)
 int64_t countShells(const TriangleMesh& mesh, const VertexRings& rings)
 {
     const auto vertex_count = static_cast<int64_t>(mesh.vertices.size());
-    std::vector<std::atomic<uint32_t>> parent(mesh.vertices.size());
+    LargeVector<std::atomic<uint32_t>> parent(mesh.vertices.size());
     parallelFor(vertex_count, [&](int64_t begin, int64_t end) {
         for (int64_t v = begin; v < end; ++v) parent[v].store(static_cast<uint32_t>(v), std::memory_order_relaxed);
     });
@@ -312,7 +313,7 @@ int64_t markCoincidentVertices(const std::vector<std::array<float, 3>>& position
 {
     const auto count = static_cast<int64_t>(positions.size());
     marked.assign(positions.size(), 0);
-    std::vector<uint64_t> hashes(positions.size());
+    LargeVector<uint64_t> hashes(positions.size());
     parallelFor(count, [&](int64_t begin, int64_t end) {
         for (int64_t v = begin; v < end; ++v) hashes[v] = positionHash(positions[v]);
     });

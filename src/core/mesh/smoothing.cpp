@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/mesh/mesh_check.h"
+#include "core/huge_page_allocator.h"
 #include "core/mesh/vertex_rings.h"
 #include "core/parallel_for.h"
 
@@ -22,9 +23,9 @@ typedef float Float4 __attribute__((vector_size(16)));
 // The one-ring of each vertex as the vertex that follows it in each incident triangle, in triangle order. In
 // a closed oriented manifold every edge a–b appears exactly once as the directed edge a → b, so this lists each
 // neighbour once. Shares VertexRings::start.
-std::vector<uint32_t> followingVertices(const TriangleMesh& mesh, const VertexRings& rings)
+LargeVector<uint32_t> followingVertices(const TriangleMesh& mesh, const VertexRings& rings)
 {
-    std::vector<uint32_t> next(rings.corners.size());
+    LargeVector<uint32_t> next(rings.corners.size());
     parallelFor(static_cast<int64_t>(next.size()), [&](int64_t begin, int64_t end) {
         for (int64_t k = begin; k < end; ++k) {
             const uint32_t c = rings.corners[k];
@@ -36,8 +37,8 @@ std::vector<uint32_t> followingVertices(const TriangleMesh& mesh, const VertexRi
 
 // One Jacobi sweep of the umbrella operator: out = in + factor (mean of neighbours − in). Each vertex reads only
 // `in`, so the result is the same for any thread count.
-void umbrellaStep(const VertexRings& rings, const std::vector<uint32_t>& next, const std::vector<Float4>& in,
-                  std::vector<Float4>& out, float factor)
+void umbrellaStep(const VertexRings& rings, const LargeVector<uint32_t>& next, const LargeVector<Float4>& in,
+                  LargeVector<Float4>& out, float factor)
 {
     parallelFor(static_cast<int64_t>(in.size()), [&](int64_t begin, int64_t end) {
         for (int64_t v = begin; v < end; ++v) {
@@ -140,7 +141,7 @@ private:
 
     const TriangleMesh& m_mesh;
     const VertexRings& m_rings;
-    std::vector<Vec3> m_vertex_normals;
+    LargeVector<Vec3> m_vertex_normals;
     std::vector<uint32_t> m_triangles;
     std::vector<uint32_t> m_vertices;
 };
@@ -148,11 +149,11 @@ private:
 // The unsmoothed mesh, for comparison: its positions (areas are recomputed from them) and which of its
 // triangles were folded already.
 struct OriginalShape {
-    std::vector<std::array<float, 3>> positions;
-    std::vector<char> folded;
+    LargeVector<std::array<float, 3>> positions;
+    LargeVector<char> folded;
 };
 
-double areaSquared(const TriangleMesh& mesh, const std::vector<std::array<float, 3>>& positions, uint32_t f)
+double areaSquared(const TriangleMesh& mesh, const LargeVector<std::array<float, 3>>& positions, uint32_t f)
 {
     const auto& t = mesh.triangles[f];
     const Vec3 n = normalOf(positions[t[0]], positions[t[1]], positions[t[2]]);
@@ -160,9 +161,9 @@ double areaSquared(const TriangleMesh& mesh, const std::vector<std::array<float,
 }
 
 // Call with the state of the unsmoothed mesh.
-std::vector<char> foldedTriangles(const SurfaceState& state)
+LargeVector<char> foldedTriangles(const SurfaceState& state)
 {
-    std::vector<char> folded(static_cast<size_t>(state.triangleCount()));
+    LargeVector<char> folded(static_cast<size_t>(state.triangleCount()));
     parallelFor(state.triangleCount(), [&](int64_t begin, int64_t end) {
         for (int64_t f = begin; f < end; ++f) {
             const Vec3 n = state.normal(static_cast<uint32_t>(f));
@@ -183,7 +184,7 @@ bool unsound(const TriangleMesh& mesh, const SurfaceState& state, const Original
 // The unsound triangles among all, ascending.
 std::vector<uint32_t> allUnsound(const TriangleMesh& mesh, const SurfaceState& state, const OriginalShape& original)
 {
-    std::vector<char> flag(static_cast<size_t>(state.triangleCount()));
+    LargeVector<char> flag(static_cast<size_t>(state.triangleCount()));
     parallelFor(state.triangleCount(), [&](int64_t begin, int64_t end) {
         for (int64_t f = begin; f < end; ++f) flag[f] = unsound(mesh, state, original, static_cast<uint32_t>(f));
     });
@@ -196,13 +197,13 @@ std::vector<uint32_t> allUnsound(const TriangleMesh& mesh, const SurfaceState& s
 // Wherever smoothing collapsed or folded a triangle, or made two vertices coincide in float32, pulls the
 // vertices involved and their one-rings back toward the unsmoothed positions: the weight is halved for
 // kHalvingRounds rounds, then dropped. The unsmoothed mesh itself marks nothing, so this always ends.
-SmoothingReport makePrintSafe(TriangleMesh& mesh, const OriginalShape& original, const std::vector<Float4>& smoothed,
+SmoothingReport makePrintSafe(TriangleMesh& mesh, const OriginalShape& original, const LargeVector<Float4>& smoothed,
                               const VertexRings& rings, SurfaceState& state, const Progress& progress)
 {
     SmoothingReport report;
     const size_t vertex_count = mesh.vertices.size();
     std::vector<uint32_t> unsound_triangles = allUnsound(mesh, state, original);
-    std::vector<float> weight(vertex_count, 1.0f);  // below 1 once restored
+    LargeVector<float> weight(vertex_count, 1.0f);  // below 1 once restored
     std::vector<char> coincident;
     std::vector<uint32_t> bad;
     std::vector<uint32_t> moved;
@@ -288,10 +289,10 @@ SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, 
     if (options.method == SmoothingMethod::None || options.iterations == 0 || mesh.vertices.empty()) return {};
     assert(options.method != SmoothingMethod::Taubin || options.mu < 0.0);
     const VertexRings rings = buildVertexRings(mesh);
-    std::vector<uint32_t> next = followingVertices(mesh, rings);
-    std::vector<Float4> a(mesh.vertices.size());
+    LargeVector<uint32_t> next = followingVertices(mesh, rings);
+    LargeVector<Float4> a(mesh.vertices.size());
     for (size_t v = 0; v < a.size(); ++v) a[v] = Float4{mesh.vertices[v][0], mesh.vertices[v][1], mesh.vertices[v][2], 0};
-    std::vector<Float4> b(a.size());
+    LargeVector<Float4> b(a.size());
     const auto lambda = static_cast<float>(options.lambda);
     const auto mu = static_cast<float>(options.mu);
     for (int i = 0; i < options.iterations; ++i) {
@@ -305,7 +306,7 @@ SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, 
     // The unsmoothed state first (mesh.vertices still hold the input), then the smoothed one.
     SurfaceState state(mesh, rings);
     state.computeAll();
-    OriginalShape original{mesh.vertices, foldedTriangles(state)};
+    OriginalShape original{{mesh.vertices.begin(), mesh.vertices.end()}, foldedTriangles(state)};
     for (size_t v = 0; v < a.size(); ++v)
         for (int k = 0; k < 3; ++k) mesh.vertices[v][k] = a[v][k];
     state.computeAll();

@@ -30,10 +30,14 @@ struct SmoothingReport {
 };
 
 /// Smooths vertex positions in place with the umbrella operator (uniform neighbour average); topology unchanged.
-/// Then makes the result print-safe: wherever smoothing made a triangle degenerate in float32 (zero area),
-/// flipped it against its unsmoothed normal, or made two vertices coincide bit for bit, the vertices involved
-/// are moved back toward their unsmoothed positions until no such triangle remains (the unsmoothed mesh from
-/// marching tetrahedra has none, so this always ends).
+/// Each iteration is a Jacobi sweep in float32 on all cores: every vertex moves toward the mean of its one-ring
+/// (the vertex after it in each incident triangle, summed in triangle order) as it was after the previous
+/// sweep, so the result is the same for any thread count. Then makes the result print-safe: wherever smoothing
+/// made a triangle degenerate in float32 (zero area), flipped it against its unsmoothed normal, or made two
+/// vertices coincide bit for bit (-0 as +0), the vertices involved are moved back toward their unsmoothed
+/// positions until no such triangle remains (the unsmoothed mesh from marching tetrahedra has none, so this
+/// always ends). After the first round only triangles near moved vertices
+/// are re-examined, with the same arithmetic as a full pass.
 /// Preconditions: mesh is welded and closed; options.iterations >= 0; 0 < lambda <= 1; mu < 0 for Taubin.
 /// Throws CancelledError if progress is cancelled.
 SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, const Progress& progress = {});

@@ -1,6 +1,7 @@
 #include "core/mesh/vertex_rings.h"
 
 #include <cassert>
+#include <vector>
 
 #include "core/parallel_for.h"
 

@@ -1,8 +1,7 @@
 #pragma once
 // Vertex → corner incidence (CSR) of an indexed triangle mesh, built once and shared by smoothing and checks.
 #include <cstdint>
-#include <vector>
-
+#include "core/huge_page_allocator.h"
 #include "core/mesh/triangle_mesh.h"
 
 namespace fp {
@@ -10,8 +9,8 @@ namespace fp {
 /// For each vertex v, the corners (3 * triangle + slot) where it occurs, in ascending triangle order:
 /// corners[start[v]] .. corners[start[v + 1] - 1]. A triangle that repeats a vertex lists it once per slot.
 struct VertexRings {
-    std::vector<uint32_t> start;    ///< vertex count + 1 offsets
-    std::vector<uint32_t> corners;  ///< 3 * triangle count entries
+    LargeVector<uint32_t> start;    ///< vertex count + 1 offsets
+    LargeVector<uint32_t> corners;  ///< 3 * triangle count entries
 };
 
 /// Builds the rings in two passes (count, prefix sum, fill), both over all cores; the result does not depend

@@ -6,6 +6,8 @@
 
 namespace {
 
+std::vector<uint32_t> list(const fp::LargeVector<uint32_t>& values) { return {values.begin(), values.end()}; }
+
 // The rings as the header defines them, built the obvious way.
 fp::VertexRings referenceRings(const fp::TriangleMesh& mesh)
 {
@@ -27,8 +29,8 @@ TEST(VertexRings, ListsCornersPerSlotInTriangleOrder)
     mesh.vertices.resize(5);  // vertex 4 is not referenced
     mesh.triangles = {{0, 1, 2}, {2, 1, 3}, {3, 3, 0}};
     const fp::VertexRings rings = fp::buildVertexRings(mesh);
-    EXPECT_EQ(rings.start, (std::vector<uint32_t>{0, 2, 4, 6, 9, 9}));
-    EXPECT_EQ(rings.corners, (std::vector<uint32_t>{0, 8, 1, 4, 2, 3, 5, 6, 7}));
+    EXPECT_EQ(list(rings.start), (std::vector<uint32_t>{0, 2, 4, 6, 9, 9}));
+    EXPECT_EQ(list(rings.corners), (std::vector<uint32_t>{0, 8, 1, 4, 2, 3, 5, 6, 7}));
 }
 
 TEST(VertexRings, LargeRandomMeshMatchesTheReference)
@@ -41,8 +43,8 @@ TEST(VertexRings, LargeRandomMeshMatchesTheReference)
     for (int f = 0; f < 400000; ++f) mesh.triangles.push_back({index(random), index(random), index(random)});
     const fp::VertexRings rings = fp::buildVertexRings(mesh);
     const fp::VertexRings reference = referenceRings(mesh);
-    EXPECT_EQ(rings.start, reference.start);
-    EXPECT_EQ(rings.corners, reference.corners);
+    EXPECT_EQ(list(rings.start), list(reference.start));
+    EXPECT_EQ(list(rings.corners), list(reference.corners));
 }
 
 TEST(VertexRings, EmptyMeshHasEmptyRings)
@@ -50,7 +52,7 @@ TEST(VertexRings, EmptyMeshHasEmptyRings)
     fp::TriangleMesh mesh;
     mesh.vertices.resize(3);
     const fp::VertexRings rings = fp::buildVertexRings(mesh);
-    EXPECT_EQ(rings.start, (std::vector<uint32_t>{0, 0, 0, 0}));
+    EXPECT_EQ(list(rings.start), (std::vector<uint32_t>{0, 0, 0, 0}));
     EXPECT_TRUE(rings.corners.empty());
 }
 
