@@ -11,6 +11,7 @@ target_compile_definitions(fetalprint_test_support PRIVATE ${FETALPRINT_TEST_DEF
 add_executable(fetalprint_core_tests
   core/error_test.cpp
   core/conversion_memory_test.cpp
+  core/huge_page_allocator_test.cpp
   core/segmentation/threshold_test.cpp
   core/segmentation/connected_components_test.cpp
   core/segmentation/mask_runs_test.cpp
@@ -18,6 +19,7 @@ add_executable(fetalprint_core_tests
   core/mesh/marching_tetrahedra_test.cpp
   core/mesh/mesh_check_test.cpp
   core/mesh/smoothing_test.cpp
+  core/mesh/vertex_rings_test.cpp
   core/io/stl_test.cpp
   core/pipeline_test.cpp
   core/stage_test.cpp

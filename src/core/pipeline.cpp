@@ -256,14 +256,17 @@ ExportReport exportPrintableStl(const std::filesystem::path& path, const Triangl
     AtomicFile file(path);
     writeStl(file, mesh, stlHeader(description), progress);
     file.finishWriting();
+    // The file as written is checked as a slicer reads it: welded by float32 position. When its facets are the
+    // mesh's triangles vertex for vertex and no two mesh vertices share a position, that weld is the mesh
+    // itself, so the mesh is checked without a second copy; otherwise the file is read back and welded.
     clock.finish(Stage::Write);
-    // Reports between the steps: on a large mesh each takes a good fraction of a second.
     progress.report(Stage::Verify, 0.0);
-    const TriangleMesh written = readStl(file.tempPath());
-    progress.report(Stage::Verify, 0.25);
-    const TriangleMesh welded = weldByPosition(written);
+    std::vector<char> coincident;
+    const bool weld_is_the_mesh =
+        stlMatchesMesh(file.tempPath(), mesh, progress) && markCoincidentVertices(mesh.vertices, coincident) == 0;
+    coincident = {};
     progress.report(Stage::Verify, 0.5);
-    report.check = checkMesh(welded);
+    report.check = weld_is_the_mesh ? checkMesh(mesh) : checkMesh(weldByPosition(readStl(file.tempPath())));
     progress.report(Stage::Verify, 1.0);
     if (!report.check.printable())
         throw MeshCheckError(path.string(), "mesh check", "refusing to write a mesh a slicer cannot print: " +
