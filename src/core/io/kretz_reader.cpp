@@ -66,6 +66,7 @@ struct RawHeader {
     std::optional<uint64_t> voxel_offset, voxel_bytes;
 };
 
+/// Walks the tagged items of a Kretz file held on disk (read piecewise) or in memory (a whole file).
 class ItemScanner {
 public:
     explicit ItemScanner(const std::filesystem::path& path) : m_file(path.string())
@@ -73,8 +74,13 @@ public:
         std::error_code ec;
         m_size = std::filesystem::file_size(path, ec);
         if (ec) fail("", "cannot read the file size: " + ec.message());
-        m_in.open(path, std::ios::binary);
-        if (!m_in) fail("", "cannot open the file");
+        m_in.emplace(path, std::ios::binary);
+        if (!*m_in) fail("", "cannot open the file");
+    }
+
+    ItemScanner(std::span<const uint8_t> bytes, std::string name)
+        : m_file(std::move(name)), m_bytes(bytes), m_size(bytes.size())
+    {
     }
 
     RawHeader scan()
@@ -85,6 +91,7 @@ public:
             fail("magic", "not a Kretz file (does not start with \"KRETZFILE 1.0\")");
         RawHeader header;
         uint64_t pos = kMagic.size();
+        m_pos = pos;
         while (pos < m_size) {
             if (m_size - pos < kItemHeaderBytes)
                 fail("item at byte " + std::to_string(pos), "truncated item header (" + std::to_string(m_size - pos) +
@@ -97,9 +104,10 @@ public:
             if (length > m_size - pos)
                 fail(tagText(group, element), "item claims " + std::to_string(length) + " bytes but only " +
                                                   std::to_string(m_size - pos) + " remain in the file");
+            m_pos = pos;
             takeItem(header, group, element, pos, length);
             pos += length;
-            m_in.seekg(static_cast<std::streamoff>(pos));
+            m_pos = pos;
         }
         return header;
     }
@@ -107,8 +115,7 @@ public:
     /// The grey voxels found by scan(), read now that the header has been validated.
     std::vector<uint8_t> readVoxels(const RawHeader& header)
     {
-        m_in.clear();
-        m_in.seekg(static_cast<std::streamoff>(*header.voxel_offset));
+        m_pos = *header.voxel_offset;
         return read(*header.voxel_bytes);
     }
 
@@ -167,12 +174,23 @@ private:
         return values;
     }
 
+    /// The next count bytes at the read position, which then moves past them.
     std::vector<uint8_t> read(uint64_t count)
     {
+        if (count > m_size || m_pos > m_size - count)
+            fail("", "cannot read " + std::to_string(count) + " bytes at byte " + std::to_string(m_pos) +
+                         " (the file changed or is unreadable)");
         std::vector<uint8_t> bytes(count);
-        m_in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(count));
-        if (static_cast<uint64_t>(m_in.gcount()) != count)
-            fail("", "cannot read " + std::to_string(count) + " bytes (the file changed or is unreadable)");
+        if (m_in) {
+            m_in->clear();
+            m_in->seekg(static_cast<std::streamoff>(m_pos));
+            m_in->read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(count));
+            if (static_cast<uint64_t>(m_in->gcount()) != count)
+                fail("", "cannot read " + std::to_string(count) + " bytes (the file changed or is unreadable)");
+        } else {
+            std::copy_n(m_bytes.begin() + static_cast<ptrdiff_t>(m_pos), count, bytes.begin());
+        }
+        m_pos += count;
         return bytes;
     }
 
@@ -184,8 +202,10 @@ private:
     static uint64_t le64(const uint8_t* p) { return le32(p) | (le32(p + 4) << 32); }
 
     std::string m_file;
-    std::ifstream m_in;
+    std::optional<std::ifstream> m_in;  ///< set when reading from disk
+    std::span<const uint8_t> m_bytes;   ///< the whole file when reading from memory
     uint64_t m_size = 0;
+    uint64_t m_pos = 0;  ///< the next byte read() returns
 };
 
 /// The sweep half of the inverse map: φ and r·cos θ from (y, z), on the branch |φ| < π/2, r·cos θ > 0.
@@ -497,14 +517,30 @@ Volume scanConvertKretz(const KretzGeometry& geometry, std::span<const uint8_t> 
     return volume;
 }
 
-Volume readKretz(const std::filesystem::path& path, const ReadOptions& options, const Progress& progress)
+namespace {
+
+Volume readScanned(ItemScanner& scanner, const ReadOptions& options, const Progress& progress)
 {
-    ItemScanner scanner(path);
     const RawHeader raw = scanner.scan();
     const KretzGeometry geometry = validate(scanner, raw, options);
     std::vector<uint8_t> samples = scanner.readVoxels(raw);
     if (geometry.cartesian) return cartesianVolume(geometry, std::move(samples));
     return scanConvertKretz(geometry, samples, progress);
+}
+
+}  // namespace
+
+Volume readKretz(const std::filesystem::path& path, const ReadOptions& options, const Progress& progress)
+{
+    ItemScanner scanner(path);
+    return readScanned(scanner, options, progress);
+}
+
+Volume readKretzBytes(std::span<const uint8_t> bytes, const std::string& name, const ReadOptions& options,
+                      const Progress& progress)
+{
+    ItemScanner scanner(bytes, name);
+    return readScanned(scanner, options, progress);
 }
 
 }  // namespace fp

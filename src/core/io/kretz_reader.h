@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "core/progress.h"
@@ -71,5 +72,11 @@ Volume scanConvertKretz(const KretzGeometry& geometry, std::span<const uint8_t> 
 /// Reads a .vol file's grey volume: a Cartesian file as is, a toroidal one scan-converted (see above).
 /// Throws InputError as readKretzGeometry() does, or when the voxels cannot be read; CancelledError if cancelled.
 Volume readKretz(const std::filesystem::path& path, const ReadOptions& options = {}, const Progress& progress = {});
+
+/// Reads a whole Kretz file held in memory (e.g. embedded in a Voluson DICOM), exactly as readKretz() reads a file.
+/// bytes must stay valid during the call; name stands for the file in error messages.
+/// Throws InputError (file = name) as readKretz() does; CancelledError if cancelled.
+Volume readKretzBytes(std::span<const uint8_t> bytes, const std::string& name, const ReadOptions& options = {},
+                      const Progress& progress = {});
 
 }  // namespace fp

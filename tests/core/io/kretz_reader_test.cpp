@@ -459,6 +459,38 @@ TEST(KretzReader, ReadVolumeDispatchesDotVolHere)
     EXPECT_EQ(volume.voxels, fp::readKretz(dir / "scan.vol", options).voxels);
 }
 
+TEST(KretzReader, BytesInMemoryReadLikeTheFile)
+{
+    fp::test::TempDir dir;
+    fp::ReadOptions options;
+    options.scan_conversion_spacing_mm = 0.3;
+    std::vector<uint8_t> cartesian(5 * 4 * 3);
+    for (size_t n = 0; n < cartesian.size(); ++n) cartesian[n] = static_cast<uint8_t>(7 * n);
+    for (const auto& items : {tinyItems(), fp::test::kretzCartesianItems({5, 4, 3}, 0.4, cartesian)}) {
+        const std::vector<uint8_t> bytes = fp::test::encodeKretz(items);
+        fp::test::writeFile(dir / "scan.vol", bytes);
+        const fp::Volume from_file = fp::readKretz(dir / "scan.vol", options);
+        const fp::Volume from_memory = fp::readKretzBytes(bytes, "embedded", options);
+        EXPECT_EQ(from_memory.dims, from_file.dims);
+        EXPECT_EQ(from_memory.spacing, from_file.spacing);
+        EXPECT_EQ(from_memory.origin, from_file.origin);
+        EXPECT_EQ(from_memory.voxels, from_file.voxels);
+    }
+}
+
+TEST(KretzReader, BytesInMemoryNameTheirSourceAndSurviveEveryTruncation)
+{
+    const std::vector<uint8_t> bytes = fp::test::encodeKretz(tinyItems());
+    for (size_t length = 0; length < bytes.size(); ++length) {
+        try {
+            fp::readKretzBytes(std::span(bytes).first(length), "scan.dcm (7FE1,1101)");
+            ADD_FAILURE() << "no error at length " << length;
+        } catch (const fp::InputError& e) {
+            EXPECT_EQ(e.file(), "scan.dcm (7FE1,1101)") << length;
+        }
+    }
+}
+
 // ---- already-Cartesian files ----
 
 TEST(KretzReader, CartesianFileLoadsAsIs)
