@@ -20,6 +20,13 @@ struct IntensityMapping {
     double toSource(double stored) const { return stored / scale + offset; }
 };
 
+/// Which of a file's volumes this is, for files holding several (GE Voluson 4D: one volume per time frame).
+struct FrameSelection {
+    int64_t count = 1;     ///< volumes (frames) in the file
+    int64_t first = 0;     ///< the frame read (0-based), or the first of those averaged
+    int64_t averaged = 1;  ///< consecutive frames averaged from first (1: a single frame)
+};
+
 /// A 3-D scalar volume in patient/scanner space. Voxel (i, j, k) sits at
 /// origin + direction * (spacing ∘ (i, j, k)) millimetres, where direction's columns are the axis directions.
 struct Volume {
@@ -29,6 +36,7 @@ struct Volume {
     std::array<double, 9> direction{1, 0, 0, 0, 1, 0, 0, 0, 1};  ///< row-major 3×3; column a = axis a
     std::vector<uint8_t> voxels;  ///< dims[0] * dims[1] * dims[2] values, x fastest, then y, then z
     IntensityMapping mapping;
+    FrameSelection frames;
 
     int64_t voxelCount() const { return dims[0] * dims[1] * dims[2]; }
     size_t index(int64_t x, int64_t y, int64_t z) const

@@ -111,6 +111,14 @@ std::vector<KretzItem> kretzCartesianItems(std::array<uint16_t, 3> dims, double 
             kretzBytesItem(0xD000, 0x0001, voxels)};
 }
 
+void addKretzFrames(std::vector<KretzItem>& items, const std::vector<std::vector<uint8_t>>& frames)
+{
+    findKretzItem(items, 0xD000, 0x0001).payload = frames.at(0);
+    std::vector<uint8_t> all;
+    for (const auto& frame : frames) all.insert(all.end(), frame.begin(), frame.end());
+    items.push_back(kretzBytesItem(0xD600, 0x0001, std::move(all)));
+}
+
 void eraseKretzItem(std::vector<KretzItem>& items, uint16_t group, uint16_t element)
 {
     std::erase_if(items, [&](const KretzItem& item) { return item.group == group && item.element == element; });

@@ -50,6 +50,10 @@ std::vector<KretzItem> kretzFanItems(const KretzFan& fan, const std::vector<uint
 std::vector<KretzItem> kretzCartesianItems(std::array<uint16_t, 3> dims, double spacing,
                                            const std::vector<uint8_t>& voxels);
 
+/// Makes items (from kretzFanItems or kretzCartesianItems) a Voluson 4D file: D000,0001 becomes frames[0] and
+/// a D600,0001 item holding every frame one after another is appended. Each frame must have I·J·K samples.
+void addKretzFrames(std::vector<KretzItem>& items, const std::vector<std::vector<uint8_t>>& frames);
+
 /// Removes every item with this tag.
 void eraseKretzItem(std::vector<KretzItem>& items, uint16_t group, uint16_t element);
 /// The first item with this tag; aborts the test binary when there is none.

@@ -38,6 +38,7 @@ constexpr Tag kOffset2{0xC200, 0x0002, "offset2"};
 constexpr Tag kPhiTable{0xC300, 0x0001, "phi angle table"};
 constexpr Tag kThetaTable{0xC300, 0x0002, "theta angle table"};
 constexpr Tag kGreyVoxels{0xD000, 0x0001, "grey voxels"};
+constexpr Tag kFrames{0xD600, 0x0001, "4D frames"};
 constexpr Tag kCartesianSpacing{0x0010, 0x0022, "Cartesian spacing"};
 constexpr uint16_t kWaveletGroup = 0x0002;
 constexpr uint16_t kWaveletElements[3] = {0x1000, 0x1100, 0x1200};
@@ -64,6 +65,7 @@ struct RawHeader {
     std::optional<double> resolution_m, offset1, offset2, cartesian_spacing;
     std::optional<std::vector<double>> theta, phi;
     std::optional<uint64_t> voxel_offset, voxel_bytes;
+    std::optional<uint64_t> frames_offset, frames_bytes;
 };
 
 /// Walks the tagged items of a Kretz file held on disk (read piecewise) or in memory (a whole file).
@@ -112,11 +114,11 @@ public:
         return header;
     }
 
-    /// The grey voxels found by scan(), read now that the header has been validated.
-    std::vector<uint8_t> readVoxels(const RawHeader& header)
+    /// count bytes at offset, typically voxels found by scan(), read once the header has been validated.
+    std::vector<uint8_t> readAt(uint64_t offset, uint64_t count)
     {
-        m_pos = *header.voxel_offset;
-        return read(*header.voxel_bytes);
+        m_pos = offset;
+        return read(count);
     }
 
     [[noreturn]] void fail(const std::string& field, const std::string& reason) const
@@ -141,6 +143,10 @@ private:
         if (kGreyVoxels.is(group, element)) {
             header.voxel_offset = pos;
             header.voxel_bytes = length;
+        }
+        if (kFrames.is(group, element)) {
+            header.frames_offset = pos;
+            header.frames_bytes = length;
         }
     }
 
@@ -330,6 +336,14 @@ KretzGeometry validate(const ItemScanner& scanner, const RawHeader& raw, const R
         scanner.fail(fieldOf(kGreyVoxels), "holds " + std::to_string(*raw.voxel_bytes) + " bytes but I*J*K = " +
                                                std::to_string(count));
     requireVoxelLimit(scanner, fieldOf(kGreyVoxels), "the sample grid", g.sample_dims, options.max_voxels);
+    if (raw.frames_bytes) {
+        const uint64_t frame_bytes = static_cast<uint64_t>(count);
+        if (*raw.frames_bytes == 0 || *raw.frames_bytes % frame_bytes != 0)
+            scanner.fail(fieldOf(kFrames), "holds " + std::to_string(*raw.frames_bytes) +
+                                               " bytes, not a whole number of frames of I*J*K = " +
+                                               std::to_string(count) + " samples");
+        g.frame_count = static_cast<int64_t>(*raw.frames_bytes / frame_bytes);
+    }
 
     if (!raw.theta && !raw.phi && raw.cartesian_spacing) {
         const double s = *raw.cartesian_spacing;
@@ -519,13 +533,57 @@ Volume scanConvertKretz(const KretzGeometry& geometry, std::span<const uint8_t> 
 
 namespace {
 
+/// The frames options ask for, checked against what the file holds.
+FrameSelection chooseFrames(const ItemScanner& scanner, const KretzGeometry& g, const ReadOptions& options)
+{
+    if (options.frame < 0) scanner.fail("frame", "must be 0 or more, got " + std::to_string(options.frame));
+    if (options.average_frames < 1)
+        scanner.fail("average_frames", "must be 1 or more, got " + std::to_string(options.average_frames));
+    const FrameSelection chosen{g.frame_count, options.frame, options.average_frames};
+    if (chosen.first + chosen.averaged <= g.frame_count) return chosen;
+    const std::string asked = chosen.averaged == 1 ? "frame " + std::to_string(chosen.first)
+                                                   : "frames " + std::to_string(chosen.first) + ".." +
+                                                         std::to_string(chosen.first + chosen.averaged - 1);
+    if (g.frame_count == 1)
+        scanner.fail(fieldOf(kGreyVoxels), asked + " asked for, but the file holds one volume (no 4D frames " +
+                                               tagText(kFrames.group, kFrames.element) + ")");
+    scanner.fail(fieldOf(kFrames), asked + " asked for, but the file holds " + std::to_string(g.frame_count) +
+                                       " frames (0.." + std::to_string(g.frame_count - 1) + ")");
+}
+
+/// The chosen frame's samples, or the rounded mean of the chosen run of frames.
+std::vector<uint8_t> readFrames(ItemScanner& scanner, const RawHeader& raw, const FrameSelection& chosen,
+                                const Progress& progress)
+{
+    const uint64_t frame_bytes = *raw.voxel_bytes;
+    if (!raw.frames_offset) return scanner.readAt(*raw.voxel_offset, frame_bytes);
+    auto frameAt = [&](int64_t frame) {
+        return scanner.readAt(*raw.frames_offset + static_cast<uint64_t>(frame) * frame_bytes, frame_bytes);
+    };
+    if (chosen.averaged == 1) return frameAt(chosen.first);
+    std::vector<uint32_t> sum(frame_bytes, 0);
+    for (int64_t n = 0; n < chosen.averaged; ++n) {
+        progress.report("reading frames", static_cast<double>(n) / static_cast<double>(chosen.averaged));
+        const std::vector<uint8_t> frame = frameAt(chosen.first + n);
+        for (size_t v = 0; v < frame.size(); ++v) sum[v] += frame[v];
+    }
+    progress.report("reading frames", 1.0);
+    const auto count = static_cast<uint32_t>(chosen.averaged);
+    std::vector<uint8_t> mean(frame_bytes);
+    for (size_t v = 0; v < mean.size(); ++v) mean[v] = static_cast<uint8_t>((sum[v] + count / 2) / count);
+    return mean;
+}
+
 Volume readScanned(ItemScanner& scanner, const ReadOptions& options, const Progress& progress)
 {
     const RawHeader raw = scanner.scan();
     const KretzGeometry geometry = validate(scanner, raw, options);
-    std::vector<uint8_t> samples = scanner.readVoxels(raw);
-    if (geometry.cartesian) return cartesianVolume(geometry, std::move(samples));
-    return scanConvertKretz(geometry, samples, progress);
+    const FrameSelection chosen = chooseFrames(scanner, geometry, options);
+    std::vector<uint8_t> samples = readFrames(scanner, raw, chosen, progress);
+    Volume volume = geometry.cartesian ? cartesianVolume(geometry, std::move(samples))
+                                       : scanConvertKretz(geometry, samples, progress);
+    volume.frames = chosen;
+    return volume;
 }
 
 }  // namespace

@@ -38,6 +38,8 @@ struct KretzGeometry {
     std::array<int64_t, 3> output_dims{0, 0, 0};  ///< the Volume readKretz() returns
     std::array<double, 3> output_origin{0.0, 0.0, 0.0};  ///< mm; the fan's bounding-box minimum corner
     double output_spacing_mm = 0.0;
+    int64_t frame_count = 1;  ///< 4D files: D600,0001 holds this many frames of I·J·K samples; else 1
+
 
     double firstRadiusMm() const { return offset1 * resolution_mm; }
     double axisDistanceMm() const { return -offset2 * resolution_mm; }  ///< D
@@ -59,7 +61,8 @@ std::optional<KretzPolar> kretzFromCartesian(const std::array<double, 3>& xyz, d
 
 /// Reads a .vol header (not its voxels) and computes the output grid at options.scan_conversion_spacing_mm.
 /// Throws InputError (file, tag, reason) for a bad magic, truncated items, missing or malformed tags, a
-/// wavelet-compressed file, an insane geometry, or an output (or sample grid) above options.max_voxels.
+/// wavelet-compressed file, 4D frames (D600,0001) that are not a whole number of I·J·K frames, an insane
+/// geometry, or an output (or sample grid) above options.max_voxels.
 KretzGeometry readKretzGeometry(const std::filesystem::path& path, const ReadOptions& options = {});
 
 /// Scan-converts toroidal samples onto geometry's output grid: each output voxel is mapped back into
@@ -70,7 +73,10 @@ Volume scanConvertKretz(const KretzGeometry& geometry, std::span<const uint8_t> 
                         const Progress& progress = {});
 
 /// Reads a .vol file's grey volume: a Cartesian file as is, a toroidal one scan-converted (see above).
-/// Throws InputError as readKretzGeometry() does, or when the voxels cannot be read; CancelledError if cancelled.
+/// A 4D file (D600,0001 holding frame_count frames) gives frame options.frame, or the sample-wise rounded mean
+/// of options.average_frames frames from it; Volume::frames says which. A 3D file has one frame, D000,0001.
+/// Throws InputError as readKretzGeometry() does, for a frame (or run of frames) the file does not hold, or
+/// when the voxels cannot be read; CancelledError if cancelled.
 Volume readKretz(const std::filesystem::path& path, const ReadOptions& options = {}, const Progress& progress = {});
 
 /// Reads a whole Kretz file held in memory (e.g. embedded in a Voluson DICOM), exactly as readKretz() reads a file.

@@ -21,6 +21,10 @@ struct ReadOptions {
     int64_t max_voxels = kDefaultMaxVoxels;
     /// Output voxel size for formats that must be scan-converted (Kretz .vol), in mm.
     double scan_conversion_spacing_mm = 0.5;
+    /// For files holding several volumes (Voluson 4D .vol): the frame to read, 0-based.
+    int64_t frame = 0;
+    /// Consecutive frames from `frame` to average sample by sample (1: none). Reduces speckle; the fetus moves.
+    int64_t average_frames = 1;
 };
 
 /// Reads a volume (.mha, .mhd, .nrrd, .nhdr, .nii, .nii.gz, .hdr/.img, .raw, .vol), converting samples to uint8.

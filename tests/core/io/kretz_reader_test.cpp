@@ -491,6 +491,126 @@ TEST(KretzReader, BytesInMemoryNameTheirSourceAndSurviveEveryTruncation)
     }
 }
 
+// ---- Voluson 4D files: D600,0001 holds every frame ----
+
+// n frames of the tiny fan (120 samples each), frame f's sample v = (v + 37 f) mod 256.
+std::vector<std::vector<uint8_t>> tinyFrames(int count)
+{
+    std::vector<std::vector<uint8_t>> frames(static_cast<size_t>(count), std::vector<uint8_t>(size_t{6} * 5 * 4));
+    for (int f = 0; f < count; ++f)
+        for (size_t v = 0; v < frames[f].size(); ++v) frames[f][v] = static_cast<uint8_t>((v * 3 + 37 * f) % 256);
+    return frames;
+}
+
+std::vector<KretzItem> fourDItems(int count)
+{
+    std::vector<KretzItem> items = tinyItems();
+    fp::test::addKretzFrames(items, tinyFrames(count));
+    return items;
+}
+
+fp::Volume readFrame(const std::vector<uint8_t>& bytes, int64_t frame, int64_t average = 1)
+{
+    fp::ReadOptions options;
+    options.scan_conversion_spacing_mm = 0.3;
+    options.frame = frame;
+    options.average_frames = average;
+    return fp::readKretzBytes(bytes, "4d.vol", options);
+}
+
+TEST(KretzReader, FourDFileReadsEachFrameLikeAThreeDFileOfIt)
+{
+    const auto frames = tinyFrames(5);
+    const std::vector<uint8_t> bytes = fp::test::encodeKretz(fourDItems(5));
+    fp::test::TempDir dir;
+    fp::test::writeFile(dir / "4d.vol", bytes);
+    EXPECT_EQ(fp::readKretzGeometry(dir / "4d.vol").frame_count, 5);
+    for (int f = 0; f < 5; ++f) {
+        SCOPED_TRACE(f);
+        std::vector<KretzItem> single = tinyItems();
+        fp::test::findKretzItem(single, 0xD000, 0x0001).payload = frames[f];
+        const fp::Volume expected = readFrame(fp::test::encodeKretz(single), 0);
+        const fp::Volume volume = readFrame(bytes, f);
+        EXPECT_EQ(volume.voxels, expected.voxels);
+        EXPECT_EQ(volume.dims, expected.dims);
+        EXPECT_EQ(volume.frames.count, 5);
+        EXPECT_EQ(volume.frames.first, f);
+        EXPECT_EQ(volume.frames.averaged, 1);
+        EXPECT_EQ(expected.frames.count, 1);
+    }
+}
+
+TEST(KretzReader, CartesianFourDFramesComeBackByteForByte)
+{
+    const auto frames = tinyFrames(3);
+    std::vector<KretzItem> items = fp::test::kretzCartesianItems({6, 5, 4}, 0.5, frames[0]);
+    fp::test::addKretzFrames(items, frames);
+    const std::vector<uint8_t> bytes = fp::test::encodeKretz(items);
+    for (int f = 0; f < 3; ++f) EXPECT_EQ(readFrame(bytes, f).voxels, frames[f]) << f;
+}
+
+TEST(KretzReader, AveragedFramesAreTheRoundedMeanOfConsecutiveFrames)
+{
+    const auto frames = tinyFrames(6);
+    std::vector<KretzItem> items = fp::test::kretzCartesianItems({6, 5, 4}, 0.5, frames[0]);
+    fp::test::addKretzFrames(items, frames);
+    const std::vector<uint8_t> bytes = fp::test::encodeKretz(items);
+    const fp::Volume volume = readFrame(bytes, 2, 3);
+    ASSERT_EQ(volume.voxels.size(), frames[0].size());
+    for (size_t v = 0; v < volume.voxels.size(); ++v) {
+        const double mean = (frames[2][v] + frames[3][v] + frames[4][v]) / 3.0;
+        EXPECT_EQ(volume.voxels[v], static_cast<uint8_t>(std::floor(mean + 0.5))) << v;
+    }
+    EXPECT_EQ(volume.frames.first, 2);
+    EXPECT_EQ(volume.frames.averaged, 3);
+    EXPECT_EQ(readFrame(bytes, 4, 1).voxels, frames[4]);
+}
+
+TEST(KretzReader, FramesTheFileDoesNotHoldAreRefused)
+{
+    const std::vector<uint8_t> four_d = fp::test::encodeKretz(fourDItems(4));
+    const std::vector<uint8_t> three_d = fp::test::encodeKretz(tinyItems());
+    auto field = [](const std::vector<uint8_t>& bytes, int64_t frame, int64_t average) {
+        return fp::test::inputErrorField([&] { readFrame(bytes, frame, average); });
+    };
+    EXPECT_EQ(field(four_d, 4, 1), "D600,0001 (4D frames)");
+    EXPECT_EQ(field(four_d, 2, 3), "D600,0001 (4D frames)");
+    EXPECT_EQ(field(four_d, -1, 1), "frame");
+    EXPECT_EQ(field(four_d, 0, 0), "average_frames");
+    EXPECT_EQ(field(three_d, 1, 1), "D000,0001 (grey voxels)");
+    EXPECT_EQ(field(three_d, 0, 2), "D000,0001 (grey voxels)");
+    EXPECT_EQ(field(four_d, 1, 3), "<no error>");
+}
+
+TEST(KretzReader, FourDFramesMustBeWholeFrames)
+{
+    for (size_t bytes : {size_t{0}, size_t{119}, size_t{121}, size_t{359}}) {
+        std::vector<KretzItem> items = tinyItems();
+        items.push_back(fp::test::kretzBytesItem(0xD600, 0x0001, std::vector<uint8_t>(bytes, 7)));
+        const std::vector<uint8_t> file = fp::test::encodeKretz(items);
+        EXPECT_EQ(fp::test::inputErrorField([&] { readFrame(file, 0); }), "D600,0001 (4D frames)") << bytes;
+    }
+}
+
+TEST(KretzReader, EveryTruncationOfAFourDFileIsAnInputError)
+{
+    const std::vector<uint8_t> bytes = fp::test::encodeKretz(fourDItems(3));
+    ASSERT_NO_THROW(readFrame(bytes, 2));
+    for (size_t length = 0; length < bytes.size(); ++length)
+        EXPECT_THROW(readFrame(std::vector<uint8_t>(bytes.begin(), bytes.begin() + length), 2), fp::InputError)
+            << length;
+}
+
+TEST(KretzReader, ReadVolumeHonoursTheFrameOption)
+{
+    fp::test::TempDir dir;
+    fp::test::writeKretz(dir / "4d.vol", fourDItems(3));
+    fp::ReadOptions options;
+    options.scan_conversion_spacing_mm = 0.3;
+    options.frame = 2;
+    EXPECT_EQ(fp::readVolume(dir / "4d.vol", options).voxels, readFrame(fp::test::encodeKretz(fourDItems(3)), 2).voxels);
+}
+
 // ---- already-Cartesian files ----
 
 TEST(KretzReader, CartesianFileLoadsAsIs)
