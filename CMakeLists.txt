@@ -36,6 +36,9 @@ if(FETALPRINT_FUZZ)
 endif()
 
 find_package(ZLIB REQUIRED)
+# Voluson .3dv/.4dv ZIP containers: the archive directory and inflate from Debian's libminizip-dev.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
 find_package(Threads REQUIRED)
 
 add_subdirectory(src/core)

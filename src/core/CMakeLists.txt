@@ -22,6 +22,7 @@ add_library(fetalprint_core STATIC
   io/nifti_reader.cpp
   io/raw_reader.cpp
   io/volume_reader.cpp
+  io/zip_archive_reader.cpp
 )
 target_include_directories(fetalprint_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fetalprint_core PUBLIC Threads::Threads PRIVATE ZLIB::ZLIB fetalprint_warnings)
+target_link_libraries(fetalprint_core PUBLIC Threads::Threads PRIVATE ZLIB::ZLIB PkgConfig::MINIZIP fetalprint_warnings)

@@ -12,6 +12,7 @@
 #include "core/io/nifti_reader.h"
 #include "core/io/nrrd_reader.h"
 #include "core/io/raw_reader.h"
+#include "core/io/zip_archive_reader.h"
 
 namespace fp {
 namespace {
@@ -27,10 +28,11 @@ struct Format {
 constexpr Format kFormats[] = {
     {".nii.gz", readNifti}, {".img.gz", readNifti}, {".mha", readMetaImage}, {".mhd", readMetaImage},
     {".nrrd", readNrrd},    {".nhdr", readNrrd},    {".nii", readNifti},     {".hdr", readNifti},
-    {".img", readNifti},    {".raw", readRaw},      {".vol", readKretz},
+    {".img", readNifti},    {".raw", readRaw},      {".vol", readKretz},     {".3dv", readZipArchive},
+    {".4dv", readZipArchive}, {".zip", readZipArchive},
 };
 
-constexpr const char* kSupported = ".mha, .mhd, .nrrd, .nhdr, .nii, .nii.gz, .hdr/.img, .raw, .vol";
+constexpr const char* kSupported = ".mha, .mhd, .nrrd, .nhdr, .nii, .nii.gz, .hdr/.img, .raw, .vol, .3dv/.4dv";
 
 // Formats recognisable by their first bytes, for files with an unknown extension.
 Reader readerFromMagic(const std::filesystem::path& path)
@@ -48,6 +50,8 @@ Reader readerFromMagic(const std::filesystem::path& path)
 
 Reader chooseReader(const std::filesystem::path& path)
 {
+    // A ZIP container is one whatever it is called (Voluson archives are often renamed .vol).
+    if (looksLikeZip(path)) return readZipArchive;
     const std::string name = path.filename().string();
     for (const Format& format : kFormats) {
         if (endsWithNoCase(name, format.extension)) return format.reader;
@@ -72,7 +76,7 @@ Volume readVolume(const std::filesystem::path& path, const ReadOptions& options,
 
 const char* volumeFilePatterns()
 {
-    return "*.mha *.mhd *.nrrd *.nhdr *.nii *.nii.gz *.hdr *.img *.raw *.vol";
+    return "*.mha *.mhd *.nrrd *.nhdr *.nii *.nii.gz *.hdr *.img *.raw *.vol *.3dv *.4dv";
 }
 
 }  // namespace fp

@@ -1,0 +1,198 @@
+#include "core/io/zip_archive_reader.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "core/error.h"
+#include "core/io/kretz_reader.h"
+#include "core/io/volume_reader.h"
+#include "support/kretz_writer.h"
+#include "support/test_support.h"
+#include "support/zip_writer.h"
+
+namespace {
+
+using fp::test::ZipMember;
+
+// A small Cartesian Kretz file: 6×5×4 voxels, n frames (frame f's voxel v = (v + 40 f) mod 256).
+std::vector<uint8_t> kretzBytes(int frames = 1)
+{
+    std::vector<std::vector<uint8_t>> all(static_cast<size_t>(frames), std::vector<uint8_t>(120));
+    for (int f = 0; f < frames; ++f)
+        for (size_t v = 0; v < 120; ++v) all[f][v] = static_cast<uint8_t>((v + 40 * f) % 256);
+    std::vector<fp::test::KretzItem> items = fp::test::kretzCartesianItems({6, 5, 4}, 0.5, all[0]);
+    if (frames > 1) fp::test::addKretzFrames(items, all);
+    return fp::test::encodeKretz(items);
+}
+
+std::vector<uint8_t> dicomBytes()
+{
+    std::vector<uint8_t> bytes(300, 0);
+    std::copy_n("DICM", 4, bytes.begin() + 128);
+    return bytes;
+}
+
+std::vector<uint8_t> text(const std::string& s) { return {s.begin(), s.end()}; }
+
+// The reason of the InputError that reading path throws, "" when it reads.
+std::string refusal(const std::filesystem::path& path, const fp::ReadOptions& options = {})
+{
+    try {
+        fp::readVolume(path, options);
+    } catch (const fp::InputError& e) {
+        return e.reason();
+    }
+    return "";
+}
+
+TEST(ZipArchiveReader, OpensTheVolInsideAThreeDvArchive)
+{
+    fp::test::TempDir dir;
+    const std::vector<uint8_t> vol = kretzBytes();
+    for (bool deflate : {true, false}) {
+        SCOPED_TRACE(deflate);
+        fp::test::writeZip(dir / "scan.3dv", {{"README.txt", text("exported"), true}, {"Volume/scan.vol", vol, deflate}});
+        const fp::Volume volume = fp::readVolume(dir / "scan.3dv");
+        const fp::Volume expected = fp::readKretzBytes(vol, "scan.vol");
+        EXPECT_EQ(volume.dims, expected.dims);
+        EXPECT_EQ(volume.spacing, expected.spacing);
+        EXPECT_EQ(volume.voxels, expected.voxels);
+    }
+}
+
+TEST(ZipArchiveReader, FourDvArchiveHonoursTheFrameOption)
+{
+    fp::test::TempDir dir;
+    const std::vector<uint8_t> vol = kretzBytes(4);
+    fp::test::writeZip(dir / "cine.4dv", {{"cine.VOL", vol}});
+    fp::ReadOptions options;
+    options.frame = 3;
+    const fp::Volume volume = fp::readVolume(dir / "cine.4dv", options);
+    EXPECT_EQ(volume.frames.count, 4);
+    EXPECT_EQ(volume.voxels, fp::readKretzBytes(vol, "cine.vol", options).voxels);
+}
+
+TEST(ZipArchiveReader, AZipCalledVolIsRecognisedByItsMagic)
+{
+    fp::test::TempDir dir;
+    fp::test::writeZip(dir / "renamed.vol", {{"inner.vol", kretzBytes()}});
+    EXPECT_TRUE(fp::looksLikeZip(dir / "renamed.vol"));
+    EXPECT_EQ(fp::readVolume(dir / "renamed.vol").dims, (std::array<int64_t, 3>{6, 5, 4}));
+}
+
+TEST(ZipArchiveReader, ErrorsInsideTheVolNameTheArchiveAndTheEntry)
+{
+    fp::test::TempDir dir;
+    std::vector<uint8_t> vol = kretzBytes();
+    vol[0] = 'X';
+    fp::test::writeZip(dir / "scan.3dv", {{"scan.vol", vol}});
+    try {
+        fp::readVolume(dir / "scan.3dv");
+        FAIL() << "no error";
+    } catch (const fp::InputError& e) {
+        EXPECT_EQ(e.file(), (dir / "scan.3dv").string() + " (scan.vol)");
+        EXPECT_EQ(e.field(), "magic");
+    }
+}
+
+TEST(ZipArchiveReader, ArchivesOfDicomFilesSaySo)
+{
+    fp::test::TempDir dir;
+    fp::test::writeZip(dir / "a.3dv", {{"DICOM/IM0001", dicomBytes()}, {"DICOM/IM0002", dicomBytes()}});
+    const std::string reason = refusal(dir / "a.3dv");
+    EXPECT_NE(reason.find("DICOM files (2 DICOM files: \"DICOM/IM0001\", \"DICOM/IM0002\")"), std::string::npos)
+        << reason;
+    EXPECT_NE(reason.find("not a Kretz .vol"), std::string::npos) << reason;
+    fp::test::writeZip(dir / "b.zip", {{"exam/image.dcm", std::vector<uint8_t>(10, 1)}});
+    EXPECT_NE(refusal(dir / "b.zip").find("DICOM"), std::string::npos);
+    EXPECT_EQ(fp::test::inputErrorField([&] { fp::readVolume(dir / "b.zip"); }), "ZIP");
+}
+
+TEST(ZipArchiveReader, ArchivesOfSomethingElseSayWhatTheyHold)
+{
+    fp::test::TempDir dir;
+    fp::test::writeZip(dir / "a.4dv", {{"a.jpg", text("jpeg")}, {"b.xml", text("<x/>")}, {"c.txt", text("t")},
+                                       {"d.bin", text("b")}});
+    const std::string reason = refusal(dir / "a.4dv");
+    EXPECT_NE(reason.find("no Kretz .vol and no DICOM (4 files: \"a.jpg\", \"b.xml\", \"c.txt\", ...)"),
+              std::string::npos)
+        << reason;
+    fp::test::writeZip(dir / "empty.3dv", {});
+    EXPECT_NE(refusal(dir / "empty.3dv").find("empty ZIP archive"), std::string::npos) << refusal(dir / "empty.3dv");
+}
+
+TEST(ZipArchiveReader, SeveralVolumesAreListedNotGuessed)
+{
+    fp::test::TempDir dir;
+    fp::test::writeZip(dir / "two.3dv", {{"a.vol", kretzBytes()}, {"b.vol", kretzBytes()}});
+    const std::string reason = refusal(dir / "two.3dv");
+    EXPECT_NE(reason.find("several Kretz volumes (2 .vol files: \"a.vol\", \"b.vol\")"), std::string::npos) << reason;
+}
+
+TEST(ZipArchiveReader, AnEntryAboveTheLimitIsRefusedBeforeInflating)
+{
+    fp::test::TempDir dir;
+    fp::test::writeZip(dir / "big.3dv", {{"big.vol", std::vector<uint8_t>(100000, 0)}});
+    fp::ReadOptions options;
+    options.max_voxels = 5000;
+    EXPECT_NE(refusal(dir / "big.3dv", options).find("more than the limit of 5000"), std::string::npos);
+}
+
+TEST(ZipArchiveReader, PasswordProtectedEntriesAreRefused)
+{
+    fp::test::TempDir dir;
+    fp::test::writeZip(dir / "locked.3dv", {{"scan.vol", kretzBytes()}});
+    std::vector<uint8_t> bytes = fp::test::readFile(dir / "locked.3dv");
+    for (size_t n = 0; n + 4 <= bytes.size(); ++n)  // the "encrypted" flag bit, in the local and central headers
+        if (bytes[n] == 'P' && bytes[n + 1] == 'K') {
+            if (bytes[n + 2] == 3 && bytes[n + 3] == 4) bytes[n + 6] |= 1;
+            if (bytes[n + 2] == 1 && bytes[n + 3] == 2) bytes[n + 8] |= 1;
+        }
+    fp::test::writeFile(dir / "locked.3dv", bytes);
+    EXPECT_NE(refusal(dir / "locked.3dv").find("password-protected"), std::string::npos) << refusal(dir / "locked.3dv");
+}
+
+TEST(ZipArchiveReader, EveryTruncationAndCorruptionIsAnInputError)
+{
+    fp::test::TempDir dir;
+    fp::test::writeZip(dir / "good.3dv", {{"scan.vol", kretzBytes(3)}});
+    const std::vector<uint8_t> bytes = fp::test::readFile(dir / "good.3dv");
+    const auto path = dir / "bad.3dv";
+    const std::vector<uint8_t> expected = fp::readVolume(dir / "good.3dv").voxels;
+    for (size_t length = 0; length < bytes.size(); ++length) {
+        fp::test::writeFile(path, std::vector<uint8_t>(bytes.begin(), bytes.begin() + length));
+        try {
+            // minizip reads a missing end-record tail (comment length, the directory offset's zero high byte) as 0;
+            // what it then reads is the complete, CRC-checked entry.
+            EXPECT_EQ(fp::readVolume(path).voxels, expected) << length;
+            EXPECT_GE(length, bytes.size() - 3) << "read a volume from an archive cut at " << length;
+        } catch (const fp::InputError&) {
+        }
+    }
+    for (size_t n = 0; n < bytes.size(); ++n) {
+        std::vector<uint8_t> corrupt = bytes;
+        corrupt[n] ^= 0x5A;
+        fp::test::writeFile(path, corrupt);
+        try {
+            fp::readVolume(path);  // a byte in an unchecked field may still read cleanly
+        } catch (const fp::InputError&) {
+        }
+    }
+}
+
+TEST(ZipArchiveReader, ACorruptedVolIsCaughtByItsCrc)
+{
+    fp::test::TempDir dir;
+    fp::test::writeZip(dir / "stored.3dv", {{"scan.vol", kretzBytes(), false}});
+    std::vector<uint8_t> bytes = fp::test::readFile(dir / "stored.3dv");
+    const std::vector<uint8_t> vol = kretzBytes();
+    const auto at = std::search(bytes.begin(), bytes.end(), vol.begin(), vol.end());
+    ASSERT_NE(at, bytes.end());
+    *(at + static_cast<ptrdiff_t>(vol.size()) - 1) ^= 1;  // the last voxel: the Kretz file itself stays valid
+    fp::test::writeFile(dir / "stored.3dv", bytes);
+    EXPECT_NE(refusal(dir / "stored.3dv").find("CRC"), std::string::npos) << refusal(dir / "stored.3dv");
+}
+
+}  // namespace
