@@ -34,7 +34,7 @@ void forEachChunk(int64_t count, double item_cost, double budget, const Progress
     }
 }
 
-// ---- median: a forgetful-selection network over 16 voxels at once ----
+// ---- median 3³: a forgetful-selection network over 16 voxels at once; 5³: a running histogram ----
 
 // Sixteen voxels side by side along x; min and max are one instruction each (pminub / pmaxub, umin / umax).
 using Lanes = uint8_t __attribute__((vector_size(16)));
@@ -107,11 +107,10 @@ PaddedVolume padVolume(const Volume& volume, int64_t r, const Progress& progress
     return p;
 }
 
-/// Output rows [b, e) (row = z·ny + y) of the (2R + 1)³ median.
-template <int R>
+/// Output rows [b, e) (row = z·ny + y) of the 3³ median, sixteen voxels per network pass.
 void medianRows(const PaddedVolume& p, const std::array<int64_t, 3>& dims, uint8_t* out, int64_t b, int64_t e)
 {
-    constexpr int kSide = 2 * R + 1;
+    constexpr int kSide = 3;
     constexpr int kCount = kSide * kSide * kSide;
     const int64_t nx = dims[0];
     for (int64_t row = b; row < e; ++row) {
@@ -123,12 +122,50 @@ void medianRows(const PaddedVolume& p, const std::array<int64_t, 3>& dims, uint8
         uint8_t* target = out + row * nx;
         for (int64_t x = 0; x < nx; x += kLanes) {
             Lanes v[kCount];
-#pragma GCC unroll 25
+#pragma GCC unroll 9
             for (int n = 0; n < kSide * kSide; ++n)
-#pragma GCC unroll 5
+#pragma GCC unroll 3
                 for (int dx = 0; dx < kSide; ++dx) v[n * kSide + dx] = loadLanes(rows[n] + x + dx);
             const Lanes median = forgetfulMedian<kCount>(v);
             std::memcpy(target + x, &median, static_cast<size_t>(std::min(kLanes, nx - x)));
+        }
+    }
+}
+
+/// Output rows [b, e) of the 5³ median by a running histogram along x (Huang's method in 3-D): each step drops
+/// the 25 values of the column plane leaving the window and adds the 25 entering it, then moves the median
+/// value until exactly `rank` values lie below it. Cheaper than a 125-input network.
+void median5Rows(const PaddedVolume& p, const std::array<int64_t, 3>& dims, uint8_t* out, int64_t b, int64_t e)
+{
+    constexpr int kSide = 5;
+    constexpr int kPlane = kSide * kSide;
+    constexpr int64_t kRank = kPlane * kSide / 2;  // 62 values below the median of 125
+    const int64_t nx = dims[0];
+    for (int64_t row = b; row < e; ++row) {
+        const int64_t y = row % dims[1];
+        const int64_t z = row / dims[1];
+        const uint8_t* rows[kPlane];
+        for (int dz = 0; dz < kSide; ++dz)
+            for (int dy = 0; dy < kSide; ++dy) rows[dz * kSide + dy] = p.row(y + dy, z + dz);
+        std::array<int32_t, 256> histogram{};
+        for (const uint8_t* r : rows)
+            for (int dx = 0; dx < kSide; ++dx) ++histogram[r[dx]];
+        int median = 0;
+        int64_t below = 0;
+        while (below + histogram[median] <= kRank) below += histogram[median++];
+        uint8_t* target = out + row * nx;
+        target[0] = static_cast<uint8_t>(median);
+        for (int64_t x = 1; x < nx; ++x) {
+            for (const uint8_t* r : rows) {
+                const int leaving = r[x - 1];
+                const int entering = r[x + kSide - 1];
+                --histogram[leaving];
+                ++histogram[entering];
+                below += static_cast<int64_t>(entering < median) - static_cast<int64_t>(leaving < median);
+            }
+            while (below > kRank) below -= histogram[--median];
+            while (below + histogram[median] <= kRank) below += histogram[median++];
+            target[x] = static_cast<uint8_t>(median);
         }
     }
 }
@@ -267,10 +304,10 @@ Volume medianFilter(const Volume& volume, int radius, const Progress& progress)
     const int64_t rows = volume.dims[1] * volume.dims[2];
     if (radius == 1)
         forEachChunk(rows, nx, 1 << 21, progress, 0.05, 1.0,
-                     [&](int64_t b, int64_t e) { medianRows<1>(padded, volume.dims, out.voxels.data(), b, e); });
+                     [&](int64_t b, int64_t e) { medianRows(padded, volume.dims, out.voxels.data(), b, e); });
     else
-        forEachChunk(rows, nx, 1 << 17, progress, 0.05, 1.0,
-                     [&](int64_t b, int64_t e) { medianRows<2>(padded, volume.dims, out.voxels.data(), b, e); });
+        forEachChunk(rows, nx, 1 << 19, progress, 0.05, 1.0,
+                     [&](int64_t b, int64_t e) { median5Rows(padded, volume.dims, out.voxels.data(), b, e); });
     progress.report(kStage, 1.0);
     return out;
 }
