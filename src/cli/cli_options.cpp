@@ -53,8 +53,9 @@ const char* usageText()
     return "usage: fetalprint-cli convert INPUT [-t T|auto] [--connectivity 6|18|26] [--no-fill-cavities]\n"
            "                      [--smoothing laplacian|taubin|none] [--iterations N] [--lambda L] [--mu M]\n"
            "                      [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM] [-o OUT.stl] [-q]\n"
-           "                      [--backend auto|cpu|gpu]\n"
-           "       fetalprint-cli info INPUT [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM]\n"
+           "                      [--backend auto|cpu|gpu] [--filter median3|median5|gaussian:SIGMA]\n"
+           "                      [--frame N] [--average-frames K]\n"
+           "       fetalprint-cli info INPUT [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM] [--frame N]\n"
            "\n"
            "convert  threshold the volume, keep the largest connected part (the fetus), fill enclosed cavities,\n"
            "         extract a closed surface (marching tetrahedra), smooth it, check it and write a binary STL.\n"
@@ -63,6 +64,10 @@ const char* usageText()
            "         --backend: where the surface is extracted. gpu: an OpenGL 4.3 compute shader on a headless\n"
            "         context (EGL on a GPU, else OSMesa on the CPU); auto (default): the GPU only when it is real\n"
            "         hardware; cpu: the CPU reference. All give identical meshes; any GPU failure falls back to the CPU.\n"
+           "         --filter: speckle filter before the threshold (default none): a 3x3x3 or 5x5x5 median, or a\n"
+           "         Gaussian with SIGMA in mm (0 < SIGMA <= 10).\n"
+           "         --frame N: the volume to use from a file holding several (Voluson 4D), 0 = the first;\n"
+           "         --average-frames K: average K consecutive frames from N (default 1; the fetus may move).\n"
            "info     print dimensions, spacing, intensity mapping, histogram percentiles, suggested threshold.\n"
            "\n"
            "Inputs: .mha .mhd .nrrd .nhdr .nii .nii.gz .hdr/.img .vol (GE Kretz) .raw (needs --raw-dims).\n"
@@ -134,6 +139,17 @@ CliOptions parseCommandLine(const std::vector<std::string>& args)
             else if (v == "cpu") options.backend = SurfaceBackend::Cpu;
             else if (v == "gpu") options.backend = SurfaceBackend::Gpu;
             else throw UsageError("--backend: expected auto, cpu or gpu, got \"" + v + "\"");
+        } else if (arg == "--filter") {
+            const std::string& v = cursor.value(arg);
+            const auto filter = parseSpeckleFilter(v);
+            if (!filter)
+                throw UsageError("--filter: expected median3, median5 or gaussian:SIGMA (SIGMA in mm, 0 < SIGMA <= 10), "
+                                 "got \"" + v + "\"");
+            options.filter = *filter;
+        } else if (arg == "--frame") {
+            options.read.frame = parseInteger(arg, cursor.value(arg), 0, 65535);
+        } else if (arg == "--average-frames") {
+            options.read.average_frames = parseInteger(arg, cursor.value(arg), 1, 65535);
         } else if (arg == "-q" || arg == "--quiet") {
             options.quiet = true;
         } else if (!arg.empty() && arg[0] == '-' && arg != "-") {

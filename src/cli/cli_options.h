@@ -7,6 +7,7 @@
 
 #include "core/pipeline.h"
 #include "core/io/volume_reader.h"
+#include "core/segmentation/speckle_filter.h"
 
 namespace fp::cli {
 
@@ -31,6 +32,7 @@ struct CliOptions {
     std::optional<std::filesystem::path> output;
     ReadOptions read;
     PipelineOptions pipeline;
+    SpeckleFilter filter;  ///< --filter: applied between reading and the pipeline
     SurfaceBackend backend = SurfaceBackend::Auto;
     bool quiet = false;
 };

@@ -11,6 +11,7 @@
 #include "cli/cli_options.h"
 #include "core/error.h"
 #include "core/pipeline.h"
+#include "core/segmentation/speckle_filter.h"
 #include "core/segmentation/threshold.h"
 #include "core/io/volume_reader.h"
 #ifdef FETALPRINT_HAVE_GL
@@ -79,10 +80,32 @@ void printGeometry(const fp::Volume& volume)
                 volume.mirrored() ? " (direction matrix mirrors space; normals are corrected)" : "");
 }
 
+// Files holding several volumes (Voluson 4D): which one this is and how to choose another.
+void printFrames(const fp::Volume& volume, bool list)
+{
+    const fp::FrameSelection& f = volume.frames;
+    if (f.count <= 1) return;
+    if (list) {
+        std::printf("frames: %lld volumes in the file (4D):", static_cast<long long>(f.count));
+        for (int64_t n = 0; n < f.count; ++n) std::printf(" %lld", static_cast<long long>(n));
+        std::printf("\n");
+    }
+    if (f.averaged > 1)
+        std::printf("note: frames %lld..%lld of %lld averaged (--average-frames %lld)\n", static_cast<long long>(f.first),
+                    static_cast<long long>(f.first + f.averaged - 1), static_cast<long long>(f.count),
+                    static_cast<long long>(f.averaged));
+    else
+        std::printf("note: using frame %lld of %lld (0..%lld; choose with --frame N, or average K consecutive frames "
+                    "with --average-frames K)\n",
+                    static_cast<long long>(f.first), static_cast<long long>(f.count),
+                    static_cast<long long>(f.count - 1));
+}
+
 int runInfo(const fp::cli::CliOptions& options, const fp::Progress& progress)
 {
     const fp::Volume volume = fp::readVolume(options.input, options.read, progress);
     std::printf("file: %s\n", options.input.c_str());
+    printFrames(volume, true);
     printGeometry(volume);
     printMapping(volume);
     const fp::Histogram histogram = fp::computeHistogram(volume);
@@ -130,12 +153,21 @@ ChosenExtractor chooseExtractor(fp::cli::SurfaceBackend backend, ProgressPrinter
 int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress, ProgressPrinter& printer)
 {
     const auto start = std::chrono::steady_clock::now();
-    const fp::Volume volume = fp::readVolume(options.input, options.read, progress);
+    fp::Volume volume = fp::readVolume(options.input, options.read, progress);
     const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     printer.finish();
+    printFrames(volume, false);
     if (!options.quiet) {
         printGeometry(volume);
         printMapping(volume);
+    }
+    double filter_seconds = 0.0;
+    if (options.filter.kind != fp::SpeckleFilterKind::None) {
+        const auto filter_start = std::chrono::steady_clock::now();
+        volume = fp::applySpeckleFilter(volume, options.filter, progress);
+        filter_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - filter_start).count();
+        printer.finish();
+        std::printf("filter: %s\n", fp::speckleFilterName(options.filter).c_str());
     }
     const ChosenExtractor extractor = chooseExtractor(options.backend, printer);
     const fp::PrintMesh result = fp::buildPrintMesh(volume, options.pipeline, progress, extractor.extract, extractor.name);
@@ -178,6 +210,7 @@ int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress,
     std::printf("mesh: %lld triangles, %lld vertices; file check: %s\n", static_cast<long long>(file_check.triangle_count),
                 static_cast<long long>(file_check.vertex_count), file_check.summary().c_str());
     std::printf("seconds: read %.2f", read_seconds);
+    if (options.filter.kind != fp::SpeckleFilterKind::None) std::printf(", filter %.2f", filter_seconds);
     for (const auto& t : result.timings) std::printf(", %s %.2f", t.stage.c_str(), t.seconds);
     std::printf(", write+verify %.2f\n", write_seconds);
     std::error_code ec;

@@ -70,6 +70,11 @@ TEST(CliOptions, BadValuesAreUsageErrors)
              {"convert", "a.mha", "--frobnicate"},
              {"info", "a.mha", "-o", "x.stl"},
              {"render", "a.mha"},
+             {"convert", "a.vol", "--filter", "median7"},
+             {"convert", "a.vol", "--filter", "gaussian:0"},
+             {"convert", "a.vol", "--filter"},
+             {"convert", "a.vol", "--frame", "-1"},
+             {"convert", "a.vol", "--average-frames", "0"},
          })
         EXPECT_THROW(parseCommandLine(args), UsageError) << args.back();
 }
@@ -88,6 +93,27 @@ TEST(CliOptions, DefaultOutputReplacesVolumeExtensions)
     EXPECT_EQ(fp::cli::defaultOutputPath("dir/Fetus.MHA"), "Fetus.stl");
     EXPECT_EQ(fp::cli::defaultOutputPath("x.vol"), "x.stl");
     EXPECT_EQ(fp::cli::defaultOutputPath("noext"), "noext.stl");
+}
+
+TEST(CliOptions, FilterIsOffByDefaultAndParsesEachChoice)
+{
+    EXPECT_EQ(parseCommandLine({"convert", "a.vol"}).filter.kind, fp::SpeckleFilterKind::None);
+    EXPECT_EQ(parseCommandLine({"convert", "a.vol", "--filter", "median3"}).filter.kind, fp::SpeckleFilterKind::Median3);
+    EXPECT_EQ(parseCommandLine({"convert", "a.vol", "--filter", "median5"}).filter.kind, fp::SpeckleFilterKind::Median5);
+    const auto gaussian = parseCommandLine({"convert", "a.vol", "--filter", "gaussian:0.8"}).filter;
+    EXPECT_EQ(gaussian.kind, fp::SpeckleFilterKind::Gaussian);
+    EXPECT_DOUBLE_EQ(gaussian.sigma_mm, 0.8);
+}
+
+TEST(CliOptions, FrameAndAveragedFramesGoToTheReader)
+{
+    const auto defaults = parseCommandLine({"convert", "a.vol"});
+    EXPECT_EQ(defaults.read.frame, 0);
+    EXPECT_EQ(defaults.read.average_frames, 1);
+    const auto options = parseCommandLine({"convert", "a.vol", "--frame", "7", "--average-frames", "3"});
+    EXPECT_EQ(options.read.frame, 7);
+    EXPECT_EQ(options.read.average_frames, 3);
+    EXPECT_EQ(parseCommandLine({"info", "a.vol", "--frame", "2"}).read.frame, 2);
 }
 
 }  // namespace

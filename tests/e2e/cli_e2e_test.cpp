@@ -19,7 +19,9 @@
 #include "core/io/metaimage_writer.h"
 #include "core/io/stl.h"
 #include "core/io/volume_reader.h"
+#include "support/kretz_writer.h"
 #include "support/test_support.h"
+#include "support/zip_writer.h"
 
 namespace {
 
@@ -272,6 +274,86 @@ TEST(CliEndToEnd, CtrlCDuringAConversionStopsItAndWritesNothing)
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130) << text;
     EXPECT_NE(text.find("cancelled; nothing was written"), std::string::npos) << text;
     EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+}
+
+// ---- Voluson 4D files, ZIP containers, speckle filter ----
+
+// A Cartesian 4D .vol: 40³ voxels at 0.5 mm, a bright ball (radius 12 voxels) that moves along x frame by frame.
+std::filesystem::path writeFourDVol(const std::filesystem::path& path, int frames)
+{
+    std::vector<std::vector<uint8_t>> all;
+    for (int f = 0; f < frames; ++f) {
+        std::vector<uint8_t> voxels(40 * 40 * 40);
+        for (int z = 0; z < 40; ++z)
+            for (int y = 0; y < 40; ++y)
+                for (int x = 0; x < 40; ++x)
+                    voxels[(z * 40 + y) * 40 + x] = std::hypot(x - 18 - f, y - 20, z - 20) < 12 ? 200 : 20;
+        all.push_back(std::move(voxels));
+    }
+    std::vector<fp::test::KretzItem> items = fp::test::kretzCartesianItems({40, 40, 40}, 0.5, all[0]);
+    fp::test::addKretzFrames(items, all);
+    fp::test::writeKretz(path, items);
+    return path;
+}
+
+TEST(CliEndToEnd, InfoListsTheFramesOfAFourDFile)
+{
+    fp::test::TempDir dir;
+    const auto in = writeFourDVol(dir / "cine.vol", 3);
+    const RunResult r = run("info " + quoted(in));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("frames: 3 volumes in the file (4D): 0 1 2"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("note: using frame 0 of 3 (0..2; choose with --frame N"), std::string::npos) << r.output;
+}
+
+TEST(CliEndToEnd, ConvertUsesTheChosenFrameOrAveragesFrames)
+{
+    fp::test::TempDir dir;
+    const auto in = writeFourDVol(dir / "cine.vol", 3);
+    const RunResult picked = run("convert " + quoted(in) + " -q --frame 2 -t 100 -o " + quoted(dir / "f2.stl"));
+    ASSERT_EQ(picked.exit_code, 0) << picked.output;
+    EXPECT_NE(picked.output.find("note: using frame 2 of 3"), std::string::npos) << picked.output;
+    const RunResult first = run("convert " + quoted(in) + " -q -t 100 -o " + quoted(dir / "f0.stl"));
+    ASSERT_EQ(first.exit_code, 0) << first.output;
+    // The ball moved 2 voxels (1 mm) along x between frames 0 and 2.
+    auto minX = [](const fp::TriangleMesh& mesh) {
+        float lo = 1e9f;
+        for (const auto& v : mesh.vertices) lo = std::min(lo, v[0]);
+        return lo;
+    };
+    EXPECT_NEAR(minX(fp::readStl(dir / "f2.stl")) - minX(fp::readStl(dir / "f0.stl")), 1.0, 0.3);
+    const RunResult averaged = run("convert " + quoted(in) + " -q --average-frames 3 -t 100 -o " + quoted(dir / "a.stl"));
+    ASSERT_EQ(averaged.exit_code, 0) << averaged.output;
+    EXPECT_NE(averaged.output.find("note: frames 0..2 of 3 averaged"), std::string::npos) << averaged.output;
+    expectRefused(run("convert " + quoted(in) + " -q --frame 3 -o " + quoted(dir / "x.stl")), dir / "x.stl",
+                  "D600,0001 (4D frames): frame 3 asked for, but the file holds 3 frames (0..2)");
+}
+
+TEST(CliEndToEnd, ZipContainersOpenTheirVolOrSayWhatTheyHold)
+{
+    fp::test::TempDir dir;
+    fp::test::writeZip(dir / "scan.4dv", {{"scan.vol", fp::test::readFile(writeFourDVol(dir / "inner.vol", 2))}});
+    const RunResult r = run("convert " + quoted(dir / "scan.4dv") + " -q -t 100 -o " + quoted(dir / "x.stl"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("note: using frame 0 of 2"), std::string::npos) << r.output;
+    std::vector<uint8_t> dicom(200, 0);
+    std::copy_n("DICM", 4, dicom.begin() + 128);
+    fp::test::writeZip(dir / "exam.3dv", {{"IM0001", dicom}});
+    expectRefused(run("convert " + quoted(dir / "exam.3dv") + " -q -o " + quoted(dir / "y.stl")), dir / "y.stl",
+                  "ZIP: a ZIP archive of DICOM files");
+}
+
+TEST(CliEndToEnd, FilterRunsBeforeThePipelineAndIsTimedAsItsOwnStage)
+{
+    fp::test::TempDir dir;
+    const RunResult r = run("convert " + quoted(sample()) + " --filter median3 -o " + quoted(dir / "x.stl"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("filter: median3"), std::string::npos) << r.output;
+    EXPECT_TRUE(std::regex_search(r.output, std::regex("seconds: read [0-9.]+, filter [0-9.]+, "))) << r.output;
+    const RunResult plain = run("convert " + quoted(sample()) + " -o " + quoted(dir / "y.stl"));
+    ASSERT_EQ(plain.exit_code, 0) << plain.output;
+    EXPECT_EQ(plain.output.find("filter: "), std::string::npos) << plain.output;
+    EXPECT_EQ(run("convert " + quoted(sample()) + " --filter median4").exit_code, 2);
 }
 
 }  // namespace
