@@ -5,9 +5,11 @@ The first byte of a metaimage, nrrd or nifti seed picks the layout (see the targ
 put the data file after the separator SPLIT. Run from anywhere: python3 fuzz/make_corpus.py
 """
 import gzip
+import io
 import math
 import os
 import struct
+import zipfile
 import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -126,6 +128,25 @@ def kretz():
                  kretz_item(0xC000, 3, struct.pack("<H", 2)), kretz_item(0x0010, 0x0022, struct.pack("<d", 0.0006)),
                  kretz_item(0xD000, 1, ramp(24, 10))]
     write("kretz", "vol-cartesian", magic + b"".join(cartesian))
+    # Voluson 4D: D000,0001 holds frame 0, D600,0001 all three frames one after another.
+    frames = [ramp(24, 10 + 3 * f) for f in range(3)]
+    four_d = cartesian[:4] + [kretz_item(0xD000, 1, frames[0]), kretz_item(0xD600, 1, b"".join(frames))]
+    write("kretz", "vol-4d-cartesian", magic + b"".join(four_d))
+    return magic + b"".join(four_d)
+
+
+def zip_archives(four_d_vol):
+    def archive(members, method=zipfile.ZIP_DEFLATED):
+        out = io.BytesIO()
+        with zipfile.ZipFile(out, "w", method) as z:
+            for name, data in members:
+                info = zipfile.ZipInfo(name, date_time=(2020, 1, 1, 0, 0, 0))  # fixed: the corpus is reproducible
+                info.compress_type = method
+                z.writestr(info, data)
+        return out.getvalue()
+    write("zip", "4dv-deflated", archive([("readme.txt", b"exported"), ("scan.vol", four_d_vol)]))
+    write("zip", "3dv-stored", archive([("scan.vol", four_d_vol)], zipfile.ZIP_STORED))
+    write("zip", "dicom-inside", archive([("IM0001", b"\0" * 128 + b"DICM" + b"\0" * 16)]))
 
 
 def stl_file(triangles):
@@ -152,5 +173,5 @@ if __name__ == "__main__":
     metaimage()
     nrrd()
     nifti()
-    kretz()
+    zip_archives(kretz())
     stl()
