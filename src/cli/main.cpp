@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/parallel_for.h"
 #include "core/pipeline.h"
+#include "core/segmentation/speckle_filter.h"
 #include "core/segmentation/threshold.h"
 #include "core/io/volume_reader.h"
 #ifdef FETALPRINT_HAVE_GL
@@ -100,10 +101,32 @@ void printMemoryEstimate(const fp::Volume& volume)
                 static_cast<double>(m.expected_triangles) / 1e6, mb(m.mesh_bytes), mb(m.mesh_stage_bytes));
 }
 
+// Files holding several volumes (Voluson 4D): which one this is and how to choose another.
+void printFrames(const fp::Volume& volume, bool list)
+{
+    const fp::FrameSelection& f = volume.frames;
+    if (f.count <= 1) return;
+    if (list) {
+        std::printf("frames: %lld volumes in the file (4D):", static_cast<long long>(f.count));
+        for (int64_t n = 0; n < f.count; ++n) std::printf(" %lld", static_cast<long long>(n));
+        std::printf("\n");
+    }
+    if (f.averaged > 1)
+        std::printf("note: frames %lld..%lld of %lld averaged (--average-frames %lld)\n", static_cast<long long>(f.first),
+                    static_cast<long long>(f.first + f.averaged - 1), static_cast<long long>(f.count),
+                    static_cast<long long>(f.averaged));
+    else
+        std::printf("note: using frame %lld of %lld (0..%lld; choose with --frame N, or average K consecutive frames "
+                    "with --average-frames K)\n",
+                    static_cast<long long>(f.first), static_cast<long long>(f.count),
+                    static_cast<long long>(f.count - 1));
+}
+
 int runInfo(const fp::cli::CliOptions& options, const fp::Progress& progress)
 {
     const fp::Volume volume = fp::readVolume(options.input, options.read, progress);
     std::printf("file: %s\n", options.input.c_str());
+    printFrames(volume, true);
     printGeometry(volume);
     printMapping(volume);
     const fp::Histogram histogram = fp::computeHistogram(volume);
@@ -149,12 +172,19 @@ int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress,
 {
     fp::StageTimings timings;
     fp::StageClock clock(timings);
-    const fp::Volume volume = fp::readVolume(options.input, options.read, progress);
+    fp::Volume volume = fp::readVolume(options.input, options.read, progress);
     clock.finish(fp::Stage::Read);
     printer.finish();
+    printFrames(volume, false);
     if (!options.quiet) {
         printGeometry(volume);
         printMapping(volume);
+    }
+    if (options.filter.kind != fp::SpeckleFilterKind::None) {
+        volume = fp::applySpeckleFilter(volume, options.filter, progress);
+        clock.finish(fp::Stage::Filter);
+        printer.finish();
+        std::printf("filter: %s\n", fp::speckleFilterName(options.filter).c_str());
     }
     const fp::SurfaceExtractor extractor = chooseExtractor(options.backend, printer);
     const fp::PrintMesh result = fp::buildPrintMesh(volume, options.pipeline, progress, extractor);

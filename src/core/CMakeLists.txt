@@ -6,6 +6,7 @@ add_library(fetalprint_core STATIC
   segmentation/threshold.cpp
   segmentation/connected_components.cpp
   segmentation/mask_runs.cpp
+  segmentation/speckle_filter.cpp
   mesh/marching_tetrahedra.cpp
   mesh/mesh_check.cpp
   mesh/smoothing.cpp
@@ -25,6 +26,7 @@ add_library(fetalprint_core STATIC
   io/nifti_reader.cpp
   io/raw_reader.cpp
   io/volume_reader.cpp
+  io/zip_archive_reader.cpp
 )
 target_include_directories(fetalprint_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fetalprint_core PUBLIC Threads::Threads PRIVATE ZLIB::ZLIB fetalprint_warnings)
+target_link_libraries(fetalprint_core PUBLIC Threads::Threads PRIVATE ZLIB::ZLIB PkgConfig::MINIZIP fetalprint_warnings)
