@@ -36,6 +36,7 @@ if(FETALPRINT_FUZZ)
 endif()
 
 find_package(ZLIB REQUIRED)
+find_package(GDCM 3.0 REQUIRED CONFIG)  # DICOM reading (core, PRIVATE) and the tests' DICOM writer
 find_package(Threads REQUIRED)
 
 add_subdirectory(src/core)

@@ -5,6 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   zlib1g-dev
+  libgdcm-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libglm-dev
   libosmesa6-dev libegl-dev

@@ -68,6 +68,12 @@ void printMapping(const fp::Volume& volume)
                 m.source_type.c_str(), m.toSource(0), m.toSource(255), m.offset, m.scale);
 }
 
+// What the reader decided (DICOM series, spacing from positions, rescale, frames), one line each.
+void printReaderNotes(const fp::Volume& volume)
+{
+    for (const std::string& note : volume.notes) std::printf("reader: %s\n", note.c_str());
+}
+
 void printGeometry(const fp::Volume& volume)
 {
     std::printf("dimensions: %lld x %lld x %lld voxels\n", static_cast<long long>(volume.dims[0]),
@@ -83,6 +89,7 @@ int runInfo(const fp::cli::CliOptions& options, const fp::Progress& progress)
 {
     const fp::Volume volume = fp::readVolume(options.input, options.read, progress);
     std::printf("file: %s\n", options.input.c_str());
+    printReaderNotes(volume);
     printGeometry(volume);
     printMapping(volume);
     const fp::Histogram histogram = fp::computeHistogram(volume);
@@ -134,6 +141,7 @@ int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress,
     const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     printer.finish();
     if (!options.quiet) {
+        printReaderNotes(volume);
         printGeometry(volume);
         printMapping(volume);
     }

@@ -21,6 +21,12 @@ add_library(fetalprint_core STATIC
   io/nifti_reader.cpp
   io/raw_reader.cpp
   io/volume_reader.cpp
+  io/dicom_structure.cpp
+  io/dicom_file.cpp
+  io/slice_stack.cpp
+  io/dicom_reader.cpp
 )
 target_include_directories(fetalprint_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fetalprint_core PUBLIC Threads::Threads PRIVATE ZLIB::ZLIB fetalprint_warnings)
+target_link_libraries(fetalprint_core PUBLIC Threads::Threads PRIVATE ZLIB::ZLIB gdcmMSFF fetalprint_warnings)
+# GDCM's headers are not ours to keep warning-free.
+target_include_directories(fetalprint_core SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})

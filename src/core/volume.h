@@ -29,6 +29,9 @@ struct Volume {
     std::array<double, 9> direction{1, 0, 0, 0, 1, 0, 0, 0, 1};  ///< row-major 3×3; column a = axis a
     std::vector<uint8_t> voxels;  ///< dims[0] * dims[1] * dims[2] values, x fastest, then y, then z
     IntensityMapping mapping;
+    /// What the reader decided that the user should know, one line each (e.g. which DICOM series of several it
+    /// read, the spacing it derived), for `info` and the app's status. Empty for most files.
+    std::vector<std::string> notes;
 
     int64_t voxelCount() const { return dims[0] * dims[1] * dims[2]; }
     size_t index(int64_t x, int64_t y, int64_t z) const

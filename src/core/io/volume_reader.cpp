@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/io/header_text.h"
+#include "core/io/dicom_reader.h"
 #include "core/io/kretz_reader.h"
 #include "core/io/metaimage_reader.h"
 #include "core/io/nifti_reader.h"
@@ -27,10 +28,10 @@ struct Format {
 constexpr Format kFormats[] = {
     {".nii.gz", readNifti}, {".img.gz", readNifti}, {".mha", readMetaImage}, {".mhd", readMetaImage},
     {".nrrd", readNrrd},    {".nhdr", readNrrd},    {".nii", readNifti},     {".hdr", readNifti},
-    {".img", readNifti},    {".raw", readRaw},      {".vol", readKretz},
+    {".img", readNifti},    {".raw", readRaw},      {".vol", readKretz},     {".dcm", readDicom},
 };
 
-constexpr const char* kSupported = ".mha, .mhd, .nrrd, .nhdr, .nii, .nii.gz, .hdr/.img, .raw, .vol";
+constexpr const char* kSupported = ".mha, .mhd, .nrrd, .nhdr, .nii, .nii.gz, .hdr/.img, .raw, .vol, .dcm (or DICOM files without extension, and folders of DICOM slices)";
 
 // Formats recognisable by their first bytes, for files with an unknown extension.
 Reader readerFromMagic(const std::filesystem::path& path)
@@ -43,6 +44,7 @@ Reader readerFromMagic(const std::filesystem::path& path)
     const auto got = static_cast<size_t>(in.gcount());
     if (got >= 8 && std::memcmp(head, "NRRD000", 7) == 0) return readNrrd;
     if (got == sizeof head && std::memcmp(head + 344, "n+1", 4) == 0) return readNifti;
+    if (got >= 132 && std::memcmp(head + 128, "DICM", 4) == 0) return readDicom;
     return nullptr;
 }
 
@@ -62,7 +64,8 @@ Reader chooseReader(const std::filesystem::path& path)
 
 Volume readVolume(const std::filesystem::path& path, const ReadOptions& options, const Progress& progress)
 {
-    const Reader reader = chooseReader(path);
+    std::error_code ec;
+    const Reader reader = std::filesystem::is_directory(path, ec) ? readDicom : chooseReader(path);
     try {
         return reader(path, options, progress);
     } catch (const std::bad_alloc&) {
@@ -72,7 +75,7 @@ Volume readVolume(const std::filesystem::path& path, const ReadOptions& options,
 
 const char* volumeFilePatterns()
 {
-    return "*.mha *.mhd *.nrrd *.nhdr *.nii *.nii.gz *.hdr *.img *.raw *.vol";
+    return "*.mha *.mhd *.nrrd *.nhdr *.nii *.nii.gz *.hdr *.img *.raw *.vol *.dcm";
 }
 
 }  // namespace fp

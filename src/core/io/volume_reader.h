@@ -23,7 +23,8 @@ struct ReadOptions {
     double scan_conversion_spacing_mm = 0.5;
 };
 
-/// Reads a volume (.mha, .mhd, .nrrd, .nhdr, .nii, .nii.gz, .hdr/.img, .raw, .vol), converting samples to uint8.
+/// Reads a volume (.mha, .mhd, .nrrd, .nhdr, .nii, .nii.gz, .hdr/.img, .raw, .vol, .dcm or a DICOM file recognised
+/// by its "DICM" magic, or a folder of DICOM slices), converting samples to uint8.
 /// Throws InputError naming the file, the field and the problem for anything unreadable; never allocates
 /// more than the header's (capped) claim; CancelledError if progress is cancelled.
 Volume readVolume(const std::filesystem::path& path, const ReadOptions& options = {}, const Progress& progress = {});

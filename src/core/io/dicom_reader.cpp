@@ -1,0 +1,477 @@
+#include "core/io/dicom_reader.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/io/dicom_file.h"
+#include "core/io/dicom_structure.h"
+#include "core/io/header_text.h"
+#include "core/io/kretz_reader.h"
+#include "core/io/sample_conversion.h"
+#include "core/io/slice_stack.h"
+
+namespace fp {
+namespace {
+
+const char* const kPixelField = "PixelData (7FE0,0010)";
+const char* const kVolusonHint =
+    "export the volume from the scanner as 3D/4D (Voluson: save the 3D/4D volume data as a .vol file or as a "
+    "3D DICOM with the volume, not a screen capture or a 2D image)";
+
+std::string formatNumber(double value)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", value);
+    return text;
+}
+
+// Per-file byte limit: room for max_voxels float64 samples plus headers.
+uint64_t maxFileBytes(const ReadOptions& options)
+{
+    return static_cast<uint64_t>(std::max<int64_t>(options.max_voxels, 1)) * 8 + (uint64_t{64} << 20);
+}
+
+bool isUltrasound(const DicomFile& file)
+{
+    const std::string& uid = file.sop_class_uid;
+    return file.modality == "US" || uid == "1.2.840.10008.5.1.4.1.1.6.1" || uid == "1.2.840.10008.5.1.4.1.1.3.1" ||
+           uid == "1.2.840.10008.5.1.4.1.1.6" || uid == "1.2.840.10008.5.1.4.1.1.3";
+}
+
+// Why this file cannot give a grey volume (slice or enhanced), or nullopt when it can.
+std::optional<InputError> refusal(const DicomFile& file)
+{
+    if (file.dicomdir)
+        return InputError(file.name, "",
+                          "this is a DICOMDIR (the index of a disc or folder), not an image: open the folder that "
+                          "holds the image files");
+    if (file.rows == 0 || file.columns == 0) {
+        return InputError(file.name, "SOPClassUID (0008,0016)",
+                          "this DICOM file holds no image (" + file.sop_class_name +
+                              (file.modality.empty() ? "" : ", modality " + file.modality) +
+                              "): FetalPrint reads CT, MR and 3D ultrasound volumes");
+    }
+    if (!file.has_pixel_data)
+        return InputError(file.name, kPixelField, "is missing: the file describes an image but holds no pixels");
+    if (!file.enhanced && isUltrasound(file)) {
+        if (file.frames > 1)
+            return InputError(file.name, "NumberOfFrames (0028,0008)",
+                              "a 2D cine loop (" + std::to_string(file.frames) +
+                                  " frames over time), not a 3D volume: " + kVolusonHint);
+        return InputError(file.name, "SOPClassUID (0008,0016)", std::string("a 2D picture, not a 3D volume: ") + kVolusonHint);
+    }
+    if (file.samples_per_pixel != 1 || file.photometric == "PALETTE COLOR")
+        return InputError(file.name, "PhotometricInterpretation (0028,0004)",
+                          "a colour picture (" + file.photometric + ", " + std::to_string(file.samples_per_pixel) +
+                              " samples per pixel), not a grey-scale volume: " + kVolusonHint);
+    if (!file.enhanced && file.frames > 1)
+        return InputError(file.name, "NumberOfFrames (0028,0008)",
+                          std::to_string(file.frames) +
+                              " frames without per-frame positions (frames over time?), not a 3D volume: FetalPrint "
+                              "reads enhanced multi-frame files and folders of slices");
+    return std::nullopt;
+}
+
+std::array<double, 2> pixelSpacingOf(const DicomFrame& frame, const std::string& name)
+{
+    if (!frame.pixel_spacing)
+        throw InputError(name, "PixelSpacing (0028,0030)", "is missing: the pixel size is unknown");
+    const auto spacing = *frame.pixel_spacing;
+    if (!(spacing[0] > 0.0) || !(spacing[1] > 0.0))
+        throw InputError(name, "PixelSpacing (0028,0030)", "must be two positive numbers");
+    return spacing;
+}
+
+// One slice of the volume to build: its frame attributes and where its pixels come from.
+struct SliceRef {
+    const DicomFile* file = nullptr;
+    int64_t frame_index = 0;  // within its file
+    DicomFrame frame;
+    std::string name;
+};
+
+// The rescale every slice shares, or nullopt when they differ (then each slice is rescaled to float32).
+std::optional<std::pair<double, double>> commonRescale(const std::vector<SliceRef>& slices)
+{
+    const auto first = std::make_pair(slices.front().frame.slope, slices.front().frame.intercept);
+    for (const SliceRef& s : slices) {
+        if (s.frame.slope != first.first || s.frame.intercept != first.second) return std::nullopt;
+    }
+    return first;
+}
+
+template <typename T>
+void rescaleToFloat(const uint8_t* source, size_t count, double slope, double intercept, float* out)
+{
+    for (size_t i = 0; i < count; ++i) {
+        T v;
+        std::memcpy(&v, source + i * sizeof(T), sizeof(T));
+        out[i] = static_cast<float>(slope * static_cast<double>(v) + intercept);
+    }
+}
+
+void rescaleSlice(SampleType type, const uint8_t* source, size_t count, double slope, double intercept, float* out)
+{
+    switch (type) {
+    case SampleType::UInt8: rescaleToFloat<uint8_t>(source, count, slope, intercept, out); break;
+    case SampleType::Int8: rescaleToFloat<int8_t>(source, count, slope, intercept, out); break;
+    case SampleType::UInt16: rescaleToFloat<uint16_t>(source, count, slope, intercept, out); break;
+    case SampleType::Int16: rescaleToFloat<int16_t>(source, count, slope, intercept, out); break;
+    case SampleType::UInt32: rescaleToFloat<uint32_t>(source, count, slope, intercept, out); break;
+    case SampleType::Int32: rescaleToFloat<int32_t>(source, count, slope, intercept, out); break;
+    case SampleType::Float32: rescaleToFloat<float>(source, count, slope, intercept, out); break;
+    case SampleType::Float64: rescaleToFloat<double>(source, count, slope, intercept, out); break;
+    }
+}
+
+// Stacks the slices, fetches their pixels in stack order and converts them. fetch(slice) returns the slice's
+// decoded samples (rows x columns of `type`; type is set by the first call).
+Volume buildVolume(std::vector<SliceRef> slices, const std::string& file, const ReadOptions& options,
+                   const Progress& progress, const std::function<DicomPixels(const SliceRef&)>& fetch)
+{
+    std::vector<SlicePlane> planes;
+    planes.reserve(slices.size());
+    for (const SliceRef& s : slices) {
+        if (!s.frame.position || !s.frame.orientation)
+            throw InputError(file, s.frame.position ? "ImageOrientationPatient (0020,0037)" : "ImagePositionPatient (0020,0032)",
+                             "is missing for " + s.name + ": the slice positions are unknown");
+        planes.push_back({*s.frame.position, *s.frame.orientation, s.name});
+    }
+    const SliceStack stack = stackSlices(planes, file);
+    const auto pixel_spacing = pixelSpacingOf(slices.front().frame, slices.front().name);
+    for (const SliceRef& s : slices) {
+        const auto spacing = pixelSpacingOf(s.frame, s.name);
+        if (std::abs(spacing[0] - pixel_spacing[0]) > 1e-4 * pixel_spacing[0] ||
+            std::abs(spacing[1] - pixel_spacing[1]) > 1e-4 * pixel_spacing[1])
+            throw InputError(file, "PixelSpacing (0028,0030)", s.name + " has a different pixel size from " + slices.front().name);
+        if (s.file->rows != slices.front().file->rows || s.file->columns != slices.front().file->columns)
+            throw InputError(file, "Rows (0028,0010)", s.name + " has a different image size from " + slices.front().name);
+        if (!std::isfinite(s.frame.slope) || s.frame.slope == 0.0)
+            throw InputError(s.file->name, "RescaleSlope (0028,1053)", "must be a finite, non-zero number");
+    }
+
+    Volume volume;
+    const int64_t columns = slices.front().file->columns;
+    const int64_t rows = slices.front().file->rows;
+    volume.dims = {columns, rows, static_cast<int64_t>(slices.size())};
+    const int64_t voxels = checkedVoxelCount(volume.dims, options.max_voxels, file, "Rows (0028,0010)");
+    volume.spacing = {pixel_spacing[1], pixel_spacing[0], stack.slice_spacing};
+    volume.origin = stack.origin;
+    volume.direction = stack.direction;
+
+    const auto rescale = commonRescale(slices);
+    const size_t slice_samples = static_cast<size_t>(columns * rows);
+    std::vector<uint8_t> samples;
+    SampleType type = SampleType::UInt8;
+    for (size_t k = 0; k < stack.order.size(); ++k) {
+        progress.report("read", 0.25 + 0.25 * static_cast<double>(k) / static_cast<double>(stack.order.size()));
+        const SliceRef& slice = slices[stack.order[k]];
+        DicomPixels pixels = fetch(slice);
+        if (k == 0) {
+            type = pixels.type;
+            const size_t out_size = rescale ? sampleSize(type) : sizeof(float);
+            samples.resize(checkedByteCount(voxels, out_size, file, "Rows (0028,0010)"));
+        } else if (pixels.type != type) {
+            throw InputError(file, "BitsAllocated (0028,0100)", slice.name + " stores its samples differently from the first slice");
+        }
+        const size_t slice_bytes = slice_samples * sampleSize(type);
+        const uint8_t* source = pixels.bytes.data() + static_cast<size_t>(slice.frame_index) * slice_bytes;
+        if (rescale) {
+            std::memcpy(samples.data() + k * slice_bytes, source, slice_bytes);
+        } else {
+            rescaleSlice(type, source, slice_samples, slice.frame.slope, slice.frame.intercept,
+                         reinterpret_cast<float*>(samples.data()) + k * slice_samples);
+        }
+    }
+
+    SampleFormat format;
+    format.type = rescale ? type : SampleType::Float32;
+    if (rescale) {
+        format.slope = rescale->first;
+        format.intercept = rescale->second;
+    }
+    ConvertedSamples converted = convertSamples(std::move(samples), format, progress);
+    volume.voxels = std::move(converted.voxels);
+    volume.mapping = std::move(converted.mapping);
+    if (!rescale) volume.mapping.source_type = std::string(sampleTypeName(type)) + " rescaled per slice";
+
+    const DicomFile& first = *slices[stack.order.front()].file;
+    volume.notes.push_back("transfer syntax: " + first.transfer_syntax_name + " (" + first.transfer_syntax + ")");
+    volume.notes.push_back("slice spacing " + formatNumber(stack.slice_spacing) +
+                           " mm, from ImagePositionPatient along the slice normal (not SliceThickness); gaps within " +
+                           formatNumber(stack.spacing_spread) + " mm of it");
+    volume.notes.push_back(rescale ? "rescale: value = " + formatNumber(rescale->first) + " * stored + " +
+                                         formatNumber(rescale->second) + " (RescaleSlope, RescaleIntercept)"
+                                   : std::string("rescale: a different RescaleSlope/Intercept per slice, each applied"));
+    volume.notes.push_back("coordinates: DICOM patient frame LPS (+x left, +y posterior, +z head); first slice at " +
+                           formatNumber(stack.origin[0]) + " " + formatNumber(stack.origin[1]) + " " +
+                           formatNumber(stack.origin[2]) + " mm");
+    return volume;
+}
+
+// ---- Voluson --------------------------------------------------------------------------------------------------
+
+// Hands the Kretz file a Voluson DICOM carries to the Kretz reader, through a private temporary file (the Kretz
+// reader reads paths); errors name the DICOM file and the private tag.
+Volume readVolusonDicom(const DicomFile& file, const ReadOptions& options, const Progress& progress)
+{
+    std::filesystem::path temp = std::filesystem::temp_directory_path() / "fetalprint-kretz-XXXXXX";
+    std::string pattern = temp.string();
+    const int fd = ::mkstemp(pattern.data());
+    if (fd < 0) throw InputError(file.name, "", "could not create a temporary file for the Kretz volume");
+    struct Remove {
+        std::string path;
+        ~Remove() { std::error_code ec; std::filesystem::remove(path, ec); }
+    } remove{pattern};
+    size_t done = 0;
+    while (done < file.kretz.size()) {
+        const ssize_t n = ::write(fd, file.kretz.data() + done, file.kretz.size() - done);
+        if (n <= 0) break;
+        done += static_cast<size_t>(n);
+    }
+    ::close(fd);
+    if (done != file.kretz.size()) throw InputError(file.name, "", "could not write a temporary file for the Kretz volume");
+    Volume volume;
+    try {
+        volume = readKretz(pattern, options, progress);
+    } catch (const InputError& error) {
+        throw InputError(file.name, "Kretz data (7FE1,1101)" + (error.field().empty() ? "" : " " + error.field()),
+                         error.reason());
+    }
+    volume.notes.insert(volume.notes.begin(),
+                        "Voluson 3D DICOM: read the Kretz volume (" + std::to_string(file.kretz.size()) +
+                            " bytes) in private tag (7FE1,1101), creator KRETZ_US");
+    return volume;
+}
+
+// ---- enhanced multi-frame -------------------------------------------------------------------------------------
+
+// Splits the frames into volumes: by stack and time point, then by repeat of a position within one.
+std::vector<std::vector<int64_t>> framesByVolume(const DicomFile& file)
+{
+    std::map<std::pair<std::string, int64_t>, size_t> group_of;
+    std::vector<std::vector<int64_t>> groups;
+    for (int64_t i = 0; i < static_cast<int64_t>(file.per_frame.size()); ++i) {
+        const DicomFrame& f = file.per_frame[static_cast<size_t>(i)];
+        const auto key = std::make_pair(f.stack_id, f.temporal_index);
+        auto [it, added] = group_of.try_emplace(key, groups.size());
+        if (added) groups.emplace_back();
+        groups[it->second].push_back(i);
+    }
+    std::vector<std::vector<int64_t>> volumes;
+    for (const auto& group : groups) {
+        std::vector<std::vector<int64_t>> split;
+        std::vector<std::pair<std::array<double, 3>, size_t>> seen;  // position, times seen
+        for (int64_t i : group) {
+            const auto& position = file.per_frame[static_cast<size_t>(i)].position;
+            size_t repeat = 0;
+            if (position) {
+                auto it = std::find_if(seen.begin(), seen.end(), [&](const auto& s) {
+                    return std::abs(s.first[0] - (*position)[0]) + std::abs(s.first[1] - (*position)[1]) +
+                               std::abs(s.first[2] - (*position)[2]) < 1e-3;
+                });
+                if (it == seen.end()) {
+                    seen.emplace_back(*position, 1);
+                } else {
+                    repeat = it->second++;
+                }
+            }
+            if (repeat >= split.size()) split.resize(repeat + 1);
+            split[repeat].push_back(i);
+        }
+        for (auto& s : split) volumes.push_back(std::move(s));
+    }
+    return volumes;
+}
+
+Volume readEnhanced(const DicomFile& file, std::span<const uint8_t> bytes, const ReadOptions& options,
+                    const Progress& progress)
+{
+    const auto volumes = framesByVolume(file);
+    size_t chosen = 0;
+    for (size_t v = 1; v < volumes.size(); ++v) {
+        if (volumes[v].size() > volumes[chosen].size()) chosen = v;
+    }
+    checkedVoxelCount({file.columns, file.rows, file.frames}, options.max_voxels, file.name, "NumberOfFrames (0028,0008)");
+    std::vector<SliceRef> slices;
+    for (int64_t i : volumes[chosen]) {
+        slices.push_back({&file, i, file.per_frame[static_cast<size_t>(i)], "frame " + std::to_string(i + 1)});
+    }
+    std::optional<DicomPixels> decoded;
+    Volume volume = buildVolume(std::move(slices), file.name, options, progress, [&](const SliceRef&) {
+        if (!decoded) decoded = decodeDicomPixels(bytes, file);
+        return *decoded;
+    });
+    std::string line = "enhanced multi-frame (" + file.sop_class_name + "): " + std::to_string(file.frames) + " frames";
+    if (volumes.size() > 1) {
+        line += " in " + std::to_string(volumes.size()) + " volumes (stacks, time points or repeats); read volume " +
+                std::to_string(chosen + 1) + " (" + std::to_string(volumes[chosen].size()) + " frames";
+        const DicomFrame& f = file.per_frame[static_cast<size_t>(volumes[chosen].front())];
+        if (!f.stack_id.empty()) line += ", stack " + quoteForMessage(f.stack_id);
+        if (f.temporal_index > 0) line += ", time point " + std::to_string(f.temporal_index);
+        line += "); the others:";
+        for (size_t v = 0; v < volumes.size(); ++v) {
+            if (v != chosen) line += " " + std::to_string(v + 1) + " (" + std::to_string(volumes[v].size()) + " frames)";
+        }
+    } else {
+        line += ", one volume";
+    }
+    volume.notes.insert(volume.notes.begin(), line);
+    return volume;
+}
+
+// ---- folders --------------------------------------------------------------------------------------------------
+
+bool hasMagic(const std::filesystem::path& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    char head[132] = {};
+    in.read(head, sizeof head);
+    return in.gcount() == sizeof head && std::memcmp(head + 128, "DICM", 4) == 0;
+}
+
+struct SeriesGroup {
+    std::string uid;
+    std::vector<size_t> files;  // indices into the scanned files
+};
+
+std::string seriesLabel(const DicomFile& file, size_t count)
+{
+    std::string label = "series";
+    if (file.series_number != 0) label += " " + std::to_string(file.series_number);
+    if (!file.series_description.empty()) label += " " + quoteForMessage(file.series_description);
+    if (!file.modality.empty()) label += " (" + file.modality + ")";
+    return label + ", " + std::to_string(count) + (count == 1 ? " slice" : " slices");
+}
+
+Volume readFolder(const std::filesystem::path& folder, const std::string& only_series, const ReadOptions& options,
+                  const Progress& progress)
+{
+    const std::string name = folder.string();
+    std::vector<std::filesystem::path> paths;
+    bool has_subfolders = false;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+        std::error_code type_ec;
+        if (entry.is_directory(type_ec)) has_subfolders = true;
+        if (entry.is_regular_file(type_ec)) paths.push_back(entry.path());
+    }
+    if (ec) throw InputError(name, "", "the folder cannot be listed: " + ec.message());
+    std::sort(paths.begin(), paths.end());
+
+    std::vector<DicomFile> files;
+    int64_t non_dicom = 0;
+    std::vector<InputError> refused;
+    for (size_t i = 0; i < paths.size(); ++i) {
+        progress.report("read", 0.25 * static_cast<double>(i) / static_cast<double>(paths.size()));
+        if (!hasMagic(paths[i]) && !endsWithNoCase(paths[i].filename().string(), ".dcm")) {
+            ++non_dicom;
+            continue;
+        }
+        DicomFile file = parseDicomFile(readDicomBytes(paths[i], maxFileBytes(options)), paths[i].string());
+        if (!only_series.empty() && file.series_uid != only_series) continue;
+        if (auto why = refusal(file)) {
+            refused.push_back(*why);
+            continue;
+        }
+        files.push_back(std::move(file));
+    }
+
+    // Enhanced and Voluson files are volumes of their own; classic slices group by series.
+    std::vector<SeriesGroup> series;
+    std::optional<size_t> volume_file;
+    for (size_t i = 0; i < files.size(); ++i) {
+        if (files[i].enhanced || !files[i].kretz.empty()) {
+            if (!volume_file) volume_file = i;
+            continue;
+        }
+        auto it = std::find_if(series.begin(), series.end(), [&](const SeriesGroup& s) { return s.uid == files[i].series_uid; });
+        if (it == series.end()) {
+            series.push_back({files[i].series_uid, {}});
+            it = series.end() - 1;
+        }
+        it->files.push_back(i);
+    }
+    std::stable_sort(series.begin(), series.end(),
+                     [](const SeriesGroup& a, const SeriesGroup& b) { return a.files.size() > b.files.size(); });
+
+    const bool no_series = series.empty() || series.front().files.size() < 2;
+    if (volume_file && no_series) {
+        const DicomFile& file = files[*volume_file];
+        Volume volume = !file.kretz.empty()
+                            ? readVolusonDicom(file, options, progress)
+                            : readEnhanced(file, readDicomBytes(file.name, maxFileBytes(options)), options, progress);
+        volume.notes.insert(volume.notes.begin(), "folder: read the multi-frame file " + file.name);
+        return volume;
+    }
+    if (series.empty()) {
+        if (!refused.empty()) throw refused.front();
+        throw InputError(name, "", std::string("no DICOM image files in this folder") +
+                                       (has_subfolders ? " (sub-folders are not searched: open the folder that holds "
+                                                         "the slices)"
+                                                       : ""));
+    }
+
+    const SeriesGroup& chosen = series.front();
+    std::vector<SliceRef> slices;
+    for (size_t i : chosen.files) slices.push_back({&files[i], 0, files[i].frame, files[i].name});
+    Volume volume = buildVolume(std::move(slices), name, options, progress, [&](const SliceRef& slice) {
+        return decodeDicomPixels(readDicomBytes(slice.file->name, maxFileBytes(options)), *slice.file);
+    });
+    const DicomFile& first = files[chosen.files.front()];
+    std::vector<std::string> notes;
+    notes.push_back("DICOM folder: " + seriesLabel(first, chosen.files.size()) + ", " + first.sop_class_name);
+    if (series.size() > 1) {
+        std::string others = "other series in the folder, not read:";
+        for (size_t s = 1; s < series.size(); ++s)
+            others += (s > 1 ? "; " : " ") + seriesLabel(files[series[s].files.front()], series[s].files.size());
+        notes.push_back(others + " (the series with the most slices is read)");
+    }
+    if (non_dicom > 0 || !refused.empty())
+        notes.push_back("skipped " + std::to_string(non_dicom) + " non-DICOM and " + std::to_string(refused.size()) +
+                        " non-volume DICOM files");
+    volume.notes.insert(volume.notes.begin(), notes.begin(), notes.end());
+    return volume;
+}
+
+}  // namespace
+
+bool isDicomFile(const std::filesystem::path& path)
+{
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return false;
+    return endsWithNoCase(path.filename().string(), ".dcm") || hasMagic(path);
+}
+
+Volume readDicom(const std::filesystem::path& path, const ReadOptions& options, const Progress& progress)
+{
+    progress.report("read", 0.0);
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) return readFolder(path, "", options, progress);
+    const std::vector<uint8_t> bytes = readDicomBytes(path, maxFileBytes(options));
+    const DicomFile file = parseDicomFile(bytes, path.string());
+    if (!file.kretz.empty()) return readVolusonDicom(file, options, progress);
+    if (auto why = refusal(file)) throw *why;
+    if (file.enhanced) return readEnhanced(file, bytes, options, progress);
+    // One classic slice: read its series from its folder, as viewers do when one file of a series is opened.
+    if (file.series_uid.empty() || !file.frame.position)
+        throw InputError(path.string(), "ImagePositionPatient (0020,0032)",
+                         "a single 2D image without a position, not a 3D volume");
+    const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+    Volume volume = readFolder(folder, file.series_uid, options, progress);
+    volume.notes.insert(volume.notes.begin(), path.filename().string() + " is one slice: read its series from " +
+                                                  folder.string());
+    return volume;
+}
+
+}  // namespace fp
