@@ -3,8 +3,10 @@ set(FETALPRINT_TEST_DEFS
   FETALPRINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FETALPRINT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
-add_library(fetalprint_test_support STATIC support/test_support.cpp support/mask_shapes.cpp support/compression.cpp support/kretz_writer.cpp)
-target_link_libraries(fetalprint_test_support PUBLIC fetalprint_core PRIVATE GTest::gtest ZLIB::ZLIB)
+add_library(fetalprint_test_support STATIC support/test_support.cpp support/mask_shapes.cpp support/compression.cpp support/kretz_writer.cpp
+  support/dicom_writer.cpp)
+target_link_libraries(fetalprint_test_support PUBLIC fetalprint_core PRIVATE GTest::gtest ZLIB::ZLIB gdcmMSFF)
+target_include_directories(fetalprint_test_support SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
 target_include_directories(fetalprint_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fetalprint_test_support PRIVATE ${FETALPRINT_TEST_DEFS})
 
@@ -30,6 +32,7 @@ add_executable(fetalprint_core_tests
   core/io/nifti_reader_test.cpp
   core/io/raw_reader_test.cpp
   core/io/volume_reader_test.cpp
+  core/io/dicom_reader_test.cpp
   core/degenerate_inputs_test.cpp
 )
 target_link_libraries(fetalprint_core_tests PRIVATE fetalprint_core fetalprint_test_support GTest::gtest_main ZLIB::ZLIB fetalprint_warnings)
