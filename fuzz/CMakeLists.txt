@@ -3,7 +3,7 @@
 add_library(fetalprint_fuzz_support STATIC fuzz_support.cpp)
 target_link_libraries(fetalprint_fuzz_support PUBLIC fetalprint_core PRIVATE fetalprint_warnings)
 
-set(FETALPRINT_FUZZ_TARGETS fuzz_metaimage fuzz_nrrd fuzz_nifti fuzz_kretz fuzz_stl)
+set(FETALPRINT_FUZZ_TARGETS fuzz_metaimage fuzz_nrrd fuzz_nifti fuzz_kretz fuzz_dicom fuzz_stl)
 foreach(target IN LISTS FETALPRINT_FUZZ_TARGETS)
   add_executable(${target} ${target}.cpp)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)

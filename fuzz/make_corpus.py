@@ -148,9 +148,66 @@ def stl():
     write("stl", "empty", stl_file([]))
 
 
+def dicom_element(group, element, vr, value):
+    """One explicit VR little endian element; value padded to even length."""
+    if len(value) % 2:
+        value += b"\0" if vr in (b"UI", b"OB") else b" "
+    if vr in (b"OB", b"OW", b"SQ", b"UN", b"UT"):
+        return struct.pack("<HH", group, element) + vr + b"\0\0" + struct.pack("<I", len(value)) + value
+    return struct.pack("<HH", group, element) + vr + struct.pack("<H", len(value)) + value
+
+
+def dicom_sequence(group, element, items):
+    """A defined-length sequence of defined-length items, each a bytes object of elements."""
+    body = b"".join(struct.pack("<HHI", 0xFFFE, 0xE000, len(item)) + item for item in items)
+    return dicom_element(group, element, b"SQ", body)
+
+
+def dicom_file(elements, transfer_syntax=b"1.2.840.10008.1.2.1"):
+    meta = dicom_element(0x0002, 0x0010, b"UI", transfer_syntax)
+    group_length = dicom_element(0x0002, 0x0000, b"UL", struct.pack("<I", len(meta)))
+    return b"\0" * 128 + b"DICM" + group_length + meta + b"".join(elements)
+
+
+def dicom():
+    rows, cols, frames = 3, 4, 2
+    image = [dicom_element(0x0028, 0x0002, b"US", struct.pack("<H", 1)),
+             dicom_element(0x0028, 0x0004, b"CS", b"MONOCHROME2"),
+             dicom_element(0x0028, 0x0008, b"IS", str(frames).encode()),
+             dicom_element(0x0028, 0x0010, b"US", struct.pack("<H", rows)),
+             dicom_element(0x0028, 0x0011, b"US", struct.pack("<H", cols)),
+             dicom_element(0x0028, 0x0100, b"US", struct.pack("<H", 16)),
+             dicom_element(0x0028, 0x0101, b"US", struct.pack("<H", 12)),
+             dicom_element(0x0028, 0x0103, b"US", struct.pack("<H", 0))]
+    shared = dicom_sequence(0x5200, 0x9229, [
+        dicom_sequence(0x0020, 0x9116, [dicom_element(0x0020, 0x0037, b"DS", b"1\\0\\0\\0\\1\\0")]) +
+        dicom_sequence(0x0028, 0x9110, [dicom_element(0x0028, 0x0030, b"DS", b"0.5\\0.5")]) +
+        dicom_sequence(0x0028, 0x9145, [dicom_element(0x0028, 0x1052, b"DS", b"-10") +
+                                        dicom_element(0x0028, 0x1053, b"DS", b"2")])])
+    per_frame = dicom_sequence(0x5200, 0x9230, [
+        dicom_sequence(0x0020, 0x9113, [dicom_element(0x0020, 0x0032, b"DS", b"0\\0\\%d" % (2 * f))]) +
+        dicom_sequence(0x0020, 0x9111, [dicom_element(0x0020, 0x9056, b"SH", b"1")]) for f in range(frames)])
+    head = [dicom_element(0x0008, 0x0016, b"UI", b"1.2.840.10008.5.1.4.1.1.4.1"),
+            dicom_element(0x0008, 0x0060, b"CS", b"MR")]
+    pixels = dicom_element(0x7FE0, 0x0010, b"OW", ramp(rows * cols * frames * 2, 5))
+    # Elements in tag order: 0008, 0028, 5200, 7FE0.
+    write("dicom", "enhanced-mr", dicom_file(head + image[:2] + image[2:] + [shared, per_frame, pixels]))
+    magic = b"KRETZFILE 1.0   "
+    cartesian = [kretz_item(0xC000, 1, struct.pack("<H", 4)), kretz_item(0xC000, 2, struct.pack("<H", 3)),
+                 kretz_item(0xC000, 3, struct.pack("<H", 2)), kretz_item(0x0010, 0x0022, struct.pack("<d", 0.0006)),
+                 kretz_item(0xD000, 1, ramp(24, 10))]
+    us = [dicom_element(0x0008, 0x0016, b"UI", b"1.2.840.10008.5.1.4.1.1.6.1"),
+          dicom_element(0x0008, 0x0060, b"CS", b"US")]
+    write("dicom", "voluson-kretz", dicom_file(us + [dicom_element(0x7FE1, 0x0011, b"LO", b"KRETZ_US"),
+                                                     dicom_element(0x7FE1, 0x1101, b"OB", magic + b"".join(cartesian))]))
+    write("dicom", "us-2d", dicom_file(us + image[:2] + image[3:] +
+                                       [dicom_element(0x7FE0, 0x0010, b"OW", ramp(rows * cols * 2, 3))]))
+
+
 if __name__ == "__main__":
     metaimage()
     nrrd()
     nifti()
     kretz()
+    dicom()
     stl()

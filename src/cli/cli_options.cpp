@@ -65,7 +65,8 @@ const char* usageText()
            "         hardware; cpu: the CPU reference. All give identical meshes; any GPU failure falls back to the CPU.\n"
            "info     print dimensions, spacing, intensity mapping, histogram percentiles, suggested threshold.\n"
            "\n"
-           "Inputs: .mha .mhd .nrrd .nhdr .nii .nii.gz .hdr/.img .vol (GE Kretz) .raw (needs --raw-dims).\n"
+           "Inputs: .mha .mhd .nrrd .nhdr .nii .nii.gz .hdr/.img .vol (GE Kretz) .raw (needs --raw-dims),\n"
+           "        DICOM: a folder of slices, an enhanced multi-frame or Voluson 3D file (.dcm or DICM magic).\n"
            "Exit codes: 0 ok, 2 usage, 3 input error, 4 output error, 5 mesh check failed, 130 cancelled.\n";
 }
 
@@ -160,9 +161,10 @@ CliOptions parseCommandLine(const std::vector<std::string>& args)
 
 std::filesystem::path defaultOutputPath(const std::filesystem::path& input)
 {
-    std::string name = input.filename().string();
+    // A DICOM folder given as "dir/" is named after dir.
+    std::string name = input.has_filename() ? input.filename().string() : input.parent_path().filename().string();
     for (const char* ext : {".nii.gz", ".img.gz", ".mha", ".mhd", ".nrrd", ".nhdr", ".nii", ".hdr", ".img", ".vol",
-                            ".raw"}) {
+                            ".raw", ".dcm"}) {
         const std::string e = ext;
         if (name.size() > e.size()) {
             std::string tail = name.substr(name.size() - e.size());

@@ -87,6 +87,8 @@ TEST(CliOptions, DefaultOutputReplacesVolumeExtensions)
     EXPECT_EQ(fp::cli::defaultOutputPath("/data/scan.nii.gz"), "scan.stl");
     EXPECT_EQ(fp::cli::defaultOutputPath("dir/Fetus.MHA"), "Fetus.stl");
     EXPECT_EQ(fp::cli::defaultOutputPath("x.vol"), "x.stl");
+    EXPECT_EQ(fp::cli::defaultOutputPath("scans/ct-head/"), "ct-head.stl");
+    EXPECT_EQ(fp::cli::defaultOutputPath("enhanced.DCM"), "enhanced.stl");
     EXPECT_EQ(fp::cli::defaultOutputPath("noext"), "noext.stl");
 }
 

@@ -1,0 +1,90 @@
+#include "core/io/dicom_structure.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "core/error.h"
+#include "support/dicom_writer.h"
+#include "support/test_support.h"
+
+namespace {
+
+fp::test::DicomTestImage enhanced()
+{
+    fp::test::DicomTestImage image;
+    image.sop_class_uid = "1.2.840.10008.5.1.4.1.1.4.1";
+    image.frames = {{{0, 0, 0}}, {{0, 0, 1}}};
+    image.samples.assign(size_t{image.rows} * image.columns * 2, 7);
+    return image;
+}
+
+std::string field(const std::vector<uint8_t>& bytes)
+{
+    return fp::test::inputErrorField([&] { fp::checkDicomStructure(bytes, "f"); });
+}
+
+TEST(DicomStructure, AcceptsAWholeFileAndReportsItsEncoding)
+{
+    const auto bytes = fp::test::encodeDicom(enhanced());
+    EXPECT_TRUE(fp::hasDicomMagic(bytes));
+    const fp::DicomStructure structure = fp::checkDicomStructure(bytes, "f");
+    EXPECT_EQ(structure.transfer_syntax, "1.2.840.10008.1.2.1");
+    EXPECT_TRUE(structure.explicit_vr);
+    EXPECT_TRUE(structure.has_pixel_data);
+}
+
+TEST(DicomStructure, EveryCutInsideAnElementIsRefused)
+{
+    const auto bytes = fp::test::encodeDicom(enhanced());
+    // A cut between two top-level elements leaves a shorter, well-formed file (the reader then misses what it
+    // needs); a cut anywhere else (inside an element, a sequence, the pixel data) must be refused here.
+    const size_t pixel_value = bytes.size() - size_t{5} * 6 * 2 * 2;
+    size_t refused = 0;
+    for (size_t size = 140; size < bytes.size(); ++size) {
+        const std::string f = field(std::vector<uint8_t>(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(size)));
+        ASSERT_NE(f, "<other exception>") << size;
+        if (size > pixel_value - 12) {
+            EXPECT_NE(f, "<no error>") << size;
+        }
+        refused += f != "<no error>";
+    }
+    EXPECT_GT(refused, (bytes.size() - 140) * 9 / 10);
+}
+
+TEST(DicomStructure, HugeLengthIsRefusedBeforeAnyParserSeesIt)
+{
+    auto bytes = fp::test::encodeDicom(enhanced());
+    // The pixel data's 4-byte length follows "OW\0\0" after its tag (E0 7F 10 00).
+    const uint8_t tag[] = {0xE0, 0x7F, 0x10, 0x00, 'O', 'W', 0, 0};
+    const auto at = std::search(bytes.begin(), bytes.end(), std::begin(tag), std::end(tag));
+    ASSERT_NE(at, bytes.end());
+    const auto length = static_cast<size_t>(at - bytes.begin()) + 8;
+    bytes[length] = bytes[length + 1] = bytes[length + 2] = 0xFF;
+    bytes[length + 3] = 0x7F;
+    EXPECT_EQ(field(bytes), "(7FE0,0010)");
+}
+
+TEST(DicomStructure, RefusesDeflateAndEndlessSequences)
+{
+    std::vector<uint8_t> bytes(128, 0);
+    for (char c : std::string("DICM")) bytes.push_back(static_cast<uint8_t>(c));
+    const std::string uid = "1.2.840.10008.1.2.1.99";
+    const uint8_t meta[] = {0x02, 0x00, 0x10, 0x00, 'U', 'I', static_cast<uint8_t>(uid.size()), 0};
+    bytes.insert(bytes.end(), std::begin(meta), std::end(meta));
+    bytes.insert(bytes.end(), uid.begin(), uid.end());
+    EXPECT_EQ(field(bytes), "TransferSyntaxUID (0002,0010)");
+    // Explicit VR little endian with a sequence of undefined length that never ends.
+    std::vector<uint8_t> endless(bytes.begin(), bytes.begin() + 132);
+    const std::string le = "1.2.840.10008.1.2.1";
+    const uint8_t meta_le[] = {0x02, 0x00, 0x10, 0x00, 'U', 'I', static_cast<uint8_t>(le.size() + 1), 0};
+    endless.insert(endless.end(), std::begin(meta_le), std::end(meta_le));
+    endless.insert(endless.end(), le.begin(), le.end());
+    endless.push_back(0);
+    const uint8_t sequence[] = {0x00, 0x52, 0x30, 0x92, 'S', 'Q', 0, 0, 0xFF, 0xFF, 0xFF, 0xFF,
+                                0xFE, 0xFF, 0x00, 0xE0, 0xFF, 0xFF, 0xFF, 0xFF};
+    endless.insert(endless.end(), std::begin(sequence), std::end(sequence));
+    EXPECT_THROW(fp::checkDicomStructure(endless, "f"), fp::InputError);
+}
+
+}  // namespace
