@@ -277,6 +277,8 @@ DicomFile parseDicomFile(std::span<const uint8_t> bytes, const std::string& name
         if (!reader.Read()) throw InputError(name, "", "not a DICOM file the toolkit can parse (corrupt or truncated)");
         DicomFile file = readAttributes(reader.GetFile(), name);
         file.has_pixel_data = structure.has_pixel_data;
+        file.encapsulated = structure.encapsulated;
+        file.pixel_data_bytes = structure.pixel_data_bytes;
         const gdcm::TransferSyntax& ts = reader.GetFile().GetHeader().GetDataSetTransferSyntax();
         file.transfer_syntax = structure.transfer_syntax.empty() ? std::string(ts.GetString() ? ts.GetString() : "")
                                                                  : structure.transfer_syntax;
@@ -292,6 +294,8 @@ DicomFile parseDicomFile(std::span<const uint8_t> bytes, const std::string& name
         throw;
     } catch (const std::exception& error) {
         rethrowToolkitError(error, name);
+    } catch (...) {  // GDCM also throws bare strings
+        throw InputError(name, "", "the DICOM toolkit could not parse the file");
     }
 }
 
@@ -337,6 +341,18 @@ DicomPixels decodeDicomPixels(std::span<const uint8_t> bytes, const DicomFile& f
 {
     const std::string field = "PixelData (7FE0,0010)";
     silenceToolkit();
+    // GDCM's raw codec copies the size the image needs even from a shorter element: check first.
+    if (file.bits_allocated != 8 && file.bits_allocated != 16 && file.bits_allocated != 32 && file.bits_allocated != 64)
+        throw InputError(file.name, "BitsAllocated (0028,0100)",
+                         std::to_string(file.bits_allocated) + " is not supported (8, 16, 32 or 64)");
+    const uint64_t needed = static_cast<uint64_t>(file.rows) * static_cast<uint64_t>(file.columns) *
+                            static_cast<uint64_t>(file.frames) * static_cast<uint64_t>(file.samples_per_pixel) *
+                            static_cast<uint64_t>(file.bits_allocated / 8);
+    if (!file.encapsulated && file.pixel_data_bytes < needed)
+        throw InputError(file.name, field,
+                         "holds " + std::to_string(file.pixel_data_bytes) + " bytes; " + std::to_string(file.columns) +
+                             " x " + std::to_string(file.rows) + " x " + std::to_string(file.frames) + " samples of " +
+                             std::to_string(file.bits_allocated) + " bits need " + std::to_string(needed));
     try {
         SpanBuffer buffer(bytes);
         std::istream stream(&buffer);
@@ -371,6 +387,8 @@ DicomPixels decodeDicomPixels(std::span<const uint8_t> bytes, const DicomFile& f
         throw;
     } catch (const std::exception& error) {
         rethrowToolkitError(error, file.name);
+    } catch (...) {  // GDCM also throws bare strings
+        throw InputError(file.name, field, "the DICOM toolkit could not decode the pixel data");
     }
 }
 

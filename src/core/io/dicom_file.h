@@ -46,6 +46,8 @@ struct DicomFile {
     int64_t bits_stored = 0;
     int64_t pixel_representation = 0;   ///< 1: signed samples
     bool has_pixel_data = false;
+    bool encapsulated = false;          ///< compressed pixel data (fragments)
+    uint64_t pixel_data_bytes = 0;      ///< native pixel data: the element's length
     bool enhanced = false;              ///< has per-frame functional groups
     bool dicomdir = false;              ///< a DICOMDIR index, not an image
     double gantry_tilt = 0.0;           ///< (0018,1120), degrees

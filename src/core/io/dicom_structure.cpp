@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "core/error.h"
+#include "core/io/header_text.h"
 
 namespace fp {
 namespace {
@@ -56,11 +57,19 @@ public:
             if (pos + 8 > end) throw InputError(m_file, "", "truncated element header at byte " + std::to_string(pos));
             const uint16_t group = u16(pos, encoding.big_endian);
             const uint16_t element = u16(pos + 2, encoding.big_endian);
-            if (group == kItemGroup && element == kItemEnd && until_item_end) return pos + 8;
+            if (group == kItemGroup) {
+                // Only an item delimiter of length 0 may appear among elements, and only inside an item.
+                if (element == kItemEnd && until_item_end && u32(pos + 4, encoding.big_endian) == 0) return pos + 8;
+                throw InputError(m_file, tagName(group, element), "an item tag or delimiter out of place");
+            }
             const Header header = readHeader(pos, encoding, end);
             if (depth == 0 && header.group == 0x7FE0 && (header.element == 0x0010 || header.element == 0x0008 ||
                                                          header.element == 0x0009))
+            {
                 encoding.has_pixel_data = true;
+                encoding.encapsulated = header.length == kUndefined;
+                encoding.pixel_data_bytes = header.length == kUndefined ? 0 : header.length;
+            }
             if (header.length != kUndefined) {
                 if (header.is_sequence || looksLikeItems(header))
                     walkItems(header.value, header.value + header.length, depth + 1, false, false);
@@ -119,8 +128,15 @@ private:
             const char vr[2] = {static_cast<char>(m_bytes[pos + 4]), static_cast<char>(m_bytes[pos + 5])};
             static constexpr const char* kLongVrs[] = {"OB", "OW", "OF", "OD", "OL", "OV", "SQ", "UT",
                                                        "UN", "UC", "UR", "SV", "UV"};
+            static constexpr const char* kShortVrs[] = {"AE", "AS", "AT", "CS", "DA", "DS", "DT", "FL", "FD",
+                                                        "IS", "LO", "LT", "PN", "SH", "SL", "SS", "ST", "TM",
+                                                        "UI", "UL", "US"};
             bool long_form = false;
+            bool known = false;
             for (const char* name : kLongVrs) long_form = long_form || std::memcmp(vr, name, 2) == 0;
+            for (const char* name : kShortVrs) known = known || std::memcmp(vr, name, 2) == 0;
+            // A parser that meets an unknown VR guesses a layout; refuse instead of letting it read a wrong length.
+            if (!long_form && !known) fail(header, "has an unknown value representation " + quoteForMessage(std::string_view(vr, 2)));
             header.is_sequence = std::memcmp(vr, "SQ", 2) == 0;
             header.is_unknown = std::memcmp(vr, "UN", 2) == 0;
             if (long_form) {
@@ -163,7 +179,11 @@ private:
             header.length = u32(pos + 4, encoding.big_endian);
             header.value = pos + 8;
             if (header.group != kItemGroup) fail(header, "expected an item (FFFE,E000) inside a sequence");
-            if (header.element == kSequenceEnd) return pos + 8;
+            if (header.element == kSequenceEnd) {
+                // GDCM asserts on a delimiter inside a defined-length sequence or one with a length.
+                if (!until_end || header.length != 0) fail(header, "a sequence delimiter out of place");
+                return pos + 8;
+            }
             if (header.element != kItem) fail(header, "unexpected delimiter inside a sequence");
             if (header.length == kUndefined) {
                 if (fragments) fail(header, "a pixel-data fragment has an undefined length");

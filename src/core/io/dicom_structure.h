@@ -15,6 +15,8 @@ struct DicomStructure {
     bool explicit_vr = true;
     bool big_endian = false;
     bool has_pixel_data = false;  ///< a top-level (7FE0,0010), (7FE0,0008) or (7FE0,0009) element
+    bool encapsulated = false;    ///< the top-level (7FE0,0010) has undefined length (compressed fragments)
+    uint64_t pixel_data_bytes = 0;  ///< the top-level pixel data element's length when defined
 };
 
 /// True when the bytes carry the "DICM" magic at offset 128.

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "core/io/volume_reader.h"
 #include "support/dicom_writer.h"
 #include "support/test_support.h"
 
@@ -85,6 +86,33 @@ TEST(DicomStructure, RefusesDeflateAndEndlessSequences)
                                 0xFE, 0xFF, 0x00, 0xE0, 0xFF, 0xFF, 0xFF, 0xFF};
     endless.insert(endless.end(), std::begin(sequence), std::end(sequence));
     EXPECT_THROW(fp::checkDicomStructure(endless, "f"), fp::InputError);
+}
+
+}  // namespace
+
+namespace {
+
+// Fuzz finding: an unknown VR ("U@") in the meta group made GDCM guess a length and zero-fill megabytes per element.
+TEST(DicomStructure, UnknownValueRepresentationIsRefused)
+{
+    const auto bytes = fp::test::readFile(fp::test::sourceDir() / "tests/data/regressions/dicom-unknown-vr-in-meta.dcm");
+    EXPECT_EQ(field(bytes), "(0002,0010)");
+}
+
+}  // namespace
+
+namespace {
+
+// Fuzz findings that reached GDCM: a sequence delimiter inside a defined-length sequence (a GDCM assertion aborts)
+// and native pixel data shorter than the image (GDCM's raw codec reads past it). Both are InputErrors now.
+TEST(DicomStructure, FuzzFindingsAreInputErrors)
+{
+    for (const char* name : {"dicom-delimiter-in-defined-sequence.dcm", "dicom-pixel-data-short.dcm"}) {
+        const auto path = fp::test::sourceDir() / "tests/data/regressions" / name;
+        const std::string f = fp::test::inputErrorField([&] { fp::readVolume(path); });
+        EXPECT_NE(f, "<no error>") << name;
+        EXPECT_NE(f, "<other exception>") << name;
+    }
 }
 
 }  // namespace
