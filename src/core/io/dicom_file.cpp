@@ -2,7 +2,7 @@
 
 #include <gdcmDataSet.h>
 #include <gdcmFileMetaInformation.h>
-#include <gdcmImageReader.h>
+#include <gdcmImage.h>
 #include <gdcmReader.h>
 #include <gdcmSequenceOfItems.h>
 #include <gdcmTrace.h>
@@ -353,13 +353,36 @@ DicomPixels decodeDicomPixels(std::span<const uint8_t> bytes, const DicomFile& f
                          "holds " + std::to_string(file.pixel_data_bytes) + " bytes; " + std::to_string(file.columns) +
                              " x " + std::to_string(file.rows) + " x " + std::to_string(file.frames) + " samples of " +
                              std::to_string(file.bits_allocated) + " bits need " + std::to_string(needed));
+    if (file.bits_stored < 1 || file.bits_stored > file.bits_allocated)
+        throw InputError(file.name, "BitsStored (0028,0101)",
+                         std::to_string(file.bits_stored) + " must be 1 to BitsAllocated (" +
+                             std::to_string(file.bits_allocated) + ")");
+    if (file.columns > 65535 || file.rows > 65535 || file.frames > 0xFFFFFF)
+        throw InputError(file.name, "Rows (0028,0010)", "the image is too large");
     try {
         SpanBuffer buffer(bytes);
         std::istream stream(&buffer);
-        gdcm::ImageReader reader;
+        gdcm::Reader reader;
         reader.SetStream(stream);
-        if (!reader.Read()) throw InputError(file.name, field, "the toolkit could not read the image");
-        const gdcm::Image& image = reader.GetImage();
+        if (!reader.Read()) throw InputError(file.name, field, "the toolkit could not read the file");
+        const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+        const gdcm::Tag pixel_tag(0x7FE0, 0x0010);
+        if (!ds.FindDataElement(pixel_tag)) throw InputError(file.name, field, "is missing");
+        // The image is described from the attributes parsed here, not by GDCM's ImageReader: its attribute
+        // helpers assert (abort) on malformed values, while the codecs behind Bitmap::GetBuffer only see pixels.
+        gdcm::Image image;
+        image.SetNumberOfDimensions(file.frames > 1 ? 3 : 2);
+        image.SetDimension(0, static_cast<unsigned int>(file.columns));
+        image.SetDimension(1, static_cast<unsigned int>(file.rows));
+        if (file.frames > 1) image.SetDimension(2, static_cast<unsigned int>(file.frames));
+        image.SetPixelFormat(gdcm::PixelFormat(1, static_cast<unsigned short>(file.bits_allocated),
+                                               static_cast<unsigned short>(file.bits_stored),
+                                               static_cast<unsigned short>(file.bits_stored - 1),
+                                               static_cast<unsigned short>(file.pixel_representation != 0)));
+        image.SetPhotometricInterpretation(file.photometric == "MONOCHROME1" ? gdcm::PhotometricInterpretation::MONOCHROME1
+                                                                               : gdcm::PhotometricInterpretation::MONOCHROME2);
+        image.SetTransferSyntax(reader.GetFile().GetHeader().GetDataSetTransferSyntax());
+        image.SetDataElement(ds.GetDataElement(pixel_tag));
         DicomPixels pixels;
         pixels.type = sampleTypeOf(image.GetPixelFormat(), file);
         const uint64_t expected = static_cast<uint64_t>(file.rows) * static_cast<uint64_t>(file.columns) *

@@ -104,13 +104,17 @@ TEST(DicomStructure, UnknownValueRepresentationIsRefused)
 namespace {
 
 // Fuzz findings that reached GDCM: a sequence delimiter inside a defined-length sequence (a GDCM assertion aborts)
-// and native pixel data shorter than the image (GDCM's raw codec reads past it). Both are InputErrors now.
-TEST(DicomStructure, FuzzFindingsAreInputErrors)
+// native pixel data shorter than the image (GDCM's raw codec reads past it), a rescale value of the wrong VR (an
+// assertion in GDCM's ImageReader, no longer used). The first two are InputErrors now; the third reads.
+TEST(DicomStructure, FuzzFindingsReadCleanlyOrAreInputErrors)
 {
-    for (const char* name : {"dicom-delimiter-in-defined-sequence.dcm", "dicom-pixel-data-short.dcm"}) {
+    for (const char* name :
+         {"dicom-delimiter-in-defined-sequence.dcm", "dicom-pixel-data-short.dcm", "dicom-rescale-wrong-vr.dcm"}) {
         const auto path = fp::test::sourceDir() / "tests/data/regressions" / name;
         const std::string f = fp::test::inputErrorField([&] { fp::readVolume(path); });
-        EXPECT_NE(f, "<no error>") << name;
+        if (std::string(name) != "dicom-rescale-wrong-vr.dcm") {
+            EXPECT_NE(f, "<no error>") << name;
+        }
         EXPECT_NE(f, "<other exception>") << name;
     }
 }
