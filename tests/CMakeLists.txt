@@ -12,14 +12,19 @@ target_compile_definitions(fetalprint_test_support PRIVATE ${FETALPRINT_TEST_DEF
 
 add_executable(fetalprint_core_tests
   core/error_test.cpp
+  core/conversion_memory_test.cpp
+  core/huge_page_allocator_test.cpp
   core/segmentation/threshold_test.cpp
   core/segmentation/connected_components_test.cpp
+  core/segmentation/mask_runs_test.cpp
   core/mesh/tetrahedra_table_test.cpp
   core/mesh/marching_tetrahedra_test.cpp
   core/mesh/mesh_check_test.cpp
   core/mesh/smoothing_test.cpp
+  core/mesh/vertex_rings_test.cpp
   core/io/stl_test.cpp
   core/pipeline_test.cpp
+  core/stage_test.cpp
   core/io/atomic_file_test.cpp
   core/io/metaimage_writer_test.cpp
   core/io/kretz_reader_test.cpp
@@ -37,7 +42,7 @@ add_executable(fetalprint_core_tests
   core/io/slice_stack_test.cpp
   core/degenerate_inputs_test.cpp
 )
-target_link_libraries(fetalprint_core_tests PRIVATE fetalprint_core fetalprint_test_support GTest::gtest_main ZLIB::ZLIB fetalprint_warnings)
+target_link_libraries(fetalprint_core_tests PRIVATE fetalprint_core fetalprint_phantom fetalprint_test_support GTest::gtest_main ZLIB::ZLIB fetalprint_warnings)
 target_compile_definitions(fetalprint_core_tests PRIVATE ${FETALPRINT_TEST_DEFS})
 gtest_discover_tests(fetalprint_core_tests PROPERTIES LABELS core TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
@@ -79,6 +84,7 @@ if(TARGET fetalprint_gl)
     gl/osmesa_context_test.cpp
     gl/gpu_marching_tetrahedra_test.cpp
     gl/gpu_backend_test.cpp
+    gl/extractor_policy_test.cpp
   )
   if(TARGET fetalprint_egl)
     list(APPEND FETALPRINT_GL_TEST_SOURCES gl/egl_context_test.cpp)

@@ -2,14 +2,15 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "cli/cli_options.h"
+#include "core/conversion_memory.h"
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "core/pipeline.h"
 #include "core/segmentation/threshold.h"
 #include "core/io/volume_reader.h"
@@ -85,6 +86,26 @@ void printGeometry(const fp::Volume& volume)
                 volume.mirrored() ? " (direction matrix mirrors space; normals are corrected)" : "");
 }
 
+// Bytes per sample of the file's type ("uint8", "int16 big endian", "float32", ...).
+int64_t sourceSampleBytes(const std::string& type)
+{
+    if (type.find("64") != std::string::npos) return 8;
+    if (type.find("32") != std::string::npos) return 4;
+    if (type.find("16") != std::string::npos) return 2;
+    return 1;
+}
+
+void printMemoryEstimate(const fp::Volume& volume)
+{
+    const fp::ConversionMemory m =
+        fp::estimateConversionMemory(volume.dims, sourceSampleBytes(volume.mapping.source_type));
+    auto mb = [](int64_t bytes) { return static_cast<double>(bytes) / 1e6; };
+    std::printf("memory to convert: about %.0f MB at the peak (volume %.0f MB, mask %.0f MB, segmentation %.0f MB; "
+                "for a mesh of ~%.2f M triangles: %.0f MB + %.0f MB for smoothing, check and write)\n",
+                mb(m.peakBytes()), mb(m.volume_bytes), mb(m.mask_bytes), mb(m.segmentation_bytes),
+                static_cast<double>(m.expected_triangles) / 1e6, mb(m.mesh_bytes), mb(m.mesh_stage_bytes));
+}
+
 int runInfo(const fp::cli::CliOptions& options, const fp::Progress& progress)
 {
     const fp::Volume volume = fp::readVolume(options.input, options.read, progress);
@@ -101,16 +122,13 @@ int runInfo(const fp::cli::CliOptions& options, const fp::Progress& progress)
     std::printf("suggested threshold (Otsu, non-zero voxels): %d", t);
     if (!volume.mapping.identity()) std::printf(" (file value %.6g)", volume.mapping.toSource(t));
     std::printf("\n");
+    printMemoryEstimate(volume);
     return fp::cli::kExitOk;
 }
 
-struct ChosenExtractor {
-    fp::SurfaceExtractor extract;  // empty: the CPU reference
-    std::string name = "cpu";
-};
-
-// The surface extractor --backend asks for; prints one line saying which GPU, or why the CPU is used.
-ChosenExtractor chooseExtractor(fp::cli::SurfaceBackend backend, ProgressPrinter& printer)
+// The surface extractor --backend asks for (empty: the CPU reference); prints one line saying which GPU, or why
+// the CPU is used.
+fp::SurfaceExtractor chooseExtractor(fp::cli::SurfaceBackend backend, ProgressPrinter& printer)
 {
 #ifdef FETALPRINT_HAVE_GL
     if (backend == fp::cli::SurfaceBackend::Cpu) return {};
@@ -125,7 +143,7 @@ ChosenExtractor chooseExtractor(fp::cli::SurfaceBackend backend, ProgressPrinter
         return {};
     }
     std::printf("surface extraction: %s\n", gpu->name.c_str());
-    return {std::move(gpu->extract), std::move(gpu->name)};
+    return std::move(gpu->extract);
 #else
     (void)printer;
     if (backend == fp::cli::SurfaceBackend::Gpu)
@@ -136,17 +154,19 @@ ChosenExtractor chooseExtractor(fp::cli::SurfaceBackend backend, ProgressPrinter
 
 int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress, ProgressPrinter& printer)
 {
-    const auto start = std::chrono::steady_clock::now();
+    fp::StageTimings timings;
+    fp::StageClock clock(timings);
     const fp::Volume volume = fp::readVolume(options.input, options.read, progress);
-    const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    clock.finish(fp::Stage::Read);
     printer.finish();
     if (!options.quiet) {
         printReaderNotes(volume);
         printGeometry(volume);
         printMapping(volume);
     }
-    const ChosenExtractor extractor = chooseExtractor(options.backend, printer);
-    const fp::PrintMesh result = fp::buildPrintMesh(volume, options.pipeline, progress, extractor.extract, extractor.name);
+    const fp::SurfaceExtractor extractor = chooseExtractor(options.backend, printer);
+    const fp::PrintMesh result = fp::buildPrintMesh(volume, options.pipeline, progress, extractor);
+    timings.insert(timings.end(), result.timings.begin(), result.timings.end());
     printer.finish();
     const fp::SegmentationResult& seg = result.segmentation;
     std::printf("threshold: %d%s", seg.threshold, seg.threshold_was_suggested ? " (suggested by Otsu; set with -t)" : "");
@@ -177,17 +197,19 @@ int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress,
         throw fp::MeshCheckError(options.input.string(), "mesh check", "the surface is not printable: " +
                                                                            result.check.problems());
     const std::filesystem::path output = options.output ? *options.output : fp::cli::defaultOutputPath(options.input);
-    const auto write_start = std::chrono::steady_clock::now();
-    const fp::MeshCheck file_check = fp::exportPrintableStl(
+    const fp::ExportReport written = fp::exportPrintableStl(
         output, result.mesh, "from " + options.input.filename().string() + ", threshold " + std::to_string(seg.threshold),
         progress);
-    const double write_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
+    const fp::MeshCheck& file_check = written.check;
+    timings.insert(timings.end(), written.timings.begin(), written.timings.end());
     printer.finish();
     std::printf("mesh: %lld triangles, %lld vertices; file check: %s\n", static_cast<long long>(file_check.triangle_count),
                 static_cast<long long>(file_check.vertex_count), file_check.summary().c_str());
-    std::printf("seconds: read %.2f", read_seconds);
-    for (const auto& t : result.timings) std::printf(", %s %.2f", t.stage.c_str(), t.seconds);
-    std::printf(", write+verify %.2f\n", write_seconds);
+    if (result.surface.extractor == "cpu" && !result.surface.renderer.empty())
+        std::printf("surface: CPU reference (%s)\n", result.surface.fallback_reason.empty()
+                                                        ? result.surface.skip_reason.c_str()
+                                                        : result.surface.fallback_reason.c_str());
+    std::printf("stages:\n%s", fp::stageTable(timings).c_str());
     std::error_code ec;
     const auto bytes = std::filesystem::file_size(output, ec);
     std::printf("wrote %s (%.1f MB)\n", std::filesystem::absolute(output).c_str(), static_cast<double>(bytes) / 1e6);
@@ -210,6 +232,7 @@ int main(int argc, char** argv)
         std::fputs(fp::cli::usageText(), args.empty() ? stderr : stdout);
         return args.empty() ? fp::cli::kExitUsage : fp::cli::kExitOk;
     }
+    fp::setThreadLimit(options.threads);
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
     ProgressPrinter printer(options.quiet);

@@ -5,12 +5,16 @@ add_library(fetalprint_core STATIC
   volume.cpp
   segmentation/threshold.cpp
   segmentation/connected_components.cpp
+  segmentation/mask_runs.cpp
   mesh/marching_tetrahedra.cpp
   mesh/mesh_check.cpp
   mesh/smoothing.cpp
+  mesh/vertex_rings.cpp
   io/atomic_file.cpp
   io/stl.cpp
   pipeline.cpp
+  stage.cpp
+  conversion_memory.cpp
   io/kretz_reader.cpp
   io/header_text.cpp
   io/data_file.cpp
