@@ -39,6 +39,7 @@ find_package(ZLIB REQUIRED)
 # Voluson .3dv/.4dv ZIP containers: the archive directory and inflate from Debian's libminizip-dev.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
+find_package(GDCM 3.0 REQUIRED CONFIG)  # DICOM reading (core, PRIVATE) and the tests' DICOM writer
 find_package(Threads REQUIRED)
 
 add_subdirectory(src/core)

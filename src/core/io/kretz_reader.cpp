@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "core/parallel_for.h"
 
 namespace fp {
 namespace {
