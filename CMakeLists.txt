@@ -37,6 +37,10 @@ endif()
 
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+# meshoptimizer: the simplifier decimation was measured against; minizip (zlib's contrib): the 3MF zip package.
+find_package(meshoptimizer REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET GLOBAL minizip)
 
 add_subdirectory(src/core)
 add_subdirectory(src/phantom)

@@ -25,7 +25,7 @@
 #include "core/pipeline.h"
 #include "phantom/fetal_phantom.h"
 #else
-#include "blobby_mask.h"
+#include "support/blobby_mask.h"
 #endif
 
 namespace {

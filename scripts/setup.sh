@@ -4,7 +4,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config
-  zlib1g-dev
+  zlib1g-dev libminizip-dev libmeshoptimizer-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libglm-dev
   libosmesa6-dev libegl-dev

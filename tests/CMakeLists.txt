@@ -3,7 +3,8 @@ set(FETALPRINT_TEST_DEFS
   FETALPRINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FETALPRINT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
-add_library(fetalprint_test_support STATIC support/test_support.cpp support/mask_shapes.cpp support/compression.cpp support/kretz_writer.cpp)
+add_library(fetalprint_test_support STATIC support/test_support.cpp support/mask_shapes.cpp support/compression.cpp support/kretz_writer.cpp
+  support/blobby_mask.cpp support/mesh_distance.cpp)
 target_link_libraries(fetalprint_test_support PUBLIC fetalprint_core PRIVATE GTest::gtest ZLIB::ZLIB)
 target_include_directories(fetalprint_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fetalprint_test_support PRIVATE ${FETALPRINT_TEST_DEFS})
@@ -16,7 +17,9 @@ add_executable(fetalprint_core_tests
   core/mesh/marching_tetrahedra_test.cpp
   core/mesh/mesh_check_test.cpp
   core/mesh/smoothing_test.cpp
+  core/mesh/decimation_test.cpp
   core/io/stl_test.cpp
+  core/io/threemf_writer_test.cpp
   core/pipeline_test.cpp
   core/io/atomic_file_test.cpp
   core/io/metaimage_writer_test.cpp
@@ -65,7 +68,6 @@ if(TARGET fetalprint_gl)
   set(FETALPRINT_GL_TEST_SOURCES
     gl/gl_test_context.cpp
     gl/mesh_compare.cpp
-    gl/blobby_mask.cpp
     gl/gl_functions_test.cpp
     gl/gl_buffer_test.cpp
     gl/shader_program_test.cpp

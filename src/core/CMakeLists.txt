@@ -8,8 +8,10 @@ add_library(fetalprint_core STATIC
   mesh/marching_tetrahedra.cpp
   mesh/mesh_check.cpp
   mesh/smoothing.cpp
+  mesh/decimation.cpp
   io/atomic_file.cpp
   io/stl.cpp
+  io/threemf_writer.cpp
   pipeline.cpp
   io/kretz_reader.cpp
   io/header_text.cpp
@@ -23,4 +25,5 @@ add_library(fetalprint_core STATIC
   io/volume_reader.cpp
 )
 target_include_directories(fetalprint_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fetalprint_core PUBLIC Threads::Threads PRIVATE ZLIB::ZLIB fetalprint_warnings)
+target_link_libraries(fetalprint_core PUBLIC Threads::Threads
+  PRIVATE ZLIB::ZLIB meshoptimizer::meshoptimizer PkgConfig::MINIZIP fetalprint_warnings)

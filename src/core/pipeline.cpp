@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/mesh/marching_tetrahedra.h"
 #include "core/io/stl.h"
+#include "core/io/threemf_writer.h"
 #include "core/segmentation/threshold.h"
 
 namespace fp {
@@ -197,6 +198,12 @@ PrintMesh buildPrintMesh(const Volume& volume, const PipelineOptions& options, c
     timer.finish("surface");
     result.smoothing = smoothMesh(result.mesh, options.smoothing, progress);
     timer.finish("smoothing");
+    const int64_t target = decimationTarget(options.max_triangles);
+    if (target > 0 && static_cast<int64_t>(result.mesh.triangles.size()) > target) {
+        const DecimationOptions decimation{target, options.max_decimation_error, DecimationMethod::Quadric};
+        result.mesh = decimateMesh(result.mesh, decimation, result.decimation, progress);
+    }
+    timer.finish("decimate");
     progress.report("check", 0.0);
     result.check = checkMesh(result.mesh);
     progress.report("check", 1.0);
@@ -219,6 +226,33 @@ MeshCheck exportPrintableStl(const std::filesystem::path& path, const TriangleMe
     progress.report("verify", 0.5);
     const MeshCheck check = checkMesh(welded);
     progress.report("verify", 1.0);
+    if (!check.printable())
+        throw MeshCheckError(path.string(), "mesh check", "refusing to write a mesh a slicer cannot print: " +
+                                                              check.problems());
+    file.commit();
+    return check;
+}
+
+int64_t decimationTarget(int64_t max_triangles)
+{
+    if (max_triangles < 0) return stlTrianglesForBytes(kDefaultMaxStlBytes);
+    return max_triangles == 0 ? 0 : std::max<int64_t>(max_triangles, 4);
+}
+
+MeshCheck exportPrintable3mf(const std::filesystem::path& path, const TriangleMesh& mesh, const std::string& name,
+                             const Progress& progress)
+{
+    if (mesh.empty()) throw MeshCheckError(path.string(), "mesh check", "the mesh is empty; nothing to print");
+    AtomicFile file(path);
+    writeThreemf(file, mesh, name, progress);
+    file.finishWriting();
+    progress.report("verify", 0.0);
+    const ThreemfModel written = readThreemf(file.tempPath());
+    progress.report("verify", 0.5);
+    const MeshCheck check = checkMesh(written.mesh);
+    progress.report("verify", 1.0);
+    if (written.unit != "millimeter")
+        throw MeshCheckError(path.string(), "unit", "the written 3MF says unit \"" + written.unit + "\"");
     if (!check.printable())
         throw MeshCheckError(path.string(), "mesh check", "refusing to write a mesh a slicer cannot print: " +
                                                               check.problems());

@@ -9,6 +9,7 @@
 
 #include "core/binary_mask.h"
 #include "core/segmentation/connected_components.h"
+#include "core/mesh/decimation.h"
 #include "core/mesh/mesh_check.h"
 #include "core/progress.h"
 #include "core/mesh/smoothing.h"
@@ -22,7 +23,14 @@ struct PipelineOptions {
     Connectivity connectivity = Connectivity::Six;
     bool fill_cavities = true;
     SmoothingOptions smoothing = defaultSmoothing(SmoothingMethod::Laplacian);
+    /// Decimation target: -1 = fit an STL of kDefaultMaxStlBytes (50 MB), 0 = never decimate, N = at most N.
+    int64_t max_triangles = -1;
+    /// Decimation error bound in the mesh's units (mm at print scale).
+    double max_decimation_error = kDefaultDecimationErrorMm;
 };
+
+/// The triangle target PipelineOptions::max_triangles asks for: 0 when no decimation is wanted.
+int64_t decimationTarget(int64_t max_triangles);
 
 /// Extracts a surface from a mask in voxel-index coordinates with the contract of extractMarchingTetrahedra().
 /// The GPU extractor plugs in here; it may throw to ask for the CPU fallback.
@@ -47,6 +55,7 @@ struct PrintMesh {
     SegmentationResult segmentation;
     TriangleMesh mesh;  ///< millimetres, outward normals
     SmoothingReport smoothing;
+    DecimationReport decimation;  ///< input_triangles 0 when decimation did not run (under the target)
     MeshCheck check;    ///< of the in-memory indexed mesh
     std::string extractor = "cpu";
     std::vector<StageTiming> timings;  ///< all stages, segmentation included
@@ -70,5 +79,11 @@ PrintMesh buildPrintMesh(const Volume& volume, const PipelineOptions& options, c
 /// Throws MeshCheckError (nothing written, existing file untouched), OutputError, CancelledError.
 MeshCheck exportPrintableStl(const std::filesystem::path& path, const TriangleMesh& mesh,
                              const std::string& description, const Progress& progress = {});
+
+/// Writes a 3MF (one object called name, millimetres) atomically, then reads the temporary file back and
+/// checks the mesh it holds; only a printable file with the right unit is renamed into place. Returns the check
+/// of the file. Throws MeshCheckError (nothing written, existing file untouched), OutputError, CancelledError.
+MeshCheck exportPrintable3mf(const std::filesystem::path& path, const TriangleMesh& mesh, const std::string& name,
+                             const Progress& progress = {});
 
 }  // namespace fp

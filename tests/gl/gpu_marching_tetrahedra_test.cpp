@@ -6,7 +6,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "blobby_mask.h"
+#include "support/blobby_mask.h"
 #include "core/mesh/marching_tetrahedra.h"
 #include "core/mesh/mesh_check.h"
 #include "gl/gl_error.h"

@@ -1,4 +1,4 @@
-#include "blobby_mask.h"
+#include "support/blobby_mask.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,0 +1,181 @@
+#include "core/mesh/decimation.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "core/mesh/marching_tetrahedra.h"
+#include "core/mesh/mesh_check.h"
+#include "core/mesh/smoothing.h"
+#include "core/segmentation/connected_components.h"
+#include "support/blobby_mask.h"
+#include "support/mask_shapes.h"
+#include "support/mesh_distance.h"
+
+namespace {
+
+constexpr double kVoxelMm = 0.5;  // a typical fetal scan after scan conversion
+constexpr double kBoundMm = fp::kDefaultDecimationErrorMm;
+
+struct Sample {
+    std::string name;
+    fp::TriangleMesh mesh;
+};
+
+// The pipeline's surface: largest component, marching tetrahedra, default smoothing, in millimetres.
+fp::TriangleMesh surfaceOf(fp::BinaryMask mask)
+{
+    fp::keepLargestComponent(mask, fp::Connectivity::Six);
+    fp::TriangleMesh mesh = fp::extractMarchingTetrahedra(mask);
+    fp::smoothMesh(mesh, fp::defaultSmoothing(fp::SmoothingMethod::Laplacian));
+    for (auto& v : mesh.vertices)
+        for (float& c : v) c *= static_cast<float>(kVoxelMm);
+    return mesh;
+}
+
+const std::vector<Sample>& samples()
+{
+    static const std::vector<Sample> all = [] {
+        std::vector<Sample> s;
+        s.push_back({"sphere", surfaceOf(fp::test::sphereMask(32, 12.0))});
+        s.push_back({"torus", surfaceOf(fp::test::torusMask(36, 11.0, 5.0))});
+        for (uint64_t seed : {3u, 11u}) s.push_back({"blobby " + std::to_string(seed), surfaceOf(fp::test::blobbyMask(40, seed))});
+        return s;
+    }();
+    return all;
+}
+
+// Every decimated triangle faces the way the original surface faces at the nearest point to its centroid.
+int64_t flippedTriangles(const fp::TriangleMesh& original, const fp::TriangleMesh& decimated)
+{
+    const fp::test::TriangleGrid grid(original);
+    int64_t flipped = 0;
+    for (uint32_t t = 0; t < decimated.triangles.size(); ++t) {
+        fp::test::Point centroid{0, 0, 0};
+        for (const uint32_t v : decimated.triangles[t])
+            for (int k = 0; k < 3; ++k) centroid[k] += decimated.vertices[v][k] / 3.0;
+        const auto hit = grid.nearest(centroid);
+        const auto n0 = fp::test::triangleNormal(original, hit.triangle);
+        const auto n1 = fp::test::triangleNormal(decimated, t);
+        const double d = n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2];
+        if (d <= 0.0) ++flipped;
+    }
+    return flipped;
+}
+
+void expectSafeDecimation(fp::DecimationMethod method, bool must_reduce)
+{
+    for (const Sample& sample : samples()) {
+        const fp::MeshCheck before = fp::checkMesh(sample.mesh);
+        ASSERT_TRUE(before.printable()) << sample.name << ": " << before.problems();
+        const auto input = static_cast<int64_t>(sample.mesh.triangles.size());
+        for (const double fraction : {0.5, 0.2}) {
+            SCOPED_TRACE(sample.name + " to " + std::to_string(fraction) + " via " + fp::decimationMethodName(method));
+            const int64_t target = static_cast<int64_t>(fraction * static_cast<double>(input));
+            fp::DecimationReport report;
+            const fp::TriangleMesh out = fp::decimateMesh(sample.mesh, {target, kBoundMm, method}, report);
+            const fp::MeshCheck after = fp::checkMesh(out);
+            EXPECT_TRUE(after.printable()) << after.problems();
+            EXPECT_EQ(after.shell_count, 1);
+            EXPECT_EQ(after.euler_characteristic, before.euler_characteristic);  // genus kept
+            EXPECT_EQ(report.output_triangles, static_cast<int64_t>(out.triangles.size()));
+            EXPECT_EQ(report.target_reached, report.output_triangles <= target);
+            if (!report.target_reached) {
+                EXPECT_FALSE(report.reason.empty());
+            }
+            if (must_reduce && fraction == 0.5) {
+                EXPECT_TRUE(report.target_reached) << report.reason;
+            }
+            EXPECT_EQ(flippedTriangles(sample.mesh, out), 0);
+            const double hausdorff = fp::test::hausdorffDistance(sample.mesh, out);
+            EXPECT_LE(hausdorff, kBoundMm) << report.output_triangles << " of " << input << " triangles";
+        }
+    }
+}
+
+TEST(Decimation, QuadricCollapseStaysPrintableWithinTheErrorBound)
+{
+    expectSafeDecimation(fp::DecimationMethod::Quadric, true);
+}
+
+TEST(Decimation, MeshoptimizerResultIsOnlyKeptWhenItPassesTheSameChecks)
+{
+    expectSafeDecimation(fp::DecimationMethod::Meshoptimizer, false);
+}
+
+TEST(Decimation, ErrorBoundStopsSimplificationAndSaysSo)
+{
+    const fp::TriangleMesh& mesh = samples()[0].mesh;
+    fp::DecimationReport report;
+    const fp::TriangleMesh out = fp::decimateMesh(mesh, {4, kBoundMm, fp::DecimationMethod::Quadric}, report);
+    EXPECT_FALSE(report.target_reached);
+    EXPECT_NE(report.reason.find("error bound"), std::string::npos) << report.reason;
+    EXPECT_GT(out.triangles.size(), 4u);
+    EXPECT_LE(report.error_estimate, kBoundMm);
+    EXPECT_LE(fp::test::hausdorffDistance(mesh, out), kBoundMm);
+}
+
+TEST(Decimation, LooseBoundReachesATinyTargetOnASphere)
+{
+    const fp::TriangleMesh& mesh = samples()[0].mesh;
+    fp::DecimationReport report;
+    const fp::TriangleMesh out = fp::decimateMesh(mesh, {200, 5.0, fp::DecimationMethod::Quadric}, report);
+    EXPECT_TRUE(report.target_reached) << report.reason;
+    EXPECT_LE(out.triangles.size(), 200u);
+    const fp::MeshCheck check = fp::checkMesh(out);
+    EXPECT_TRUE(check.printable()) << check.problems();
+    EXPECT_EQ(flippedTriangles(mesh, out), 0);
+}
+
+TEST(Decimation, MeshUnderTheTargetIsReturnedUnchanged)
+{
+    const fp::TriangleMesh& mesh = samples()[1].mesh;
+    fp::DecimationReport report;
+    const fp::TriangleMesh out =
+        fp::decimateMesh(mesh, {static_cast<int64_t>(mesh.triangles.size()), kBoundMm, fp::DecimationMethod::Quadric}, report);
+    EXPECT_TRUE(report.target_reached);
+    EXPECT_EQ(out.vertices, mesh.vertices);
+    EXPECT_EQ(out.triangles, mesh.triangles);
+}
+
+TEST(Decimation, IsDeterministic)
+{
+    const fp::TriangleMesh& mesh = samples()[2].mesh;
+    const fp::DecimationOptions options{static_cast<int64_t>(mesh.triangles.size() / 3), kBoundMm,
+                                        fp::DecimationMethod::Quadric};
+    fp::DecimationReport first_report, second_report;
+    const fp::TriangleMesh first = fp::decimateMesh(mesh, options, first_report);
+    const fp::TriangleMesh second = fp::decimateMesh(mesh, options, second_report);
+    EXPECT_EQ(first.vertices, second.vertices);
+    EXPECT_EQ(first.triangles, second.triangles);
+}
+
+TEST(Decimation, HonoursCancellation)
+{
+    std::atomic<bool> cancel{true};
+    const fp::Progress progress{{}, &cancel};
+    fp::DecimationReport report;
+    EXPECT_THROW(fp::decimateMesh(samples()[0].mesh, {100, kBoundMm, fp::DecimationMethod::Quadric}, report, progress),
+                 fp::CancelledError);
+}
+
+TEST(Decimation, DistanceMeasureSeesAKnownShift)
+{
+    fp::TriangleMesh shifted = samples()[0].mesh;
+    for (auto& v : shifted.vertices) v[0] += 0.1f;
+    const double measured = fp::test::hausdorffDistance(samples()[0].mesh, shifted);
+    EXPECT_GT(measured, 0.09);  // the measure is not blind: a sphere shifted by 0.1 mm is about 0.1 mm away
+    EXPECT_LE(measured, 0.1 + 1e-4);
+}
+
+TEST(Decimation, StlSizeArithmetic)
+{
+    EXPECT_EQ(fp::stlFileBytes(1000), 84 + 50 * 1000);
+    EXPECT_EQ(fp::stlTrianglesForBytes(fp::stlFileBytes(1000)), 1000);
+    EXPECT_EQ(fp::stlTrianglesForBytes(fp::stlFileBytes(1000) - 1), 999);
+    EXPECT_EQ(fp::stlTrianglesForBytes(50), 0);
+}
+
+}  // namespace
