@@ -2,6 +2,10 @@
 if(TARGET fetalprint_phantom)
   add_executable(fetalprint_bench_pipeline pipeline_bench.cpp)
   target_link_libraries(fetalprint_bench_pipeline PRIVATE fetalprint_core fetalprint_phantom benchmark::benchmark fetalprint_warnings)
+  # The distance measure is the tests' own, compiled in so the benchmarks build without the tests.
+  add_executable(fetalprint_bench_decimation decimation_bench.cpp ${PROJECT_SOURCE_DIR}/tests/support/mesh_distance.cpp)
+  target_include_directories(fetalprint_bench_decimation PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(fetalprint_bench_decimation PRIVATE fetalprint_core fetalprint_phantom benchmark::benchmark fetalprint_warnings)
 endif()
 if(TARGET fetalprint_test_support)
   add_executable(fetalprint_bench_kretz kretz_reader_bench.cpp)

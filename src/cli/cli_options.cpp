@@ -53,7 +53,7 @@ const char* usageText()
     return "usage: fetalprint-cli convert INPUT [-t T|auto] [--connectivity 6|18|26] [--no-fill-cavities]\n"
            "                      [--smoothing laplacian|taubin|none] [--iterations N] [--lambda L] [--mu M]\n"
            "                      [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM] [-o OUT.stl] [-q]\n"
-           "                      [--backend auto|cpu|gpu]\n"
+           "                      [--backend auto|cpu|gpu] [--max-triangles N | --no-decimate] [--max-error-mm E]\n"
            "       fetalprint-cli info INPUT [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM]\n"
            "\n"
            "convert  threshold the volume, keep the largest connected part (the fetus), fill enclosed cavities,\n"
@@ -63,6 +63,11 @@ const char* usageText()
            "         --backend: where the surface is extracted. gpu: an OpenGL 4.3 compute shader on a headless\n"
            "         context (EGL on a GPU, else OSMesa on the CPU); auto (default): the GPU only when it is real\n"
            "         hardware; cpu: the CPU reference. All give identical meshes; any GPU failure falls back to the CPU.\n"
+           "         -o OUT.3mf writes a 3MF (millimetres, one object named after the file) instead of an STL.\n"
+           "         Decimation: a surface whose STL would exceed 50 MB is simplified to fit (quadric edge collapse,\n"
+           "         still closed and 2-manifold, no triangle flipped, at most --max-error-mm from the unsimplified\n"
+           "         surface, default 0.05). --max-triangles N: at most N triangles (0 = never decimate);\n"
+           "         --no-decimate: keep every triangle. When the error bound stops it first, it says so.\n"
            "info     print dimensions, spacing, intensity mapping, histogram percentiles, suggested threshold.\n"
            "\n"
            "Inputs: .mha .mhd .nrrd .nhdr .nii .nii.gz .hdr/.img .vol (GE Kretz) .raw (needs --raw-dims).\n"
@@ -134,6 +139,16 @@ CliOptions parseCommandLine(const std::vector<std::string>& args)
             else if (v == "cpu") options.backend = SurfaceBackend::Cpu;
             else if (v == "gpu") options.backend = SurfaceBackend::Gpu;
             else throw UsageError("--backend: expected auto, cpu or gpu, got \"" + v + "\"");
+        } else if (arg == "--max-triangles") {
+            options.pipeline.max_triangles = parseInteger(arg, cursor.value(arg), 0, 2'000'000'000);
+            if (options.pipeline.max_triangles > 0 && options.pipeline.max_triangles < 4)
+                throw UsageError("--max-triangles: a closed surface needs at least 4 triangles (0 = never decimate)");
+        } else if (arg == "--no-decimate") {
+            options.pipeline.max_triangles = 0;
+        } else if (arg == "--max-error-mm") {
+            options.pipeline.max_decimation_error = parseNumber(arg, cursor.value(arg));
+            if (options.pipeline.max_decimation_error < 0.001 || options.pipeline.max_decimation_error > 10.0)
+                throw UsageError("--max-error-mm: must be 0.001..10 mm");
         } else if (arg == "-q" || arg == "--quiet") {
             options.quiet = true;
         } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
@@ -156,6 +171,13 @@ CliOptions parseCommandLine(const std::vector<std::string>& args)
     if (smoothing.method == SmoothingMethod::Taubin && -smoothing.mu <= smoothing.lambda)
         throw UsageError("--mu: Taubin needs |mu| > lambda to avoid shrinking");
     return options;
+}
+
+OutputFormat outputFormatFor(const std::filesystem::path& output)
+{
+    std::string ext = output.extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".3mf" ? OutputFormat::Threemf : OutputFormat::Stl;
 }
 
 std::filesystem::path defaultOutputPath(const std::filesystem::path& input)

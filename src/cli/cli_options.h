@@ -15,6 +15,9 @@ enum class Command { Convert, Info, Help };
 /// Where the surface is extracted (--backend): auto = the GPU only on a hardware renderer, else the CPU.
 enum class SurfaceBackend { Auto, Cpu, Gpu };
 
+/// The file format written: chosen by the output's extension (.3mf, else STL).
+enum class OutputFormat { Stl, Threemf };
+
 /// Exit codes: distinct per failure class so scripts can tell them apart.
 enum ExitCode : int {
     kExitOk = 0,
@@ -46,6 +49,9 @@ CliOptions parseCommandLine(const std::vector<std::string>& args);
 
 /// The usage text.
 const char* usageText();
+
+/// The format the output path's extension asks for: .3mf (any case) is 3MF, anything else binary STL.
+OutputFormat outputFormatFor(const std::filesystem::path& output);
 
 /// Default output: the input's file name with its volume extension(s) replaced by .stl, in the current folder.
 std::filesystem::path defaultOutputPath(const std::filesystem::path& input);

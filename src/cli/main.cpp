@@ -127,6 +127,25 @@ ChosenExtractor chooseExtractor(fp::cli::SurfaceBackend backend, ProgressPrinter
 #endif
 }
 
+void printDecimation(const fp::cli::CliOptions& options, const fp::PrintMesh& result)
+{
+    const fp::DecimationReport& d = result.decimation;
+    const int64_t target = fp::decimationTarget(options.pipeline.max_triangles);
+    if (target == 0) {
+        std::printf("decimation: off (%lld triangles kept)\n", static_cast<long long>(result.mesh.triangles.size()));
+    } else if (d.input_triangles == 0) {
+        std::printf("decimation: not needed (%lld triangles, at most %lld %s)\n",
+                    static_cast<long long>(result.mesh.triangles.size()), static_cast<long long>(target),
+                    options.pipeline.max_triangles < 0 ? "for a 50 MB STL" : "asked");
+    } else {
+        std::printf("decimation: %lld -> %lld triangles (quadric edge collapse; error bound %.3g mm, estimate %.3g mm)\n",
+                    static_cast<long long>(d.input_triangles), static_cast<long long>(d.output_triangles),
+                    options.pipeline.max_decimation_error, d.error_estimate);
+        if (!d.reason.empty()) std::printf("note: decimation stopped above %lld triangles: %s\n",
+                                           static_cast<long long>(target), d.reason.c_str());
+    }
+}
+
 int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress, ProgressPrinter& printer)
 {
     const auto start = std::chrono::steady_clock::now();
@@ -165,14 +184,19 @@ int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress,
         std::printf("; %lld vertices held back where smoothing would have collapsed thin parts",
                     static_cast<long long>(result.smoothing.vertices_restored));
     std::printf("\n");
+    printDecimation(options, result);
     if (!result.check.printable())
         throw fp::MeshCheckError(options.input.string(), "mesh check", "the surface is not printable: " +
                                                                            result.check.problems());
     const std::filesystem::path output = options.output ? *options.output : fp::cli::defaultOutputPath(options.input);
     const auto write_start = std::chrono::steady_clock::now();
-    const fp::MeshCheck file_check = fp::exportPrintableStl(
-        output, result.mesh, "from " + options.input.filename().string() + ", threshold " + std::to_string(seg.threshold),
-        progress);
+    const fp::MeshCheck file_check =
+        fp::cli::outputFormatFor(output) == fp::cli::OutputFormat::Threemf
+            ? fp::exportPrintable3mf(output, result.mesh, output.stem().string(), progress)
+            : fp::exportPrintableStl(output, result.mesh,
+                                     "from " + options.input.filename().string() + ", threshold " +
+                                         std::to_string(seg.threshold),
+                                     progress);
     const double write_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
     printer.finish();
     std::printf("mesh: %lld triangles, %lld vertices; file check: %s\n", static_cast<long long>(file_check.triangle_count),

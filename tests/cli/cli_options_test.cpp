@@ -91,3 +91,30 @@ TEST(CliOptions, DefaultOutputReplacesVolumeExtensions)
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliOptions, DecimationDefaultsToTheFiftyMegabyteStlAndCanBeSetOrTurnedOff)
+{
+    EXPECT_EQ(parseCommandLine({"convert", "a.mha"}).pipeline.max_triangles, -1);
+    EXPECT_EQ(fp::decimationTarget(-1), fp::stlTrianglesForBytes(50'000'000));
+    EXPECT_EQ(parseCommandLine({"convert", "a.mha", "--max-triangles", "200000"}).pipeline.max_triangles, 200000);
+    EXPECT_EQ(parseCommandLine({"convert", "a.mha", "--max-triangles", "0"}).pipeline.max_triangles, 0);
+    EXPECT_EQ(parseCommandLine({"convert", "a.mha", "--no-decimate"}).pipeline.max_triangles, 0);
+    EXPECT_EQ(fp::decimationTarget(0), 0);
+    EXPECT_DOUBLE_EQ(parseCommandLine({"convert", "a.mha", "--max-error-mm", "0.1"}).pipeline.max_decimation_error, 0.1);
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--max-triangles", "3"}), UsageError);
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--max-triangles", "-5"}), UsageError);
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--max-error-mm", "0"}), UsageError);
+}
+
+TEST(CliOptions, OutputFormatFollowsTheExtension)
+{
+    EXPECT_EQ(fp::cli::outputFormatFor("baby.3mf"), fp::cli::OutputFormat::Threemf);
+    EXPECT_EQ(fp::cli::outputFormatFor("dir.x/BABY.3MF"), fp::cli::OutputFormat::Threemf);
+    EXPECT_EQ(fp::cli::outputFormatFor("baby.stl"), fp::cli::OutputFormat::Stl);
+    EXPECT_EQ(fp::cli::outputFormatFor("baby"), fp::cli::OutputFormat::Stl);
+    EXPECT_EQ(fp::cli::outputFormatFor("baby.3mf.stl"), fp::cli::OutputFormat::Stl);
+}
+
+}  // namespace

@@ -274,4 +274,62 @@ TEST(CliEndToEnd, CtrlCDuringAConversionStopsItAndWritesNothing)
     EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
+std::string prusaInfo(const std::filesystem::path& path)
+{
+    std::string info;
+    std::FILE* pipe = ::popen(("prusa-slicer --info " + quoted(path) + " 2>/dev/null").c_str(), "r");
+    if (pipe == nullptr) return info;
+    std::array<char, 4096> buffer{};
+    size_t n = 0;
+    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) info.append(buffer.data(), n);
+    ::pclose(pipe);
+    return info;
+}
+
+long facetsIn(const std::string& info)
+{
+    std::smatch match;
+    return std::regex_search(info, match, std::regex("number_of_facets = +([0-9]+)")) ? std::stol(match[1]) : -1;
+}
+
+// --max-triangles on the sample (222 776 triangles undecimated), written as STL and as 3MF: PrusaSlicer reads
+// both as one manifold part with at most that many facets.
+TEST(CliEndToEnd, MaxTrianglesGivesOneManifoldPartInStlAnd3mf)
+{
+    if (std::system("command -v prusa-slicer >/dev/null 2>&1") != 0)
+        FAIL() << "prusa-slicer is not installed (scripts/setup.sh installs it)";
+    fp::test::TempDir dir;
+    for (const char* name : {"fetus.stl", "fetus.3mf"}) {
+        SCOPED_TRACE(name);
+        const auto out = dir / name;
+        const RunResult r = run("convert " + quoted(sample()) + " --max-triangles 200000 -o " + quoted(out));
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        EXPECT_TRUE(std::regex_search(r.output, std::regex("decimation: [0-9]+ -> [0-9]+ triangles"))) << r.output;
+        const std::string info = prusaInfo(out);
+        EXPECT_NE(info.find("manifold = yes"), std::string::npos) << info;
+        EXPECT_TRUE(std::regex_search(info, std::regex("number_of_parts = +1\\n"))) << info;
+        EXPECT_GT(facetsIn(info), 100000) << info;
+        EXPECT_LE(facetsIn(info), 200000) << info;
+        for (const char* repaired : {"degenerate_facets", "edges_fixed", "facets_removed", "facets_added",
+                                     "facets_reversed", "backwards_edges"})
+            EXPECT_FALSE(std::regex_search(info, std::regex(std::string(repaired) + " = +[1-9]"))) << info;
+    }
+    // The 3MF is a zip package, not an STL with another name.
+    const std::vector<uint8_t> head = fp::test::readFile(dir / "fetus.3mf");
+    ASSERT_GE(head.size(), 4u);
+    EXPECT_EQ(std::string(head.begin(), head.begin() + 4), std::string("PK\x03\x04", 4));
+}
+
+TEST(CliEndToEnd, NoDecimateKeepsEveryTriangle)
+{
+    fp::test::TempDir dir;
+    const auto out = dir / "all.stl";
+    const RunResult r = run("convert " + quoted(sample()) + " --no-decimate -o " + quoted(out));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("decimation: off"), std::string::npos) << r.output;
+    const RunResult decimated = run("convert " + quoted(sample()) + " --max-triangles 100000 -o " + quoted(dir / "d.stl"));
+    ASSERT_EQ(decimated.exit_code, 0) << decimated.output;
+    EXPECT_GT(fp::readStl(out).triangles.size(), fp::readStl(dir / "d.stl").triangles.size());
+}
+
 }  // namespace

@@ -1,0 +1,55 @@
+// Decimation of the smoothed 300³ phantom surface: own quadric edge collapse vs meshoptimizer's simplifier, to
+// the CLI's --max-triangles 200000 and to the 50 MB STL default, at the 0.05 mm bound. Besides the time, each
+// run reports the triangles reached and the Hausdorff distance to the input measured independently
+// (tests/support/mesh_distance: sampled points, nearest triangle both ways).
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "core/mesh/decimation.h"
+#include "core/mesh/mesh_check.h"
+#include "core/pipeline.h"
+#include "phantom/fetal_phantom.h"
+#include "support/mesh_distance.h"
+
+namespace {
+
+const fp::TriangleMesh& phantomSurface()
+{
+    static const fp::TriangleMesh mesh = [] {
+        const fp::Phantom p = fp::makeFetalPhantom({300, 1});
+        fp::PipelineOptions options;
+        options.threshold = p.suggested_threshold;
+        options.max_triangles = 0;  // the undecimated surface
+        return fp::buildPrintMesh(p.volume, options).mesh;
+    }();
+    return mesh;
+}
+
+// range(0): 0 = quadric, 1 = meshoptimizer; range(1): target triangles.
+void BM_Decimate(benchmark::State& state)
+{
+    const fp::TriangleMesh& mesh = phantomSurface();
+    const fp::DecimationOptions options{state.range(1), fp::kDefaultDecimationErrorMm,
+                                        state.range(0) == 0 ? fp::DecimationMethod::Quadric : fp::DecimationMethod::Meshoptimizer};
+    fp::DecimationReport report;
+    fp::TriangleMesh out;
+    for (auto _ : state) {
+        out = fp::decimateMesh(mesh, options, report);
+        benchmark::DoNotOptimize(out.triangles.data());
+    }
+    state.SetLabel(std::string(fp::decimationMethodName(options.method)) + (report.reason.empty() ? "" : ": " + report.reason));
+    state.counters["input"] = static_cast<double>(mesh.triangles.size());
+    state.counters["triangles"] = static_cast<double>(report.output_triangles);
+    state.counters["estimate_mm"] = report.error_estimate;
+    state.counters["hausdorff_mm"] = fp::test::hausdorffDistance(mesh, out, 1);
+    state.counters["printable"] = fp::checkMesh(out).printable() ? 1 : 0;
+}
+BENCHMARK(BM_Decimate)
+    ->ArgsProduct({{0, 1}, {200'000, fp::stlTrianglesForBytes(fp::kDefaultMaxStlBytes) / 4}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();
