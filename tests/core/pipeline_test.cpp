@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 
@@ -87,6 +88,29 @@ TEST(Pipeline, BuildsAPrintableMeshAndExportsIt)
     EXPECT_TRUE(file_check.printable());
     EXPECT_EQ(file_check.triangle_count, static_cast<int64_t>(result.mesh.triangles.size()));
     EXPECT_EQ(file_check.vertex_count, result.check.vertex_count);
+}
+
+TEST(Pipeline, DecimatesToMaxTrianglesBeforeTheCheckAndTimesIt)
+{
+    fp::PipelineOptions options;
+    options.threshold = 100;
+    options.max_triangles = 0;
+    const fp::PrintMesh full = fp::buildPrintMesh(scene(), options);
+    options.max_triangles = static_cast<int64_t>(full.mesh.triangles.size() / 2);
+    const fp::PrintMesh half = fp::buildPrintMesh(scene(), options);
+    EXPECT_EQ(full.decimation.input_triangles, 0);  // did not run
+    EXPECT_EQ(half.decimation.input_triangles, static_cast<int64_t>(full.mesh.triangles.size()));
+    EXPECT_TRUE(half.decimation.target_reached) << half.decimation.reason;
+    EXPECT_LE(static_cast<int64_t>(half.mesh.triangles.size()), options.max_triangles);
+    EXPECT_EQ(half.check.triangle_count, static_cast<int64_t>(half.mesh.triangles.size()));  // checked after
+    EXPECT_TRUE(half.check.printable()) << half.check.problems();
+    const auto decimate = std::find_if(half.timings.begin(), half.timings.end(),
+                                       [](const fp::StageTiming& t) { return t.stage == "decimate"; });
+    ASSERT_NE(decimate, half.timings.end());
+    EXPECT_EQ(std::next(decimate)->stage, "check");
+    // The default (the 50 MB STL rule) leaves a mesh this small alone.
+    options.max_triangles = -1;
+    EXPECT_EQ(fp::buildPrintMesh(scene(), options).mesh.triangles.size(), full.mesh.triangles.size());
 }
 
 TEST(Pipeline, DiagonallyTouchingPiecesStillGiveOneShellUnderTwentySix)
