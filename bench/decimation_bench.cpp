@@ -48,6 +48,7 @@ void BM_Decimate(benchmark::State& state)
 BENCHMARK(BM_Decimate)
     ->ArgsProduct({{0, 1}, {200'000, fp::stlTrianglesForBytes(fp::kDefaultMaxStlBytes) / 4}})
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->Iterations(1);
 
 }  // namespace

@@ -7,8 +7,10 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <thread>
 
 #include "core/mesh/mesh_check.h"
+#include "core/parallel_for.h"
 
 namespace fp {
 namespace {
@@ -90,7 +92,7 @@ public:
     QuadricCollapser(const TriangleMesh& mesh, double max_error)
         : m_positions(mesh.vertices.size()), m_quadrics(mesh.vertices.size()),
           m_normals(mesh.vertices.size(), Vec3{0, 0, 0}), m_triangles(mesh.triangles), m_alive(mesh.triangles.size(), 1), m_alive_count(static_cast<int64_t>(mesh.triangles.size())),
-          m_max_cost(max_error * max_error)
+          m_max_cost(max_error * max_error), m_touched(mesh.vertices.size(), 0), m_changed(mesh.vertices.size(), 0)
     {
         for (size_t v = 0; v < mesh.vertices.size(); ++v)
             for (int k = 0; k < 3; ++k) m_positions[v][k] = mesh.vertices[v][k];
@@ -110,6 +112,7 @@ public:
     void run(int64_t target, const Progress& progress)
     {
         const int64_t start = m_alive_count;
+        m_start = start;
         while (m_alive_count > target) {
             progress.report(kStage, std::min(1.0, double(start - m_alive_count) / double(std::max<int64_t>(1, start - target))));
             if (runPass(target, progress) == 0) break;
@@ -275,6 +278,7 @@ private:
             }
         }
         m_positions[c.a] = c.position;
+        m_changed[c.a] = stamp;
         m_quadrics[c.a].add(m_quadrics[c.b]);
         for (int k = 0; k < 3; ++k) m_normals[c.a][k] += m_normals[c.b][k];
         m_worst_cost = std::max(m_worst_cost, c.cost);
@@ -283,22 +287,42 @@ private:
     int64_t runPass(int64_t target, const Progress& progress)
     {
         buildFans();
-        std::vector<Candidate> candidates;
-        for (size_t t = 0; t < m_triangles.size(); ++t) {
-            if (!m_alive[t]) continue;
-            if ((t & 0xFFFF) == 0 && progress.cancelled()) progress.report(kStage, 0.0);
-            const auto& tri = m_triangles[t];
-            for (int k = 0; k < 3; ++k) {
-                const uint32_t a = tri[k], b = tri[(k + 1) % 3];
-                Candidate c{};
-                if (a < b && cost(a, b, c)) candidates.push_back(c);
+        // An edge costs the same as last pass when neither end changed since; it need not be costed again when
+        // one end had only edges over the bound then. Costing runs in parallel; the sort by (cost, a, b) makes
+        // the order independent of the thread count.
+        const uint32_t previous = m_stamp;
+        const auto count = static_cast<int64_t>(m_triangles.size());
+        const int64_t hardware = std::max<int64_t>(1, std::thread::hardware_concurrency());
+        const int64_t chunk = std::max<int64_t>(65536, (count + hardware - 1) / hardware);
+        std::vector<std::vector<Candidate>> found(static_cast<size_t>((count + chunk - 1) / chunk));
+        parallelFor(static_cast<int64_t>(found.size()), [&](int64_t first, int64_t last) {
+            for (int64_t part = first; part < last; ++part) {
+                std::vector<Candidate>& out = found[static_cast<size_t>(part)];
+                for (int64_t t = part * chunk; t < std::min(count, (part + 1) * chunk); ++t) {
+                    if ((t & 0xFFFF) == 0 && progress.cancelled()) return;  // report() below throws
+                    if (!m_alive[static_cast<size_t>(t)]) continue;
+                    const auto& tri = m_triangles[static_cast<size_t>(t)];
+                    for (int k = 0; k < 3; ++k) {
+                        const uint32_t a = tri[k], b = tri[(k + 1) % 3];
+                        if (a > b) continue;
+                        const bool unchanged = m_changed[a] != previous && m_changed[b] != previous;
+                        if (previous > 0 && unchanged && (m_expensive[a] || m_expensive[b])) continue;
+                        Candidate c{};
+                        if (cost(a, b, c)) out.push_back(c);
+                    }
+                }
             }
-        }
-        std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+        }, 1);
+        progress.report(kStage, std::min(1.0, double(m_start - m_alive_count) / double(std::max<int64_t>(1, m_start - target))));
+        m_candidates.clear();
+        for (const auto& part : found) m_candidates.insert(m_candidates.end(), part.begin(), part.end());
+        m_expensive.assign(m_positions.size(), 1);
+        for (const Candidate& c : m_candidates) m_expensive[c.a] = m_expensive[c.b] = 0;
+        std::sort(m_candidates.begin(), m_candidates.end(), [](const Candidate& x, const Candidate& y) {
             return x.cost != y.cost ? x.cost < y.cost : x.a != y.a ? x.a < y.a : x.b < y.b;
         });
+        const std::vector<Candidate>& candidates = m_candidates;
         ++m_stamp;
-        if (m_touched.size() != m_positions.size()) m_touched.assign(m_positions.size(), 0);
         int64_t collapsed = 0;
         for (size_t i = 0; i < candidates.size() && m_alive_count > target; ++i) {
             if ((i & 0xFFFF) == 0 && progress.cancelled()) progress.report(kStage, 0.0);
@@ -321,7 +345,11 @@ private:
     double m_worst_cost = 0.0;
     std::vector<uint32_t> m_fan_start;
     std::vector<uint32_t> m_fans;
-    std::vector<uint32_t> m_touched;
+    std::vector<uint32_t> m_touched;  ///< pass stamp: in the one-ring of a collapse of that pass
+    std::vector<uint32_t> m_changed;  ///< pass stamp: moved and merged in that pass
+    std::vector<uint8_t> m_expensive; ///< every edge of the vertex was over the bound when last costed
+    std::vector<Candidate> m_candidates;
+    int64_t m_start = 0;
     uint32_t m_stamp = 0;
 };
 
