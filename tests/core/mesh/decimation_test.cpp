@@ -100,6 +100,8 @@ TEST(Decimation, QuadricCollapseStaysPrintableWithinTheErrorBound)
     expectSafeDecimation(fp::DecimationMethod::Quadric, true);
 }
 
+// meshoptimizer 0.18 has no link condition: on these samples its result fails the checks (a non-manifold edge, a
+// triangle against the surface) and the wrapper returns the input with the reason; whatever it returns must pass.
 TEST(Decimation, MeshoptimizerResultIsOnlyKeptWhenItPassesTheSameChecks)
 {
     expectSafeDecimation(fp::DecimationMethod::Meshoptimizer, false);
