@@ -218,16 +218,16 @@ std::string readModelPart(const std::filesystem::path& path)
     if (info.uncompressed_size > kMaxModelBytes)
         throw InputError(path.string(), "3mf", "the model part is larger than 4 GiB");
     if (unzOpenCurrentFile(zip) != UNZ_OK) throw InputError(path.string(), "3mf", "cannot open the model part");
-    std::string text(static_cast<size_t>(info.uncompressed_size), '\0');
-    size_t got = 0;
-    while (got < text.size()) {
-        const unsigned want = static_cast<unsigned>(std::min<size_t>(text.size() - got, 1u << 30));
-        const int n = unzReadCurrentFile(zip, text.data() + got, want);
-        if (n <= 0) break;
-        got += static_cast<size_t>(n);
+    // Grown as data arrives, not from the directory's claim, so a lying header cannot allocate gigabytes.
+    std::string text;
+    std::vector<char> buffer(size_t{1} << 20);
+    int n = 0;
+    while ((n = unzReadCurrentFile(zip, buffer.data(), static_cast<unsigned>(buffer.size()))) > 0) {
+        if (text.size() + static_cast<size_t>(n) > info.uncompressed_size) break;
+        text.append(buffer.data(), static_cast<size_t>(n));
     }
     const int closed = unzCloseCurrentFile(zip);
-    if (got != text.size() || closed != UNZ_OK)
+    if (n < 0 || text.size() != info.uncompressed_size || closed != UNZ_OK)
         throw InputError(path.string(), "3mf", "the model part is truncated or fails its CRC");
     return text;
 }

@@ -70,6 +70,12 @@ struct Quadric {
     }
 };
 
+// What the pass sorts: 16 bytes, the position recomputed for the few edges tried.
+struct EdgeKey {
+    double cost;
+    uint32_t a, b;
+};
+
 struct Candidate {
     double cost;
     uint32_t a, b;  // a < b; b collapses into a
@@ -294,10 +300,11 @@ private:
         const auto count = static_cast<int64_t>(m_triangles.size());
         const int64_t hardware = std::max<int64_t>(1, std::thread::hardware_concurrency());
         const int64_t chunk = std::max<int64_t>(65536, (count + hardware - 1) / hardware);
-        std::vector<std::vector<Candidate>> found(static_cast<size_t>((count + chunk - 1) / chunk));
+        std::vector<std::vector<EdgeKey>> found(static_cast<size_t>((count + chunk - 1) / chunk));
         parallelFor(static_cast<int64_t>(found.size()), [&](int64_t first, int64_t last) {
             for (int64_t part = first; part < last; ++part) {
-                std::vector<Candidate>& out = found[static_cast<size_t>(part)];
+                std::vector<EdgeKey>& out = found[static_cast<size_t>(part)];
+                out.reserve(static_cast<size_t>(chunk));
                 for (int64_t t = part * chunk; t < std::min(count, (part + 1) * chunk); ++t) {
                     if ((t & 0xFFFF) == 0 && progress.cancelled()) return;  // report() below throws
                     if (!m_alive[static_cast<size_t>(t)]) continue;
@@ -308,27 +315,33 @@ private:
                         const bool unchanged = m_changed[a] != previous && m_changed[b] != previous;
                         if (previous > 0 && unchanged && (m_expensive[a] || m_expensive[b])) continue;
                         Candidate c{};
-                        if (cost(a, b, c)) out.push_back(c);
+                        if (cost(a, b, c)) out.push_back({c.cost, a, b});
                     }
                 }
             }
         }, 1);
         progress.report(kStage, std::min(1.0, double(m_start - m_alive_count) / double(std::max<int64_t>(1, m_start - target))));
         m_candidates.clear();
+        size_t total = 0;
+        for (const auto& part : found) total += part.size();
+        m_candidates.reserve(total);
         for (const auto& part : found) m_candidates.insert(m_candidates.end(), part.begin(), part.end());
         m_expensive.assign(m_positions.size(), 1);
-        for (const Candidate& c : m_candidates) m_expensive[c.a] = m_expensive[c.b] = 0;
-        std::sort(m_candidates.begin(), m_candidates.end(), [](const Candidate& x, const Candidate& y) {
+        for (const EdgeKey& c : m_candidates) m_expensive[c.a] = m_expensive[c.b] = 0;
+        std::sort(m_candidates.begin(), m_candidates.end(), [](const EdgeKey& x, const EdgeKey& y) {
             return x.cost != y.cost ? x.cost < y.cost : x.a != y.a ? x.a < y.a : x.b < y.b;
         });
-        const std::vector<Candidate>& candidates = m_candidates;
+        const std::vector<EdgeKey>& candidates = m_candidates;
         ++m_stamp;
         int64_t collapsed = 0;
         for (size_t i = 0; i < candidates.size() && m_alive_count > target; ++i) {
             if ((i & 0xFFFF) == 0 && progress.cancelled()) progress.report(kStage, 0.0);
-            const Candidate& c = candidates[i];
-            if (m_touched[c.a] == m_stamp || m_touched[c.b] == m_stamp) continue;
-            if (m_alive_count <= 4 || !linkConditionHolds(c.a, c.b) || !shapesHold(c.a, c.b, c.position)) continue;
+            const EdgeKey& key = candidates[i];
+            if (m_touched[key.a] == m_stamp || m_touched[key.b] == m_stamp) continue;
+            if (m_alive_count <= 4 || !linkConditionHolds(key.a, key.b)) continue;
+            Candidate c{};
+            cost(key.a, key.b, c);  // the position again: the same arithmetic gives the same answer
+            if (!shapesHold(c.a, c.b, c.position)) continue;
             collapse(c, m_touched, m_stamp);
             ++collapsed;
         }
@@ -348,7 +361,7 @@ private:
     std::vector<uint32_t> m_touched;  ///< pass stamp: in the one-ring of a collapse of that pass
     std::vector<uint32_t> m_changed;  ///< pass stamp: moved and merged in that pass
     std::vector<uint8_t> m_expensive; ///< every edge of the vertex was over the bound when last costed
-    std::vector<Candidate> m_candidates;
+    std::vector<EdgeKey> m_candidates;
     int64_t m_start = 0;
     uint32_t m_stamp = 0;
 };

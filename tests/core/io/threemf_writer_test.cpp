@@ -92,4 +92,19 @@ TEST(ThreemfWriter, ReaderRefusesWhatIsNotA3mf)
     EXPECT_EQ(fp::test::inputErrorField([&] { fp::readThreemf(dir / "absent.3mf"); }), "3mf");
 }
 
+TEST(ThreemfWriter, ReaderRefusesTruncatedAndCorruptedPackages)
+{
+    fp::test::TempDir dir;
+    writeTo(dir / "good.3mf", torus(), "t");
+    const std::vector<uint8_t> bytes = fp::test::readFile(dir / "good.3mf");
+    for (size_t length = 0; length < bytes.size(); length += bytes.size() / 23 + 1) {
+        fp::test::writeFile(dir / "cut.3mf", std::vector<uint8_t>(bytes.begin(), bytes.begin() + static_cast<long>(length)));
+        EXPECT_EQ(fp::test::inputErrorField([&] { fp::readThreemf(dir / "cut.3mf"); }), "3mf") << length << " bytes";
+    }
+    std::vector<uint8_t> flipped = bytes;
+    flipped[flipped.size() / 2] ^= 0x5A;  // inside the compressed model part
+    fp::test::writeFile(dir / "bad.3mf", flipped);
+    EXPECT_NE(fp::test::inputErrorField([&] { fp::readThreemf(dir / "bad.3mf"); }), "<no error>");
+}
+
 }  // namespace
