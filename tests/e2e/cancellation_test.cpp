@@ -70,14 +70,14 @@ TEST(Cancellation, EveryStageStopsPromptlyAndLeavesNothingBehind)
             fp::readVolume(input / "phantom.mha", {}, progress);
         } else if (stage == "threshold" || stage == "components" || stage == "cavities") {
             fp::segmentPrintMask(phantom.volume, options, progress);
-        } else if (stage == "surface" || stage == "smoothing" || stage == "check") {
+        } else if (stage == "surface" || stage == "smoothing" || stage == "decimate" || stage == "check") {
             fp::buildPrintMesh(phantom.volume, options, progress);
         } else {
             fp::exportPrintableStl(output / "fetus.stl", full.mesh, "cancel test", progress);
         }
     };
     for (const std::string stage :
-         {"read", "threshold", "components", "cavities", "surface", "smoothing", "check", "write", "verify"}) {
+         {"read", "threshold", "components", "cavities", "surface", "smoothing", "decimate", "check", "write", "verify"}) {
         SCOPED_TRACE(stage);
         CancelAtStage cancel(stage);
         bool cancelled = false;
