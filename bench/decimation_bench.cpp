@@ -46,7 +46,7 @@ void BM_Decimate(benchmark::State& state)
     state.counters["printable"] = fp::checkMesh(out).printable() ? 1 : 0;
 }
 BENCHMARK(BM_Decimate)
-    ->ArgsProduct({{0, 1}, {200'000, fp::stlTrianglesForBytes(fp::kDefaultMaxStlBytes) / 4}})
+    ->ArgsProduct({{0, 1}, {200'000, fp::stlTrianglesForBytes(fp::kDefaultMaxStlBytes)}})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->Iterations(1);

@@ -252,10 +252,11 @@ private:
                 const Vec3 n0 = cross(sub(before[1], before[0]), sub(before[2], before[0]));
                 const Vec3 n1 = cross(sub(after[1], after[0]), sub(after[2], after[0]));
                 double area0 = 0.0, area1 = 0.0;
-                const double q0 = quality(before[0], before[1], before[2], area0);
                 const double q1 = quality(after[0], after[1], after[2], area1);
-                if (!(area1 > 0.0) || dot(n0, n1) <= kMinNormalCosine * area0 * area1) return false;
-                if (q1 < kMinQuality && q1 < q0) return false;
+                if (!(area1 > 0.0)) return false;
+                if (q1 < kMinQuality && q1 < quality(before[0], before[1], before[2], area0)) return false;
+                area0 = std::sqrt(dot(n0, n0));
+                if (dot(n0, n1) <= kMinNormalCosine * area0 * area1) return false;
                 // Small turns add up over many collapses: each corner's original surface normal (summed over
                 // every input vertex merged into it) must still see the triangle's front, at the same angle.
                 for (int k = 0; k < 3; ++k) {
