@@ -23,7 +23,10 @@ Vec3 cross(const Vec3& a, const Vec3& b)
     return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 lerp(const Vec3& a, const Vec3& b, double t) { return {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])}; }
+Vec3 lerp(const Vec3& a, const Vec3& b, double t)
+{
+    return {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
+}
 
 constexpr const char* kStage = "decimate";
 // A new triangle may turn by at most this (cosine of ~78°) against itself before the collapse.
@@ -97,7 +100,8 @@ class QuadricCollapser {
 public:
     QuadricCollapser(const TriangleMesh& mesh, double max_error)
         : m_positions(mesh.vertices.size()), m_quadrics(mesh.vertices.size()),
-          m_normals(mesh.vertices.size(), Vec3{0, 0, 0}), m_triangles(mesh.triangles), m_alive(mesh.triangles.size(), 1), m_alive_count(static_cast<int64_t>(mesh.triangles.size())),
+          m_normals(mesh.vertices.size(), Vec3{0, 0, 0}), m_triangles(mesh.triangles),
+          m_alive(mesh.triangles.size(), 1), m_alive_count(static_cast<int64_t>(mesh.triangles.size())),
           m_max_cost(max_error * max_error), m_touched(mesh.vertices.size(), 0), m_changed(mesh.vertices.size(), 0)
     {
         for (size_t v = 0; v < mesh.vertices.size(); ++v)
@@ -117,15 +121,18 @@ public:
 
     void run(int64_t target, const Progress& progress)
     {
-        const int64_t start = m_alive_count;
-        m_start = start;
+        m_start = m_alive_count;
         while (m_alive_count > target) {
-            progress.report(kStage, std::min(1.0, double(start - m_alive_count) / double(std::max<int64_t>(1, start - target))));
+            progress.report(kStage, doneFraction(target));
             if (runPass(target, progress) == 0) break;
         }
     }
 
     int64_t aliveCount() const { return m_alive_count; }
+    double doneFraction(int64_t target) const
+    {
+        return std::min(1.0, double(m_start - m_alive_count) / double(std::max<int64_t>(1, m_start - target)));
+    }
     double worstCost() const { return m_worst_cost; }
 
     TriangleMesh result() const
@@ -321,7 +328,7 @@ private:
                 }
             }
         }, 1);
-        progress.report(kStage, std::min(1.0, double(m_start - m_alive_count) / double(std::max<int64_t>(1, m_start - target))));
+        progress.report(kStage, doneFraction(target));
         m_candidates.clear();
         size_t total = 0;
         for (const auto& part : found) total += part.size();
