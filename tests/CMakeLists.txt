@@ -7,6 +7,8 @@ add_library(fetalprint_test_support STATIC support/test_support.cpp support/mask
   support/zip_writer.cpp support/dicom_writer.cpp)
 target_link_libraries(fetalprint_test_support PUBLIC fetalprint_core PRIVATE GTest::gtest ZLIB::ZLIB PkgConfig::MINIZIP gdcmMSFF)
 target_include_directories(fetalprint_test_support SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
+  support/blobby_mask.cpp support/mesh_distance.cpp)
+target_link_libraries(fetalprint_test_support PUBLIC fetalprint_core PRIVATE GTest::gtest ZLIB::ZLIB)
 target_include_directories(fetalprint_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fetalprint_test_support PRIVATE ${FETALPRINT_TEST_DEFS})
 
@@ -23,7 +25,9 @@ add_executable(fetalprint_core_tests
   core/mesh/mesh_check_test.cpp
   core/mesh/smoothing_test.cpp
   core/mesh/vertex_rings_test.cpp
+  core/mesh/decimation_test.cpp
   core/io/stl_test.cpp
+  core/io/threemf_writer_test.cpp
   core/pipeline_test.cpp
   core/stage_test.cpp
   core/io/atomic_file_test.cpp
@@ -78,7 +82,6 @@ if(TARGET fetalprint_gl)
   set(FETALPRINT_GL_TEST_SOURCES
     gl/gl_test_context.cpp
     gl/mesh_compare.cpp
-    gl/blobby_mask.cpp
     gl/gl_functions_test.cpp
     gl/gl_buffer_test.cpp
     gl/shader_program_test.cpp

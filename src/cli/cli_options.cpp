@@ -54,7 +54,7 @@ const char* usageText()
            "                      [--smoothing laplacian|taubin|none] [--iterations N] [--lambda L] [--mu M]\n"
            "                      [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM] [-o OUT.stl] [-q]\n"
            "                      [--backend auto|cpu|gpu] [--threads N] [--filter median3|median5|gaussian:SIGMA]\n"
-           "                      [--frame N] [--average-frames K]\n"
+           "                      [--frame N] [--average-frames K] [--max-triangles N | --no-decimate] [--max-error-mm E]\n"
            "       fetalprint-cli info INPUT [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM] [--frame N]\n"
            "\n"
            "convert  threshold the volume, keep the largest connected part (the fetus), fill enclosed cavities,\n"
@@ -69,6 +69,11 @@ const char* usageText()
            "         Gaussian with SIGMA in mm (0 < SIGMA <= 10).\n"
            "         --frame N: the volume to use from a file holding several (Voluson 4D), 0 = the first;\n"
            "         --average-frames K: average K consecutive frames from N (default 1; the fetus may move).\n"
+           "         -o OUT.3mf writes a 3MF (millimetres, one object named after the file) instead of an STL.\n"
+           "         Decimation: a surface whose STL would exceed 50 MB is simplified to fit (quadric edge collapse,\n"
+           "         still closed and 2-manifold, no triangle flipped, at most --max-error-mm from the unsimplified\n"
+           "         surface, default 0.05). --max-triangles N: at most N triangles (0 = never decimate);\n"
+           "         --no-decimate: keep every triangle. When the error bound stops it first, it says so.\n"
            "info     print dimensions, spacing, intensity mapping, histogram percentiles, suggested threshold.\n"
            "\n"
            "Inputs: .mha .mhd .nrrd .nhdr .nii .nii.gz .hdr/.img .vol (GE Kretz) .raw (needs --raw-dims),\n"
@@ -154,6 +159,16 @@ CliOptions parseCommandLine(const std::vector<std::string>& args)
             options.read.frame = parseInteger(arg, cursor.value(arg), 0, 65535);
         } else if (arg == "--average-frames") {
             options.read.average_frames = parseInteger(arg, cursor.value(arg), 1, 65535);
+        } else if (arg == "--max-triangles") {
+            options.pipeline.max_triangles = parseInteger(arg, cursor.value(arg), 0, 2'000'000'000);
+            if (options.pipeline.max_triangles > 0 && options.pipeline.max_triangles < 4)
+                throw UsageError("--max-triangles: a closed surface needs at least 4 triangles (0 = never decimate)");
+        } else if (arg == "--no-decimate") {
+            options.pipeline.max_triangles = 0;
+        } else if (arg == "--max-error-mm") {
+            options.pipeline.max_decimation_error = parseNumber(arg, cursor.value(arg));
+            if (options.pipeline.max_decimation_error < 0.001 || options.pipeline.max_decimation_error > 10.0)
+                throw UsageError("--max-error-mm: must be 0.001..10 mm");
         } else if (arg == "-q" || arg == "--quiet") {
             options.quiet = true;
         } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
@@ -176,6 +191,13 @@ CliOptions parseCommandLine(const std::vector<std::string>& args)
     if (smoothing.method == SmoothingMethod::Taubin && -smoothing.mu <= smoothing.lambda)
         throw UsageError("--mu: Taubin needs |mu| > lambda to avoid shrinking");
     return options;
+}
+
+OutputFormat outputFormatFor(const std::filesystem::path& output)
+{
+    std::string ext = output.extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".3mf" ? OutputFormat::Threemf : OutputFormat::Stl;
 }
 
 std::filesystem::path defaultOutputPath(const std::filesystem::path& input)

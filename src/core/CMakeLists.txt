@@ -11,8 +11,10 @@ add_library(fetalprint_core STATIC
   mesh/mesh_check.cpp
   mesh/smoothing.cpp
   mesh/vertex_rings.cpp
+  mesh/decimation.cpp
   io/atomic_file.cpp
   io/stl.cpp
+  io/threemf_writer.cpp
   pipeline.cpp
   stage.cpp
   conversion_memory.cpp
@@ -33,6 +35,7 @@ add_library(fetalprint_core STATIC
   io/dicom_reader.cpp
 )
 target_include_directories(fetalprint_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fetalprint_core PUBLIC Threads::Threads PRIVATE ZLIB::ZLIB PkgConfig::MINIZIP gdcmMSFF fetalprint_warnings)
+target_link_libraries(fetalprint_core PUBLIC Threads::Threads
+  PRIVATE ZLIB::ZLIB meshoptimizer::meshoptimizer PkgConfig::MINIZIP gdcmMSFF fetalprint_warnings)
 # GDCM's headers are not ours to keep warning-free.
 target_include_directories(fetalprint_core SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/mesh/marching_tetrahedra.h"
 #include "core/io/stl.h"
+#include "core/io/threemf_writer.h"
 #include "core/segmentation/threshold.h"
 
 namespace fp {
@@ -213,6 +214,12 @@ void finishPrintMesh(const PipelineOptions& options, const Progress& progress, P
     StageClock clock(result.timings);
     result.smoothing = smoothMesh(result.mesh, options.smoothing, progress);
     clock.finish(Stage::Smoothing);
+    const int64_t target = decimationTarget(options.max_triangles);
+    if (target > 0 && static_cast<int64_t>(result.mesh.triangles.size()) > target) {
+        const DecimationOptions decimation{target, options.max_decimation_error, DecimationMethod::Quadric};
+        result.mesh = decimateMesh(result.mesh, decimation, result.decimation, progress);
+        clock.finish(Stage::Decimate);
+    }
     progress.report(Stage::Check, 0.0);
     result.check = checkMesh(result.mesh);
     progress.report(Stage::Check, 1.0);
@@ -268,6 +275,37 @@ ExportReport exportPrintableStl(const std::filesystem::path& path, const Triangl
     progress.report(Stage::Verify, 0.5);
     report.check = weld_is_the_mesh ? checkMesh(mesh) : checkMesh(weldByPosition(readStl(file.tempPath())));
     progress.report(Stage::Verify, 1.0);
+    if (!report.check.printable())
+        throw MeshCheckError(path.string(), "mesh check", "refusing to write a mesh a slicer cannot print: " +
+                                                              report.check.problems());
+    file.commit();
+    clock.finish(Stage::Verify);
+    return report;
+}
+
+int64_t decimationTarget(int64_t max_triangles)
+{
+    if (max_triangles < 0) return stlTrianglesForBytes(kDefaultMaxStlBytes);
+    return max_triangles == 0 ? 0 : std::max<int64_t>(max_triangles, 4);
+}
+
+ExportReport exportPrintable3mf(const std::filesystem::path& path, const TriangleMesh& mesh, const std::string& name,
+                                const Progress& progress)
+{
+    if (mesh.empty()) throw MeshCheckError(path.string(), "mesh check", "the mesh is empty; nothing to print");
+    ExportReport report;
+    StageClock clock(report.timings);
+    AtomicFile file(path);
+    writeThreemf(file, mesh, name, progress);
+    file.finishWriting();
+    clock.finish(Stage::Write);
+    progress.report(Stage::Verify, 0.0);
+    const ThreemfModel written = readThreemf(file.tempPath());
+    progress.report(Stage::Verify, 0.5);
+    report.check = checkMesh(written.mesh);
+    progress.report(Stage::Verify, 1.0);
+    if (written.unit != "millimeter")
+        throw MeshCheckError(path.string(), "unit", "the written 3MF says unit \"" + written.unit + "\"");
     if (!report.check.printable())
         throw MeshCheckError(path.string(), "mesh check", "refusing to write a mesh a slicer cannot print: " +
                                                               report.check.problems());

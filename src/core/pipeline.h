@@ -9,6 +9,7 @@
 
 #include "core/binary_mask.h"
 #include "core/segmentation/connected_components.h"
+#include "core/mesh/decimation.h"
 #include "core/mesh/mesh_check.h"
 #include "core/progress.h"
 #include "core/segmentation/threshold.h"
@@ -24,11 +25,18 @@ struct PipelineOptions {
     Connectivity connectivity = Connectivity::Six;
     bool fill_cavities = true;
     SmoothingOptions smoothing = defaultSmoothing(SmoothingMethod::Laplacian);
+    /// Decimation target: -1 = fit an STL of kDefaultMaxStlBytes (50 MB), 0 = never decimate, N = at most N.
+    int64_t max_triangles = -1;
+    /// Decimation error bound in the mesh's units (mm at print scale).
+    double max_decimation_error = kDefaultDecimationErrorMm;
 };
 
 /// True when a and b give the same print mask (threshold, connectivity, cavity fill, and every other option that
 /// changes the mask), so a mask segmented for a can be meshed for b. Add each new mask-changing option here.
 bool sameSegmentationInputs(const PipelineOptions& a, const PipelineOptions& b);
+
+/// The triangle target PipelineOptions::max_triangles asks for: 0 when no decimation is wanted.
+int64_t decimationTarget(int64_t max_triangles);
 
 /// What the surface stage actually ran, filled in by the extractor (the GPU policy in src/gl says why not).
 struct SurfaceReport {
@@ -56,6 +64,7 @@ struct PrintMesh {
     SegmentationResult segmentation;  ///< the reports and timings; the mask is released once the surface exists
     TriangleMesh mesh;  ///< millimetres, outward normals
     SmoothingReport smoothing;
+    DecimationReport decimation;  ///< input_triangles 0 when decimation did not run (under the target)
     MeshCheck check;    ///< of the in-memory indexed mesh
     SurfaceReport surface;
     StageTimings timings;  ///< every stage this run went through, segmentation included when it ran
@@ -94,5 +103,12 @@ struct ExportReport {
 /// Throws MeshCheckError (nothing written, existing file untouched), OutputError, CancelledError.
 ExportReport exportPrintableStl(const std::filesystem::path& path, const TriangleMesh& mesh,
                                 const std::string& description, const Progress& progress = {});
+
+/// Writes a 3MF (one object called name, millimetres) atomically, then reads the temporary file back and
+/// checks the mesh it holds; only a printable file with the right unit is renamed into place. Returns the check
+/// of the file and the write and verify timings. Throws MeshCheckError (nothing written, existing file untouched),
+/// OutputError, CancelledError.
+ExportReport exportPrintable3mf(const std::filesystem::path& path, const TriangleMesh& mesh, const std::string& name,
+                             const Progress& progress = {});
 
 }  // namespace fp
