@@ -4,11 +4,9 @@ set(FETALPRINT_TEST_DEFS
   FETALPRINT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
 add_library(fetalprint_test_support STATIC support/test_support.cpp support/mask_shapes.cpp support/compression.cpp support/kretz_writer.cpp
-  support/zip_writer.cpp support/dicom_writer.cpp)
+  support/zip_writer.cpp support/dicom_writer.cpp support/blobby_mask.cpp support/mesh_distance.cpp)
 target_link_libraries(fetalprint_test_support PUBLIC fetalprint_core PRIVATE GTest::gtest ZLIB::ZLIB PkgConfig::MINIZIP gdcmMSFF)
 target_include_directories(fetalprint_test_support SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
-  support/blobby_mask.cpp support/mesh_distance.cpp)
-target_link_libraries(fetalprint_test_support PUBLIC fetalprint_core PRIVATE GTest::gtest ZLIB::ZLIB)
 target_include_directories(fetalprint_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fetalprint_test_support PRIVATE ${FETALPRINT_TEST_DEFS})
 
