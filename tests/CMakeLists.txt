@@ -3,7 +3,7 @@ set(FETALPRINT_TEST_DEFS
   FETALPRINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FETALPRINT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
-add_library(fetalprint_test_support STATIC support/test_support.cpp support/mask_shapes.cpp support/compression.cpp support/kretz_writer.cpp)
+add_library(fetalprint_test_support STATIC support/test_support.cpp support/mask_shapes.cpp support/compression.cpp support/kretz_writer.cpp support/mesh_shapes.cpp)
 target_link_libraries(fetalprint_test_support PUBLIC fetalprint_core PRIVATE GTest::gtest ZLIB::ZLIB)
 target_include_directories(fetalprint_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fetalprint_test_support PRIVATE ${FETALPRINT_TEST_DEFS})
@@ -16,6 +16,8 @@ add_executable(fetalprint_core_tests
   core/mesh/marching_tetrahedra_test.cpp
   core/mesh/mesh_check_test.cpp
   core/mesh/smoothing_test.cpp
+  core/mesh/polygon_triangulation_test.cpp
+  core/mesh/plane_cut_test.cpp
   core/io/stl_test.cpp
   core/pipeline_test.cpp
   core/io/atomic_file_test.cpp
@@ -32,7 +34,7 @@ add_executable(fetalprint_core_tests
   core/io/volume_reader_test.cpp
   core/degenerate_inputs_test.cpp
 )
-target_link_libraries(fetalprint_core_tests PRIVATE fetalprint_core fetalprint_test_support GTest::gtest_main ZLIB::ZLIB fetalprint_warnings)
+target_link_libraries(fetalprint_core_tests PRIVATE fetalprint_core fetalprint_phantom fetalprint_test_support GTest::gtest_main ZLIB::ZLIB fetalprint_warnings)
 target_compile_definitions(fetalprint_core_tests PRIVATE ${FETALPRINT_TEST_DEFS})
 gtest_discover_tests(fetalprint_core_tests PROPERTIES LABELS core TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 

@@ -8,6 +8,8 @@ add_library(fetalprint_core STATIC
   mesh/marching_tetrahedra.cpp
   mesh/mesh_check.cpp
   mesh/smoothing.cpp
+  mesh/polygon_triangulation.cpp
+  mesh/plane_cut.cpp
   io/atomic_file.cpp
   io/stl.cpp
   pipeline.cpp
