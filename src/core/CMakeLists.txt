@@ -10,6 +10,9 @@ add_library(fetalprint_core STATIC
   mesh/smoothing.cpp
   mesh/polygon_triangulation.cpp
   mesh/plane_cut.cpp
+  mesh/print_frame.cpp
+  mesh/thin_parts.cpp
+  mesh/print_summary.cpp
   io/atomic_file.cpp
   io/stl.cpp
   pipeline.cpp

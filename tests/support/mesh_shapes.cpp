@@ -59,6 +59,18 @@ TriangleMesh uvTorus(double major_radius, double minor_radius, std::array<double
     return mesh;
 }
 
+TriangleMesh box(std::array<double, 3> lo, std::array<double, 3> hi)
+{
+    TriangleMesh mesh;
+    for (int i = 0; i < 8; ++i)
+        mesh.vertices.push_back({static_cast<float>(i & 1 ? hi[0] : lo[0]), static_cast<float>(i & 2 ? hi[1] : lo[1]),
+                                 static_cast<float>(i & 4 ? hi[2] : lo[2])});
+    // Each face as two triangles, counter-clockwise from outside (vertex bit 0: x, 1: y, 2: z).
+    mesh.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                      {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+    return mesh;
+}
+
 void appendMesh(TriangleMesh& a, const TriangleMesh& b)
 {
     const auto offset = static_cast<uint32_t>(a.vertices.size());

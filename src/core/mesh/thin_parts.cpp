@@ -1,0 +1,270 @@
+#include "core/mesh/thin_parts.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/parallel_for.h"
+
+namespace fp {
+namespace {
+
+using Vec3 = std::array<double, 3>;
+
+constexpr const char* kStage = "frame";
+constexpr double kBaseToleranceMm = 0.05;
+constexpr int kLeafSize = 4;
+
+Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 cross(const Vec3& a, const Vec3& b)
+{
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+struct BvhNode {
+    std::array<float, 3> lo, hi;
+    uint32_t first = 0;  // leaf: first index into order; inner: the right child (left child follows this node)
+    uint32_t count = 0;  // triangles in a leaf; 0 for an inner node
+};
+
+// A bounding-volume hierarchy over the triangles, split at the median centroid on the longest axis.
+class Bvh {
+public:
+    explicit Bvh(const TriangleMesh& mesh) : m_mesh(mesh)
+    {
+        const size_t n = mesh.triangles.size();
+        m_order.resize(n);
+        std::iota(m_order.begin(), m_order.end(), 0u);
+        m_centroid.resize(n);
+        for (size_t f = 0; f < n; ++f)
+            for (int k = 0; k < 3; ++k)
+                m_centroid[f][k] = (mesh.vertices[mesh.triangles[f][0]][k] + mesh.vertices[mesh.triangles[f][1]][k] +
+                                    mesh.vertices[mesh.triangles[f][2]][k]) / 3.0f;
+        m_nodes.reserve(2 * n / kLeafSize + 2);
+        build(0, static_cast<uint32_t>(n));
+    }
+
+    // Nearest hit along origin + t dir, t in (0, t_max), skipping triangle `skip` and those `ignored` flags.
+    double nearestHit(const Vec3& origin, const Vec3& dir, double t_max, uint32_t skip,
+                      const std::vector<char>& ignored) const
+    {
+        const Vec3 inv{1.0 / dir[0], 1.0 / dir[1], 1.0 / dir[2]};
+        double best = t_max;
+        uint32_t stack[64];
+        int top = 0;
+        stack[top++] = 0;
+        while (top > 0) {
+            const BvhNode& node = m_nodes[stack[--top]];
+            if (!boxHit(node, origin, inv, best)) continue;
+            if (node.count == 0) {
+                const uint32_t self = static_cast<uint32_t>(&node - m_nodes.data());
+                if (top + 2 > 64) continue;  // cannot happen for a median split under 2^60 triangles
+                stack[top++] = node.first;
+                stack[top++] = self + 1;
+                continue;
+            }
+            for (uint32_t k = node.first; k < node.first + node.count; ++k) {
+                const uint32_t f = m_order[k];
+                if (f == skip || (!ignored.empty() && ignored[f])) continue;
+                const double t = hit(f, origin, dir);
+                if (t > 0.0 && t < best) best = t;
+            }
+        }
+        return best;
+    }
+
+private:
+    uint32_t build(uint32_t begin, uint32_t end)
+    {
+        const auto index = static_cast<uint32_t>(m_nodes.size());
+        m_nodes.push_back({});
+        BvhNode node{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}, begin, end - begin};
+        std::array<float, 3> clo{INFINITY, INFINITY, INFINITY}, chi{-INFINITY, -INFINITY, -INFINITY};
+        for (uint32_t k = begin; k < end; ++k) {
+            for (const uint32_t v : m_mesh.triangles[m_order[k]])
+                for (int a = 0; a < 3; ++a) {
+                    node.lo[a] = std::min(node.lo[a], m_mesh.vertices[v][a]);
+                    node.hi[a] = std::max(node.hi[a], m_mesh.vertices[v][a]);
+                }
+            for (int a = 0; a < 3; ++a) {
+                clo[a] = std::min(clo[a], m_centroid[m_order[k]][a]);
+                chi[a] = std::max(chi[a], m_centroid[m_order[k]][a]);
+            }
+        }
+        if (end - begin > kLeafSize) {
+            int axis = 0;
+            for (int a = 1; a < 3; ++a)
+                if (chi[a] - clo[a] > chi[axis] - clo[axis]) axis = a;
+            const uint32_t mid = begin + (end - begin) / 2;
+            std::nth_element(m_order.begin() + begin, m_order.begin() + mid, m_order.begin() + end,
+                             [&](uint32_t a, uint32_t b) {
+                                 return m_centroid[a][axis] < m_centroid[b][axis] ||
+                                        (m_centroid[a][axis] == m_centroid[b][axis] && a < b);
+                             });
+            build(begin, mid);
+            node.first = build(mid, end);
+            node.count = 0;
+        }
+        m_nodes[index] = node;
+        return index;
+    }
+
+    static bool boxHit(const BvhNode& node, const Vec3& o, const Vec3& inv, double t_max)
+    {
+        double t0 = 0.0, t1 = t_max;
+        for (int a = 0; a < 3; ++a) {
+            double near = (node.lo[a] - o[a]) * inv[a];
+            double far = (node.hi[a] - o[a]) * inv[a];
+            if (near > far) std::swap(near, far);
+            t0 = std::max(t0, near);
+            t1 = std::min(t1, far);
+            if (t0 > t1) return false;
+        }
+        return true;
+    }
+
+    // Möller–Trumbore; the distance along dir, or -1.
+    double hit(uint32_t f, const Vec3& o, const Vec3& dir) const
+    {
+        const auto& t = m_mesh.triangles[f];
+        const Vec3 a{m_mesh.vertices[t[0]][0], m_mesh.vertices[t[0]][1], m_mesh.vertices[t[0]][2]};
+        const Vec3 b{m_mesh.vertices[t[1]][0], m_mesh.vertices[t[1]][1], m_mesh.vertices[t[1]][2]};
+        const Vec3 c{m_mesh.vertices[t[2]][0], m_mesh.vertices[t[2]][1], m_mesh.vertices[t[2]][2]};
+        const Vec3 e1 = sub(b, a);
+        const Vec3 e2 = sub(c, a);
+        const Vec3 p = cross(dir, e2);
+        const double det = dot(e1, p);
+        if (std::abs(det) < 1e-18) return -1.0;
+        const Vec3 s = sub(o, a);
+        const double u = dot(s, p) / det;
+        if (u < 0.0 || u > 1.0) return -1.0;
+        const Vec3 q = cross(s, e1);
+        const double v = dot(dir, q) / det;
+        if (v < 0.0 || u + v > 1.0) return -1.0;
+        return dot(e2, q) / det;
+    }
+
+    const TriangleMesh& m_mesh;
+    std::vector<uint32_t> m_order;
+    std::vector<std::array<float, 3>> m_centroid;
+    std::vector<BvhNode> m_nodes;
+};
+
+uint32_t findRoot(std::vector<uint32_t>& parent, uint32_t v)
+{
+    while (parent[v] != v) {
+        parent[v] = parent[parent[v]];
+        v = parent[v];
+    }
+    return v;
+}
+
+}  // namespace
+
+std::vector<ThinPart> findThinParts(const TriangleMesh& mesh, const ThinPartOptions& options, const Progress& progress)
+{
+    const size_t n = mesh.triangles.size();
+    progress.report(kStage, 0.0);
+    std::vector<char> on_base;
+    if (options.ignore_base) {
+        on_base.resize(n);
+        for (size_t f = 0; f < n; ++f) {
+            float top = 0.0f;
+            for (const uint32_t v : mesh.triangles[f]) top = std::max(top, mesh.vertices[v][2]);
+            on_base[f] = top <= kBaseToleranceMm;
+        }
+    }
+    const Bvh bvh(mesh);
+    progress.report(kStage, 0.2);
+    std::vector<double> thickness(n, INFINITY);
+    constexpr int64_t kBlock = 1 << 16;
+    const double start = 1e-4;  // start just inside, clear of the triangle itself
+    for (int64_t block = 0; block < static_cast<int64_t>(n); block += kBlock) {
+        const int64_t count = std::min<int64_t>(kBlock, static_cast<int64_t>(n) - block);
+        parallelFor(count, [&](int64_t b, int64_t e) {
+            for (int64_t i = b; i < e; ++i) {
+                const auto f = static_cast<uint32_t>(block + i);
+                if (options.ignore_base && on_base[f]) continue;
+                const auto& t = mesh.triangles[f];
+                Vec3 p[3];
+                for (int k = 0; k < 3; ++k) p[k] = {mesh.vertices[t[k]][0], mesh.vertices[t[k]][1], mesh.vertices[t[k]][2]};
+                Vec3 normal = cross(sub(p[1], p[0]), sub(p[2], p[0]));
+                const double length = std::sqrt(dot(normal, normal));
+                if (!(length > 0.0)) continue;
+                const Vec3 inward{-normal[0] / length, -normal[1] / length, -normal[2] / length};
+                Vec3 origin{};
+                for (int k = 0; k < 3; ++k) origin[k] = (p[0][k] + p[1][k] + p[2][k]) / 3.0 + start * inward[k];
+                const double t_hit = bvh.nearestHit(origin, inward, options.min_thickness_mm, f, on_base);
+                if (t_hit < options.min_thickness_mm) thickness[f] = t_hit + start;
+            }
+        }, 1024);
+        progress.report(kStage, 0.2 + 0.7 * static_cast<double>(block + count) / static_cast<double>(n));
+    }
+
+    // Regions: thin triangles joined through shared edges.
+    std::vector<uint32_t> parent(n);
+    std::iota(parent.begin(), parent.end(), 0u);
+    std::vector<std::pair<uint64_t, uint32_t>> edges;
+    for (uint32_t f = 0; f < n; ++f) {
+        if (!(thickness[f] < options.min_thickness_mm)) continue;
+        const auto& t = mesh.triangles[f];
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t a = std::min(t[k], t[(k + 1) % 3]);
+            const uint32_t b = std::max(t[k], t[(k + 1) % 3]);
+            edges.emplace_back((uint64_t{a} << 32) | b, f);
+        }
+    }
+    std::sort(edges.begin(), edges.end());
+    for (size_t k = 1; k < edges.size(); ++k)
+        if (edges[k].first == edges[k - 1].first) {
+            const uint32_t ra = findRoot(parent, edges[k].second);
+            const uint32_t rb = findRoot(parent, edges[k - 1].second);
+            if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+        }
+    std::vector<ThinPart> parts;
+    std::vector<int64_t> part_of(n, -1);
+    std::vector<std::array<double, 6>> bounds;
+    for (uint32_t f = 0; f < n; ++f) {
+        if (!(thickness[f] < options.min_thickness_mm)) continue;
+        const uint32_t root = findRoot(parent, f);
+        if (part_of[root] < 0) {
+            part_of[root] = static_cast<int64_t>(parts.size());
+            parts.push_back({});
+            parts.back().min_thickness_mm = INFINITY;
+            bounds.push_back({INFINITY, INFINITY, INFINITY, -INFINITY, -INFINITY, -INFINITY});
+        }
+        ThinPart& part = parts[static_cast<size_t>(part_of[root])];
+        auto& box = bounds[static_cast<size_t>(part_of[root])];
+        const auto& t = mesh.triangles[f];
+        Vec3 p[3];
+        for (int k = 0; k < 3; ++k) p[k] = {mesh.vertices[t[k]][0], mesh.vertices[t[k]][1], mesh.vertices[t[k]][2]};
+        const Vec3 c = cross(sub(p[1], p[0]), sub(p[2], p[0]));
+        const double area = 0.5 * std::sqrt(dot(c, c));
+        part.area_mm2 += area;
+        ++part.triangles;
+        part.min_thickness_mm = std::min(part.min_thickness_mm, thickness[f]);
+        for (int k = 0; k < 3; ++k) {
+            part.centroid_mm[k] += area * (p[0][k] + p[1][k] + p[2][k]) / 3.0;
+            for (const Vec3& q : p) {
+                box[k] = std::min(box[k], q[k]);
+                box[3 + k] = std::max(box[3 + k], q[k]);
+            }
+        }
+    }
+    std::vector<ThinPart> kept;
+    for (size_t i = 0; i < parts.size(); ++i) {
+        ThinPart& part = parts[i];
+        if (part.area_mm2 < options.min_region_area_mm2) continue;
+        for (int k = 0; k < 3; ++k) {
+            part.centroid_mm[k] /= part.area_mm2;
+            part.size_mm[k] = bounds[i][3 + k] - bounds[i][k];
+        }
+        kept.push_back(part);
+    }
+    std::stable_sort(kept.begin(), kept.end(), [](const ThinPart& a, const ThinPart& b) { return a.area_mm2 > b.area_mm2; });
+    progress.report(kStage, 1.0);
+    return kept;
+}
+
+}  // namespace fp
