@@ -30,6 +30,24 @@ double parseNumber(const std::string& option, const std::string& text)
     return value;
 }
 
+// "PX,PY,PZ,NX,NY,NZ": a point and a non-zero normal, in mm.
+CutPlane parseCutPlane(const std::string& option, const std::string& text)
+{
+    std::array<double, 6> values{};
+    size_t start = 0;
+    for (size_t k = 0; k < values.size(); ++k) {
+        const size_t comma = text.find(',', start);
+        const bool last = k + 1 == values.size();
+        if ((comma == std::string::npos) != last)
+            throw UsageError(option + ": expected six numbers PX,PY,PZ,NX,NY,NZ, got \"" + text + "\"");
+        values[k] = parseNumber(option, text.substr(start, last ? std::string::npos : comma - start));
+        start = comma + 1;
+    }
+    if (values[3] == 0.0 && values[4] == 0.0 && values[5] == 0.0)
+        throw UsageError(option + ": the normal NX,NY,NZ must not be zero (it points to the side that is kept)");
+    return {{values[0], values[1], values[2]}, {values[3], values[4], values[5]}};
+}
+
 class ArgumentCursor {
 public:
     explicit ArgumentCursor(const std::vector<std::string>& args) : m_args(args) {}
@@ -53,7 +71,7 @@ const char* usageText()
     return "usage: fetalprint-cli convert INPUT [-t T|auto] [--connectivity 6|18|26] [--no-fill-cavities]\n"
            "                      [--smoothing laplacian|taubin|none] [--iterations N] [--lambda L] [--mu M]\n"
            "                      [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM] [-o OUT.stl] [-q]\n"
-           "                      [--backend auto|cpu|gpu]\n"
+           "                      [--backend auto|cpu|gpu] [--size-mm L] [--cut-plane PX,PY,PZ,NX,NY,NZ]\n"
            "       fetalprint-cli info INPUT [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM]\n"
            "\n"
            "convert  threshold the volume, keep the largest connected part (the fetus), fill enclosed cavities,\n"
@@ -63,6 +81,12 @@ const char* usageText()
            "         --backend: where the surface is extracted. gpu: an OpenGL 4.3 compute shader on a headless\n"
            "         context (EGL on a GPU, else OSMesa on the CPU); auto (default): the GPU only when it is real\n"
            "         hardware; cpu: the CPU reference. All give identical meshes; any GPU failure falls back to the CPU.\n"
+           "         --cut-plane: a flat base. Cuts the model by the plane through point P (mm, scan frame) with\n"
+           "         normal N, keeps the side N points to and caps the cut flat; where the cut severs pieces (a hand),\n"
+           "         keeps the largest. --size-mm: the longest side of the print in mm. With either, the file is in\n"
+           "         the printer's frame (base on z = 0 facing down, centred on x = y = 0); without, in the scan's.\n"
+           "         A print summary (size, volume, PLA), the overhang needing support and parts thinner than 0.8 mm\n"
+           "         at that size are reported.\n"
            "info     print dimensions, spacing, intensity mapping, histogram percentiles, suggested threshold.\n"
            "\n"
            "Inputs: .mha .mhd .nrrd .nhdr .nii .nii.gz .hdr/.img .vol (GE Kretz) .raw (needs --raw-dims).\n"
@@ -134,6 +158,12 @@ CliOptions parseCommandLine(const std::vector<std::string>& args)
             else if (v == "cpu") options.backend = SurfaceBackend::Cpu;
             else if (v == "gpu") options.backend = SurfaceBackend::Gpu;
             else throw UsageError("--backend: expected auto, cpu or gpu, got \"" + v + "\"");
+        } else if (arg == "--size-mm") {
+            const double size = parseNumber(arg, cursor.value(arg));
+            if (size < 1.0 || size > 2000.0) throw UsageError("--size-mm: must be 1..2000 mm");
+            options.pipeline.print_size_mm = size;
+        } else if (arg == "--cut-plane") {
+            options.pipeline.cut_plane = parseCutPlane(arg, cursor.value(arg));
         } else if (arg == "-q" || arg == "--quiet") {
             options.quiet = true;
         } else if (!arg.empty() && arg[0] == '-' && arg != "-") {

@@ -54,6 +54,60 @@ private:
     int m_percent = -1;
 };
 
+// The base, frame, support, thin-part and summary lines of a convert run.
+void printPreparation(const fp::PrintReport& print)
+{
+    if (print.base) {
+        const fp::BaseReport& b = *print.base;
+        std::printf("base: flat cut through (%.2f, %.2f, %.2f) mm, normal (%.3f, %.3f, %.3f); %.1f mm2", b.plane.point[0],
+                    b.plane.point[1], b.plane.point[2], b.plane.normal[0], b.plane.normal[1], b.plane.normal[2],
+                    b.area_mm2);
+        std::printf(" at scan size, %lld loop%s", static_cast<long long>(b.loops), b.loops == 1 ? "" : "s");
+        if (b.holes > 0) std::printf(" (%lld hole%s)", static_cast<long long>(b.holes), b.holes == 1 ? "" : "s");
+        std::printf("\n");
+        if (b.shift_mm > 1e-3 || b.tilt_deg > 0.0)
+            std::printf("note: the plane was moved %.3f mm and tilted %.2f deg so the cap closes cleanly\n", b.shift_mm,
+                        b.tilt_deg);
+        if (b.dropped_pieces > 0)
+            std::printf("note: the cut severed %lld piece%s (%.2f cm3 at scan size); kept the largest so the print is one "
+                        "piece\n",
+                        static_cast<long long>(b.dropped_pieces), b.dropped_pieces == 1 ? "" : "s",
+                        b.dropped_volume_mm3 / 1000.0);
+    }
+    const fp::PrintFrame& f = print.frame;
+    if (f.printer_frame) {
+        std::printf("print frame: %.1f x %.1f x %.1f mm (scale %.1f %%), %s, centred on x = y = 0\n", f.size_mm[0],
+                    f.size_mm[1], f.size_mm[2], f.scale * 100.0,
+                    print.base ? "base on z = 0 facing down" : "lowest point on z = 0");
+        if (print.overhang.triangles > 0)
+            std::printf("support: %.1f mm2 of down-facing surface above the base is steeper than 45 deg (centred at "
+                        "%.1f, %.1f, %.1f mm)\n",
+                        print.overhang.area_mm2, print.overhang.centroid_mm[0], print.overhang.centroid_mm[1],
+                        print.overhang.centroid_mm[2]);
+        else
+            std::printf("support: none needed (no down-facing surface steeper than 45 deg above the base)\n");
+    }
+    constexpr size_t kShown = 10;
+    for (size_t i = 0; i < print.thin_parts.size() && i < kShown; ++i) {
+        const fp::ThinPart& p = print.thin_parts[i].part;
+        const auto& s = print.thin_parts[i].scan_centroid_mm;
+        std::printf("warning: thin part, down to %.2f mm thick (under 0.8 mm), %.1f mm2 of surface, %.1f x %.1f x %.1f mm, "
+                    "at (%.1f, %.1f, %.1f) mm in the print, (%.1f, %.1f, %.1f) mm in the scan\n",
+                    p.min_thickness_mm, p.area_mm2, p.size_mm[0], p.size_mm[1], p.size_mm[2], p.centroid_mm[0],
+                    p.centroid_mm[1], p.centroid_mm[2], s[0], s[1], s[2]);
+    }
+    if (print.thin_parts.size() > kShown)
+        std::printf("warning: %zu more thin parts\n", print.thin_parts.size() - kShown);
+    const fp::PrintSummary& s = print.summary;
+    const fp::FilamentModel model;
+    std::printf("print summary: %.1f x %.1f x %.1f mm, %.2f cm3; PLA %.1f g solid, %.1f g at %.0f %% infill (%d perimeters "
+                "of %.2f mm, %d top/bottom layers of %.1f mm), %.1f m of 1.75 mm filament; %lld triangles, %.1f MB STL\n",
+                s.size_mm[0], s.size_mm[1], s.size_mm[2], s.volume_cm3, s.filament_solid_g, s.filament_infill_g,
+                model.infill * 100.0, model.perimeters, model.line_width_mm, model.top_bottom_layers,
+                model.layer_height_mm, s.filament_length_m, static_cast<long long>(s.triangles),
+                static_cast<double>(s.stl_bytes) / 1e6);
+}
+
 void printMapping(const fp::Volume& volume)
 {
     const fp::IntensityMapping& m = volume.mapping;
@@ -165,6 +219,7 @@ int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress,
         std::printf("; %lld vertices held back where smoothing would have collapsed thin parts",
                     static_cast<long long>(result.smoothing.vertices_restored));
     std::printf("\n");
+    printPreparation(result.print);
     if (!result.check.printable())
         throw fp::MeshCheckError(options.input.string(), "mesh check", "the surface is not printable: " +
                                                                            result.check.problems());

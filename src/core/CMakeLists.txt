@@ -13,6 +13,7 @@ add_library(fetalprint_core STATIC
   mesh/print_frame.cpp
   mesh/thin_parts.cpp
   mesh/print_summary.cpp
+  mesh/print_preparation.cpp
   io/atomic_file.cpp
   io/stl.cpp
   pipeline.cpp

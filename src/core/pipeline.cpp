@@ -197,6 +197,13 @@ PrintMesh buildPrintMesh(const Volume& volume, const PipelineOptions& options, c
     timer.finish("surface");
     result.smoothing = smoothMesh(result.mesh, options.smoothing, progress);
     timer.finish("smoothing");
+    PrintOptions print_options;
+    print_options.cut_plane = options.cut_plane;
+    print_options.size_mm = options.print_size_mm;
+    const std::optional<BaseReport> base = cutBase(result.mesh, print_options, progress);
+    if (base) timer.finish("cut");
+    result.print = framePrint(result.mesh, print_options, base, progress);
+    if (result.print.frame.printer_frame) timer.finish("frame");
     progress.report("check", 0.0);
     result.check = checkMesh(result.mesh);
     progress.report("check", 1.0);

@@ -10,6 +10,7 @@
 #include "core/binary_mask.h"
 #include "core/segmentation/connected_components.h"
 #include "core/mesh/mesh_check.h"
+#include "core/mesh/print_preparation.h"
 #include "core/progress.h"
 #include "core/mesh/smoothing.h"
 #include "core/mesh/triangle_mesh.h"
@@ -22,6 +23,8 @@ struct PipelineOptions {
     Connectivity connectivity = Connectivity::Six;
     bool fill_cavities = true;
     SmoothingOptions smoothing = defaultSmoothing(SmoothingMethod::Laplacian);
+    std::optional<CutPlane> cut_plane;    ///< flat base (scan mm frame; the normal's side is kept); empty = no cut
+    std::optional<double> print_size_mm;  ///< longest side at print size; with it or a cut: the printer's frame
 };
 
 /// Extracts a surface from a mask in voxel-index coordinates with the contract of extractMarchingTetrahedra().
@@ -48,6 +51,7 @@ struct PrintMesh {
     TriangleMesh mesh;  ///< millimetres, outward normals
     SmoothingReport smoothing;
     MeshCheck check;    ///< of the in-memory indexed mesh
+    PrintReport print;  ///< base, frame, overhang, thin parts, summary (frame identity without cut or size)
     std::string extractor = "cpu";
     std::vector<StageTiming> timings;  ///< all stages, segmentation included
 };
@@ -60,8 +64,10 @@ struct PrintMesh {
 SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions& options, const Progress& progress = {});
 
 /// Runs every stage up to the checked mesh. extractor empty = the CPU reference; extractor_name is reported.
-/// Throws Error as segmentPrintMask() does, and for geometry a float32 STL cannot hold (a spacing that is not
-/// positive, coordinates beyond 1e6 mm, voxels too fine to keep apart where they lie); CancelledError if cancelled.
+/// With a cut plane or a print size, the mesh is cut, capped and moved into the printer's frame after smoothing
+/// (preparePrint()). Throws Error as segmentPrintMask() does, for geometry a float32 STL cannot hold (a spacing
+/// that is not positive, coordinates beyond 1e6 mm, voxels too fine to keep apart where they lie), and for a cut
+/// plane that misses the model or a print size that is not positive; CancelledError if cancelled.
 PrintMesh buildPrintMesh(const Volume& volume, const PipelineOptions& options, const Progress& progress = {},
                          const SurfaceExtractor& extractor = {}, const std::string& extractor_name = "cpu");
 

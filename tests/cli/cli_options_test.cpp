@@ -91,3 +91,28 @@ TEST(CliOptions, DefaultOutputReplacesVolumeExtensions)
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliOptions, PrintSizeAndCutPlane)
+{
+    const auto plain = parseCommandLine({"convert", "a.mha"});
+    EXPECT_FALSE(plain.pipeline.print_size_mm.has_value());
+    EXPECT_FALSE(plain.pipeline.cut_plane.has_value());
+    const auto options = parseCommandLine({"convert", "a.mha", "--size-mm", "80", "--cut-plane", "1,-2.5,3e1,0,0,-1"});
+    EXPECT_EQ(options.pipeline.print_size_mm, 80.0);
+    ASSERT_TRUE(options.pipeline.cut_plane.has_value());
+    EXPECT_EQ(options.pipeline.cut_plane->point, (std::array<double, 3>{1, -2.5, 30}));
+    EXPECT_EQ(options.pipeline.cut_plane->normal, (std::array<double, 3>{0, 0, -1}));
+}
+
+TEST(CliOptions, BadPrintSizeOrCutPlaneAreUsageErrors)
+{
+    for (const char* size : {"0", "-5", "abc", "1e9", "nan"})
+        EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--size-mm", size}), UsageError) << size;
+    for (const char* plane : {"1,2,3,0,0", "1,2,3,0,0,1,7", "1,2,3,0,0,0", "1,2,,0,0,1", "a,b,c,d,e,f", ""})
+        EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--cut-plane", plane}), UsageError) << plane;
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--cut-plane"}), UsageError);
+}
+
+}  // namespace

@@ -54,6 +54,14 @@ Vec3 PrintFrame::apply(const Vec3& p) const
     return {scale * r[0] + translation[0], scale * r[1] + translation[1], scale * r[2] + translation[2]};
 }
 
+Vec3 PrintFrame::unapply(const Vec3& p) const
+{
+    const Vec3 q{(p[0] - translation[0]) / scale, (p[1] - translation[1]) / scale, (p[2] - translation[2]) / scale};
+    const auto& r = rotation;  // orthonormal: the inverse is the transpose
+    return {r[0] * q[0] + r[3] * q[1] + r[6] * q[2], r[1] * q[0] + r[4] * q[1] + r[7] * q[2],
+            r[2] * q[0] + r[5] * q[1] + r[8] * q[2]};
+}
+
 PrintFrame computePrintFrame(const TriangleMesh& mesh, const PrintFrameOptions& options)
 {
     checkPositive(options.size_mm, "the size in mm");

@@ -25,6 +25,8 @@ struct PrintFrame {
     std::array<double, 3> size_mm{0, 0, 0};  ///< bounding-box extents after the transform
 
     std::array<double, 3> apply(const std::array<double, 3>& p) const;
+    /// The inverse: a point of the printer's frame back in the scan's frame.
+    std::array<double, 3> unapply(const std::array<double, 3>& p) const;
 };
 
 /// Computes the frame: with a base, R turns its normal to +z and the base plane goes to z = 0; with a base or a
