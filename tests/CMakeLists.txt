@@ -45,7 +45,7 @@ add_executable(fetalprint_cli_tests cli/cli_options_test.cpp)
 target_link_libraries(fetalprint_cli_tests PRIVATE fetalprint_cli_options GTest::gtest_main fetalprint_warnings)
 gtest_discover_tests(fetalprint_cli_tests PROPERTIES LABELS core TIMEOUT 60 DISCOVERY_TIMEOUT 60)
 
-add_executable(fetalprint_e2e_tests e2e/cli_e2e_test.cpp e2e/phantom_e2e_test.cpp e2e/cancellation_test.cpp)
+add_executable(fetalprint_e2e_tests e2e/cli_e2e_test.cpp e2e/cli_print_e2e_test.cpp e2e/phantom_e2e_test.cpp e2e/cancellation_test.cpp)
 target_link_libraries(fetalprint_e2e_tests PRIVATE fetalprint_core fetalprint_phantom fetalprint_test_support GTest::gtest_main fetalprint_warnings)
 target_compile_definitions(fetalprint_e2e_tests PRIVATE ${FETALPRINT_TEST_DEFS} FETALPRINT_CLI_PATH="$<TARGET_FILE:fetalprint-cli>")
 if(FETALPRINT_SANITIZE)

@@ -89,6 +89,47 @@ TEST(Pipeline, BuildsAPrintableMeshAndExportsIt)
     EXPECT_EQ(file_check.vertex_count, result.check.vertex_count);
 }
 
+TEST(Pipeline, CutPlaneAndPrintSizePutTheMeshInThePrintersFrame)
+{
+    fp::PipelineOptions options;
+    options.threshold = 100;
+    const fp::PrintMesh plain = fp::buildPrintMesh(scene(), options);
+    EXPECT_FALSE(plain.print.frame.printer_frame);
+    EXPECT_FALSE(plain.print.base.has_value());
+    const double cz = 0.5 * (plain.check.min[2] + plain.check.max[2]);
+    const double cx = 0.5 * (plain.check.min[0] + plain.check.max[0]);
+    // Halfway down the ball, keeping its lower half: a dome after the frame turns it base down.
+    options.cut_plane = fp::CutPlane{{cx, 0, cz}, {0, 0, -1}};
+    options.print_size_mm = 30.0;
+    const fp::PrintMesh cut = fp::buildPrintMesh(scene(), options);
+    EXPECT_TRUE(cut.check.printable()) << cut.check.problems();
+    ASSERT_TRUE(cut.print.base.has_value());
+    const double radius = 0.5 * (plain.check.max[0] - plain.check.min[0]);
+    EXPECT_NEAR(cut.print.base->area_mm2, 3.14159265 * radius * radius, 0.1 * 3.14159265 * radius * radius);
+    EXPECT_EQ(cut.check.min[2], 0.0f);
+    EXPECT_NEAR(std::max({cut.check.max[0] - cut.check.min[0], cut.check.max[1] - cut.check.min[1],
+                          cut.check.max[2] - cut.check.min[2]}), 30.0, 1e-3);
+    // Half the ball (an ellipsoid: the z spacing is coarser) stands half its height, scaled.
+    EXPECT_NEAR(cut.check.max[2], cut.print.frame.scale * 0.5 * (plain.check.max[2] - plain.check.min[2]), 0.3);
+    EXPECT_EQ(cut.print.overhang.triangles, 0);
+    EXPECT_NEAR(cut.print.summary.volume_cm3, cut.check.volume_mm3 / 1000.0, 1e-6);
+    bool saw_cut = false, saw_frame = false;
+    for (const auto& t : cut.timings) {
+        saw_cut = saw_cut || t.stage == "cut";
+        saw_frame = saw_frame || t.stage == "frame";
+    }
+    EXPECT_TRUE(saw_cut);
+    EXPECT_TRUE(saw_frame);
+    // A plane beside the ball misses it: a clear error naming the cut plane.
+    options.cut_plane = fp::CutPlane{{cx, 0, plain.check.max[2] + 1.0}, {0, 0, -1}};
+    try {
+        fp::buildPrintMesh(scene(), options);
+        ADD_FAILURE() << "a plane above the model cut nothing";
+    } catch (const fp::Error& error) {
+        EXPECT_EQ(error.field(), "cut plane");
+    }
+}
+
 TEST(Pipeline, DiagonallyTouchingPiecesStillGiveOneShellUnderTwentySix)
 {
     fp::Volume volume;
