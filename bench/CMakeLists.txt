@@ -2,6 +2,8 @@
 if(TARGET fetalprint_phantom)
   add_executable(fetalprint_bench_pipeline pipeline_bench.cpp)
   target_link_libraries(fetalprint_bench_pipeline PRIVATE fetalprint_core fetalprint_phantom benchmark::benchmark fetalprint_warnings)
+  add_executable(fetalprint_bench_print_preparation print_preparation_bench.cpp)
+  target_link_libraries(fetalprint_bench_print_preparation PRIVATE fetalprint_core fetalprint_phantom benchmark::benchmark fetalprint_warnings)
 endif()
 if(TARGET fetalprint_test_support)
   add_executable(fetalprint_bench_kretz kretz_reader_bench.cpp)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "core/error.h"
 #include "core/mesh/marching_tetrahedra.h"
@@ -251,6 +252,31 @@ TEST(PlaneCut, PhantomThroughTheFingersAndAFacePlane)
     const fp::PlaneCutResult face = fp::cutByPlane(print.mesh, {{75, 70, 75}, {0, -1, 0.15}});
     expectCleanCut(face);
     EXPECT_GT(face.base_area_mm2, 1000.0);
+}
+
+TEST(PlaneCut, PhantomUnderManyRandomPlanes)
+{
+    // Any plane through the model gives a clean one-piece result; the fixed seed makes the planes the same each run.
+    const fp::PrintMesh& print = phantomPrint();
+    std::mt19937_64 random(20261216);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    int cuts = 0, retried = 0;
+    for (int i = 0; i < 30; ++i) {
+        std::array<double, 3> point{}, normal{};
+        for (int k = 0; k < 3; ++k) {
+            const double lo = print.check.min[k], hi = print.check.max[k];
+            point[k] = 0.5 * (lo + hi) + 0.4 * (hi - lo) * unit(random);
+            normal[k] = unit(random);
+        }
+        if (i % 5 == 0) normal = {0, 0, i % 2 ? 1.0 : -1.0};  // grid-aligned planes too
+        const fp::PlaneCutResult cut = fp::cutByPlane(print.mesh, {point, normal});
+        SCOPED_TRACE("plane " + std::to_string(i));
+        expectCleanCut(cut);
+        ++cuts;
+        retried += cut.attempts > 1;
+    }
+    EXPECT_EQ(cuts, 30);
+    EXPECT_LE(retried, 3);  // the fallback is for rare degenerate sections, not the rule
 }
 
 }  // namespace
