@@ -21,6 +21,7 @@ add_executable(fetalprint_core_tests
   core/mesh/print_frame_test.cpp
   core/mesh/thin_parts_test.cpp
   core/mesh/print_summary_test.cpp
+  core/mesh/print_preparation_test.cpp
   core/io/stl_test.cpp
   core/pipeline_test.cpp
   core/io/atomic_file_test.cpp
