@@ -91,9 +91,9 @@ void printPreparation(const fp::PrintReport& print)
     for (size_t i = 0; i < print.thin_parts.size() && i < kShown; ++i) {
         const fp::ThinPart& p = print.thin_parts[i].part;
         const auto& s = print.thin_parts[i].scan_centroid_mm;
-        std::printf("warning: thin part, down to %.2f mm thick (under 0.8 mm), %.1f mm2 of surface, %.1f x %.1f x %.1f mm, "
-                    "at (%.1f, %.1f, %.1f) mm in the print, (%.1f, %.1f, %.1f) mm in the scan\n",
-                    p.min_thickness_mm, p.area_mm2, p.size_mm[0], p.size_mm[1], p.size_mm[2], p.centroid_mm[0],
+        std::printf("warning: thin part, %.2f mm thick (under 0.8 mm; thinnest %.2f), %.1f mm2 of surface, %.1f x %.1f x "
+                    "%.1f mm, at (%.1f, %.1f, %.1f) mm in the print, (%.1f, %.1f, %.1f) mm in the scan\n",
+                    p.median_thickness_mm, p.min_thickness_mm, p.area_mm2, p.size_mm[0], p.size_mm[1], p.size_mm[2], p.centroid_mm[0],
                     p.centroid_mm[1], p.centroid_mm[2], s[0], s[1], s[2]);
     }
     if (print.thin_parts.size() > kShown)

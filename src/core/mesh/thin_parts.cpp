@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <numeric>
 
 #include "core/parallel_for.h"
@@ -225,6 +226,7 @@ std::vector<ThinPart> findThinParts(const TriangleMesh& mesh, const ThinPartOpti
     std::vector<ThinPart> parts;
     std::vector<int64_t> part_of(n, -1);
     std::vector<std::array<double, 6>> bounds;
+    std::vector<std::vector<double>> thicknesses;
     for (uint32_t f = 0; f < n; ++f) {
         if (!(thickness[f] < options.min_thickness_mm)) continue;
         const uint32_t root = findRoot(parent, f);
@@ -233,7 +235,9 @@ std::vector<ThinPart> findThinParts(const TriangleMesh& mesh, const ThinPartOpti
             parts.push_back({});
             parts.back().min_thickness_mm = INFINITY;
             bounds.push_back({INFINITY, INFINITY, INFINITY, -INFINITY, -INFINITY, -INFINITY});
+            thicknesses.emplace_back();
         }
+        thicknesses[static_cast<size_t>(part_of[root])].push_back(thickness[f]);
         ThinPart& part = parts[static_cast<size_t>(part_of[root])];
         auto& box = bounds[static_cast<size_t>(part_of[root])];
         const auto& t = mesh.triangles[f];
@@ -260,6 +264,9 @@ std::vector<ThinPart> findThinParts(const TriangleMesh& mesh, const ThinPartOpti
             part.centroid_mm[k] /= part.area_mm2;
             part.size_mm[k] = bounds[i][3 + k] - bounds[i][k];
         }
+        std::vector<double>& values = thicknesses[i];
+        std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
+        part.median_thickness_mm = values[values.size() / 2];
         kept.push_back(part);
     }
     std::stable_sort(kept.begin(), kept.end(), [](const ThinPart& a, const ThinPart& b) { return a.area_mm2 > b.area_mm2; });

@@ -24,7 +24,8 @@ struct ThinPart {
     std::array<double, 3> centroid_mm{0, 0, 0};  ///< area-weighted centre of the thin surface, in the mesh's frame
     std::array<double, 3> size_mm{0, 0, 0};      ///< bounding-box extents of the thin surface
     double area_mm2 = 0.0;                       ///< thin surface area
-    double min_thickness_mm = 0.0;               ///< the thinnest ray thickness in the region
+    double min_thickness_mm = 0.0;               ///< the thinnest ray thickness in the region (grazing rays read low)
+    double median_thickness_mm = 0.0;            ///< the typical thickness: median over the region's triangles
     int64_t triangles = 0;
 };
 

@@ -40,6 +40,7 @@ TEST(ThinParts, AThinRingBesideABallIsFoundWhereItIs)
     EXPECT_NEAR(parts[0].size_mm[0], 8.5, 0.1);
     EXPECT_NEAR(parts[0].size_mm[2], 0.5, 0.05);
     EXPECT_NEAR(parts[0].min_thickness_mm, 0.5, 0.02);
+    EXPECT_NEAR(parts[0].median_thickness_mm, 0.5, 0.01);
     // At twice the limit's reach nothing changes for the ball; at a 0.4 mm limit the ring is thick enough.
     EXPECT_TRUE(fp::findThinParts(mesh, thinOptions(0.4, 0.5)).empty());
 }
