@@ -30,6 +30,24 @@ double parseNumber(const std::string& option, const std::string& text)
     return value;
 }
 
+// "PX,PY,PZ,NX,NY,NZ": a point and a non-zero normal, in mm.
+CutPlane parseCutPlane(const std::string& option, const std::string& text)
+{
+    std::array<double, 6> values{};
+    size_t start = 0;
+    for (size_t k = 0; k < values.size(); ++k) {
+        const size_t comma = text.find(',', start);
+        const bool last = k + 1 == values.size();
+        if ((comma == std::string::npos) != last)
+            throw UsageError(option + ": expected six numbers PX,PY,PZ,NX,NY,NZ, got \"" + text + "\"");
+        values[k] = parseNumber(option, text.substr(start, last ? std::string::npos : comma - start));
+        start = comma + 1;
+    }
+    if (values[3] == 0.0 && values[4] == 0.0 && values[5] == 0.0)
+        throw UsageError(option + ": the normal NX,NY,NZ must not be zero (it points to the side that is kept)");
+    return {{values[0], values[1], values[2]}, {values[3], values[4], values[5]}};
+}
+
 class ArgumentCursor {
 public:
     explicit ArgumentCursor(const std::vector<std::string>& args) : m_args(args) {}
@@ -55,6 +73,7 @@ const char* usageText()
            "                      [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM] [-o OUT.stl] [-q]\n"
            "                      [--backend auto|cpu|gpu] [--threads N] [--filter median3|median5|gaussian:SIGMA]\n"
            "                      [--frame N] [--average-frames K] [--max-triangles N | --no-decimate] [--max-error-mm E]\n"
+           "                      [--size-mm L] [--cut-plane PX,PY,PZ,NX,NY,NZ]\n"
            "       fetalprint-cli info INPUT [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM] [--frame N]\n"
            "\n"
            "convert  threshold the volume, keep the largest connected part (the fetus), fill enclosed cavities,\n"
@@ -74,6 +93,12 @@ const char* usageText()
            "         still closed and 2-manifold, no triangle flipped, at most --max-error-mm from the unsimplified\n"
            "         surface, default 0.05). --max-triangles N: at most N triangles (0 = never decimate);\n"
            "         --no-decimate: keep every triangle. When the error bound stops it first, it says so.\n"
+           "         --cut-plane: a flat base. Cuts the model by the plane through point P (mm, scan frame) with\n"
+           "         normal N, keeps the side N points to and caps the cut flat; where the cut severs pieces (a hand),\n"
+           "         keeps the largest. --size-mm: the longest side of the print in mm. With either, the file is in\n"
+           "         the printer's frame (base on z = 0 facing down, centred on x = y = 0); without, in the scan's.\n"
+           "         A print summary (size, volume, PLA), the overhang needing support and parts thinner than 0.8 mm\n"
+           "         at that size are reported.\n"
            "info     print dimensions, spacing, intensity mapping, histogram percentiles, suggested threshold.\n"
            "\n"
            "Inputs: .mha .mhd .nrrd .nhdr .nii .nii.gz .hdr/.img .vol (GE Kretz) .raw (needs --raw-dims),\n"
@@ -169,6 +194,12 @@ CliOptions parseCommandLine(const std::vector<std::string>& args)
             options.pipeline.max_decimation_error = parseNumber(arg, cursor.value(arg));
             if (options.pipeline.max_decimation_error < 0.001 || options.pipeline.max_decimation_error > 10.0)
                 throw UsageError("--max-error-mm: must be 0.001..10 mm");
+        } else if (arg == "--size-mm") {
+            const double size = parseNumber(arg, cursor.value(arg));
+            if (size < 1.0 || size > 2000.0) throw UsageError("--size-mm: must be 1..2000 mm");
+            options.pipeline.print_size_mm = size;
+        } else if (arg == "--cut-plane") {
+            options.pipeline.cut_plane = parseCutPlane(arg, cursor.value(arg));
         } else if (arg == "-q" || arg == "--quiet") {
             options.quiet = true;
         } else if (!arg.empty() && arg[0] == '-' && arg != "-") {

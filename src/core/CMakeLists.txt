@@ -12,6 +12,12 @@ add_library(fetalprint_core STATIC
   mesh/smoothing.cpp
   mesh/vertex_rings.cpp
   mesh/decimation.cpp
+  mesh/polygon_triangulation.cpp
+  mesh/plane_cut.cpp
+  mesh/print_frame.cpp
+  mesh/thin_parts.cpp
+  mesh/print_summary.cpp
+  mesh/print_preparation.cpp
   io/atomic_file.cpp
   io/stl.cpp
   io/threemf_writer.cpp

@@ -214,10 +214,19 @@ void finishPrintMesh(const PipelineOptions& options, const Progress& progress, P
     StageClock clock(result.timings);
     result.smoothing = smoothMesh(result.mesh, options.smoothing, progress);
     clock.finish(Stage::Smoothing);
+    PrintOptions print_options;
+    print_options.cut_plane = options.cut_plane;
+    print_options.size_mm = options.print_size_mm;
+    const std::optional<BaseReport> base = cutBase(result.mesh, print_options, progress);
+    if (base) clock.finish(Stage::Cut);
+    result.print = framePrint(result.mesh, print_options, base, progress);
+    if (result.print.frame.printer_frame) clock.finish(Stage::Frame);
     const int64_t target = decimationTarget(options.max_triangles);
     if (target > 0 && static_cast<int64_t>(result.mesh.triangles.size()) > target) {
         const DecimationOptions decimation{target, options.max_decimation_error, DecimationMethod::Quadric};
         result.mesh = decimateMesh(result.mesh, decimation, result.decimation, progress);
+        result.print.summary.triangles = static_cast<int64_t>(result.mesh.triangles.size());
+        result.print.summary.stl_bytes = stlFileBytes(result.print.summary.triangles);
         clock.finish(Stage::Decimate);
     }
     progress.report(Stage::Check, 0.0);

@@ -11,6 +11,7 @@
 #include "core/segmentation/connected_components.h"
 #include "core/mesh/decimation.h"
 #include "core/mesh/mesh_check.h"
+#include "core/mesh/print_preparation.h"
 #include "core/progress.h"
 #include "core/segmentation/threshold.h"
 #include "core/stage.h"
@@ -29,6 +30,8 @@ struct PipelineOptions {
     int64_t max_triangles = -1;
     /// Decimation error bound in the mesh's units (mm at print scale).
     double max_decimation_error = kDefaultDecimationErrorMm;
+    std::optional<CutPlane> cut_plane;    ///< flat base (scan mm frame; the normal's side is kept); empty = no cut
+    std::optional<double> print_size_mm;  ///< longest side at print size; with it or a cut: the printer's frame
 };
 
 /// True when a and b give the same print mask (threshold, connectivity, cavity fill, and every other option that
@@ -66,6 +69,7 @@ struct PrintMesh {
     SmoothingReport smoothing;
     DecimationReport decimation;  ///< input_triangles 0 when decimation did not run (under the target)
     MeshCheck check;    ///< of the in-memory indexed mesh
+    PrintReport print;  ///< base, frame, overhang, thin parts, summary (frame identity without cut or size)
     SurfaceReport surface;
     StageTimings timings;  ///< every stage this run went through, segmentation included when it ran
 };
@@ -86,7 +90,10 @@ SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions&
 PrintMesh meshPrintMask(const Volume& volume, const SegmentationResult& segmentation, const PipelineOptions& options,
                         const Progress& progress = {}, const SurfaceExtractor& extractor = {});
 
-/// Runs every stage from the volume to the checked mesh: segmentPrintMask(), then the mesh stages.
+/// Runs every stage from the volume to the checked mesh: segmentPrintMask(), then the mesh stages. With a cut
+/// plane or a print size, the mesh is cut, capped and moved into the printer's frame after smoothing, and
+/// decimated (at print scale) after that; a cut plane that misses the model or a print size that is not
+/// positive throws Error.
 /// Throws Error as segmentPrintMask() does, and for geometry a float32 STL cannot hold (a spacing that is not
 /// positive, coordinates beyond 1e6 mm, voxels too fine to keep apart where they lie); CancelledError if cancelled.
 PrintMesh buildPrintMesh(const Volume& volume, const PipelineOptions& options, const Progress& progress = {},
