@@ -4,11 +4,10 @@ set(FETALPRINT_TEST_DEFS
   FETALPRINT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
 add_library(fetalprint_test_support STATIC support/test_support.cpp support/mask_shapes.cpp support/compression.cpp support/kretz_writer.cpp
-  support/zip_writer.cpp support/dicom_writer.cpp support/blobby_mask.cpp support/mesh_distance.cpp)
+  support/zip_writer.cpp support/dicom_writer.cpp support/blobby_mask.cpp support/mesh_distance.cpp
+  support/mesh_shapes.cpp)
 target_link_libraries(fetalprint_test_support PUBLIC fetalprint_core PRIVATE GTest::gtest ZLIB::ZLIB PkgConfig::MINIZIP gdcmMSFF)
 target_include_directories(fetalprint_test_support SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
-add_library(fetalprint_test_support STATIC support/test_support.cpp support/mask_shapes.cpp support/compression.cpp support/kretz_writer.cpp support/mesh_shapes.cpp)
-target_link_libraries(fetalprint_test_support PUBLIC fetalprint_core PRIVATE GTest::gtest ZLIB::ZLIB)
 target_include_directories(fetalprint_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fetalprint_test_support PRIVATE ${FETALPRINT_TEST_DEFS})
 
@@ -62,9 +61,8 @@ add_executable(fetalprint_cli_tests cli/cli_options_test.cpp)
 target_link_libraries(fetalprint_cli_tests PRIVATE fetalprint_cli_options GTest::gtest_main fetalprint_warnings)
 gtest_discover_tests(fetalprint_cli_tests PROPERTIES LABELS core TIMEOUT 60 DISCOVERY_TIMEOUT 60)
 
-add_executable(fetalprint_e2e_tests e2e/cli_e2e_test.cpp e2e/phantom_e2e_test.cpp e2e/cancellation_test.cpp
-  e2e/dicom_e2e_test.cpp)
-add_executable(fetalprint_e2e_tests e2e/cli_e2e_test.cpp e2e/cli_print_e2e_test.cpp e2e/phantom_e2e_test.cpp e2e/cancellation_test.cpp)
+add_executable(fetalprint_e2e_tests e2e/cli_e2e_test.cpp e2e/cli_print_e2e_test.cpp e2e/phantom_e2e_test.cpp
+  e2e/cancellation_test.cpp e2e/dicom_e2e_test.cpp)
 target_link_libraries(fetalprint_e2e_tests PRIVATE fetalprint_core fetalprint_phantom fetalprint_test_support GTest::gtest_main fetalprint_warnings)
 target_compile_definitions(fetalprint_e2e_tests PRIVATE ${FETALPRINT_TEST_DEFS} FETALPRINT_CLI_PATH="$<TARGET_FILE:fetalprint-cli>")
 if(FETALPRINT_SANITIZE)

@@ -182,6 +182,8 @@ TEST(Pipeline, ExtractorReportsWhatRanAndUsesThePrecomputedHistogram)
     EXPECT_EQ(calls, 1);
     EXPECT_EQ(result.surface.extractor, "gpu");
     EXPECT_EQ(result.surface.renderer, "test");
+}
+
 TEST(Pipeline, DecimatesToMaxTrianglesBeforeTheCheckAndTimesIt)
 {
     fp::PipelineOptions options;
@@ -197,12 +199,14 @@ TEST(Pipeline, DecimatesToMaxTrianglesBeforeTheCheckAndTimesIt)
     EXPECT_EQ(half.check.triangle_count, static_cast<int64_t>(half.mesh.triangles.size()));  // checked after
     EXPECT_TRUE(half.check.printable()) << half.check.problems();
     const auto decimate = std::find_if(half.timings.begin(), half.timings.end(),
-                                       [](const fp::StageTiming& t) { return t.stage == "decimate"; });
+                                       [](const fp::StageTiming& t) { return t.stage == fp::Stage::Decimate; });
     ASSERT_NE(decimate, half.timings.end());
-    EXPECT_EQ(std::next(decimate)->stage, "check");
+    EXPECT_EQ(std::next(decimate)->stage, fp::Stage::Check);
     // The default (the 50 MB STL rule) leaves a mesh this small alone.
     options.max_triangles = -1;
     EXPECT_EQ(fp::buildPrintMesh(scene(), options).mesh.triangles.size(), full.mesh.triangles.size());
+}
+
 TEST(Pipeline, CutPlaneAndPrintSizePutTheMeshInThePrintersFrame)
 {
     fp::PipelineOptions options;
@@ -229,8 +233,8 @@ TEST(Pipeline, CutPlaneAndPrintSizePutTheMeshInThePrintersFrame)
     EXPECT_NEAR(cut.print.summary.volume_cm3, cut.check.volume_mm3 / 1000.0, 1e-6);
     bool saw_cut = false, saw_frame = false;
     for (const auto& t : cut.timings) {
-        saw_cut = saw_cut || t.stage == "cut";
-        saw_frame = saw_frame || t.stage == "frame";
+        saw_cut = saw_cut || t.stage == fp::Stage::Cut;
+        saw_frame = saw_frame || t.stage == fp::Stage::Frame;
     }
     EXPECT_TRUE(saw_cut);
     EXPECT_TRUE(saw_frame);
