@@ -12,6 +12,7 @@ add_executable(fetalprint_core_tests
   core/error_test.cpp
   core/segmentation/threshold_test.cpp
   core/segmentation/connected_components_test.cpp
+  core/segmentation/crop_mask_test.cpp
   core/mesh/tetrahedra_table_test.cpp
   core/mesh/marching_tetrahedra_test.cpp
   core/mesh/mesh_check_test.cpp

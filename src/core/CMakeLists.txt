@@ -5,6 +5,7 @@ add_library(fetalprint_core STATIC
   volume.cpp
   segmentation/threshold.cpp
   segmentation/connected_components.cpp
+  segmentation/crop_mask.cpp
   mesh/marching_tetrahedra.cpp
   mesh/mesh_check.cpp
   mesh/smoothing.cpp

@@ -143,6 +143,8 @@ SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions&
     SegmentationResult result;
     StageTimer timer(result.timings);
     checkShape(volume);
+    if (options.crop) validateCropBox(*options.crop, volume.dims);
+    for (const ScissorsCut& cut : options.scissors) validateScissorsCut(cut);
     if ((volume.dims[0] + 2) * (volume.dims[1] + 2) * (volume.dims[2] + 2) > int64_t{UINT32_MAX})
         throw Error("", "volume", "more than 4 billion voxels; crop or downsample the volume first");
     progress.report("threshold", 0.0);
@@ -163,6 +165,11 @@ SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions&
                         "; choose a lower threshold (the brightest voxel is " + std::to_string(brightest) + ")");
     if (result.threshold <= darkest) refuseWholeVolume(result.threshold, darkest, histogram, false);
     result.mask = thresholdVolume(volume, result.threshold, progress);
+    result.region_removed_voxels = applyCropMask(result.mask, options.crop, options.scissors, progress);
+    if (result.region_removed_voxels > 0 && !std::any_of(result.mask.data.begin(), result.mask.data.end(),
+                                                         [](uint8_t v) { return v != 0; }))
+        throw Error("", "crop", "nothing at or above the threshold " + std::to_string(result.threshold) +
+                                    " is left inside the crop box and scissors cuts; widen the box or undo a cut");
     timer.finish("threshold");
 
     result.components = keepLargestComponent(result.mask, options.connectivity, progress);

@@ -9,6 +9,7 @@
 
 #include "core/binary_mask.h"
 #include "core/segmentation/connected_components.h"
+#include "core/segmentation/crop_mask.h"
 #include "core/mesh/mesh_check.h"
 #include "core/progress.h"
 #include "core/mesh/smoothing.h"
@@ -22,6 +23,8 @@ struct PipelineOptions {
     Connectivity connectivity = Connectivity::Six;
     bool fill_cavities = true;
     SmoothingOptions smoothing = defaultSmoothing(SmoothingMethod::Laplacian);
+    std::optional<CropBox> crop;        ///< voxels outside it never print; empty = the whole volume
+    std::vector<ScissorsCut> scissors;  ///< applied with the crop, before the connected components
 };
 
 /// Extracts a surface from a mask in voxel-index coordinates with the contract of extractMarchingTetrahedra().
@@ -40,6 +43,7 @@ struct SegmentationResult {
     ComponentReport components;
     int64_t surface_split_voxels = 0;  ///< voxels dropped because 18/26-connected pieces touch only diagonally
     int64_t cavity_voxels_filled = 0;
+    int64_t region_removed_voxels = 0;  ///< voxels at or above the threshold removed by the crop box and scissors
     std::vector<StageTiming> timings;
 };
 
@@ -52,11 +56,12 @@ struct PrintMesh {
     std::vector<StageTiming> timings;  ///< all stages, segmentation included
 };
 
-/// Threshold, keep the largest component, fill cavities. For 18/26 connectivity the kept component is further
+/// Threshold, clear what the crop box and scissors cuts remove, keep the largest component, fill cavities. For 18/26 connectivity the kept component is further
 /// reduced to its largest piece under the surface's own connectivity, so the surface is exactly one shell.
 /// Throws Error (one line naming the field; see docs/bad_inputs.md) for a volume under 2 voxels along an axis,
 /// a blank, all-NaN or constant volume, a threshold above every voxel, and a threshold whose print would be the
-/// whole volume; CancelledError if cancelled.
+/// whole volume, a crop box or scissors cut that validateCropBox() or validateScissorsCut() refuses, and a crop and
+/// cuts that leave nothing at or above the threshold; CancelledError if cancelled.
 SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions& options, const Progress& progress = {});
 
 /// Runs every stage up to the checked mesh. extractor empty = the CPU reference; extractor_name is reported.

@@ -52,6 +52,55 @@ TEST(Pipeline, SegmentationKeepsTheFetusAndFillsItsCavity)
     EXPECT_EQ(result.mask.at(2, 0, 0), 0);     // speck discarded
 }
 
+TEST(Pipeline, CropBoxAppliesBeforeTheComponentsSoTheBoxedPiecePrints)
+{
+    fp::PipelineOptions options;
+    options.threshold = 100;
+    options.crop = fp::CropBox{{28, 0, 0}, {39, 12, 12}};  // around the maternal block only
+    const fp::SegmentationResult result = fp::segmentPrintMask(scene(), options);
+    EXPECT_EQ(result.components.kept_voxels, 8 * 6 * 6);
+    EXPECT_EQ(result.mask.at(34, 4, 4), 1);
+    EXPECT_EQ(result.mask.at(16, 18, 16), 0);
+    EXPECT_GT(result.region_removed_voxels, 4000);  // the ball and the specks
+}
+
+TEST(Pipeline, ScissorsCutAlongZRemovesHalfTheBallThroughTheDepth)
+{
+    fp::PipelineOptions options;
+    options.threshold = 100;
+    const fp::SegmentationResult whole = fp::segmentPrintMask(scene(), options);
+    options.scissors.push_back({2, {{-1, -1}, {16.5, -1}, {16.5, 40}, {-1, 40}}, true});  // x <= 16 removed
+    const fp::SegmentationResult cut = fp::segmentPrintMask(scene(), options);
+    for (int64_t z = 0; z < 32; ++z)
+        for (int64_t y = 0; y < 36; ++y)
+            for (int64_t x = 0; x <= 16; ++x) ASSERT_EQ(cut.mask.at(x, y, z), 0);
+    EXPECT_EQ(cut.mask.at(20, 18, 16), 1);
+    EXPECT_LT(cut.components.kept_voxels, whole.components.kept_voxels * 2 / 3);
+    EXPECT_EQ(cut.cavity_voxels_filled, 0);  // the cut opened the cavity
+}
+
+TEST(Pipeline, CropThatLeavesNothingIsAClearError)
+{
+    fp::PipelineOptions options;
+    options.threshold = 100;
+    options.crop = fp::CropBox{{36, 20, 20}, {39, 30, 30}};  // fluid only
+    try {
+        fp::segmentPrintMask(scene(), options);
+        FAIL() << "expected an error";
+    } catch (const fp::Error& e) {
+        EXPECT_EQ(e.field(), "crop");
+        EXPECT_NE(e.reason().find("nothing at or above the threshold 100"), std::string::npos) << e.what();
+    }
+    options.crop = fp::CropBox{{0, 0, 0}, {40, 35, 31}};
+    try {
+        fp::segmentPrintMask(scene(), options);
+        FAIL() << "expected an error";
+    } catch (const fp::Error& e) {
+        EXPECT_EQ(e.field(), "crop");
+        EXPECT_NE(e.reason().find("x indices are 0..39"), std::string::npos) << e.what();
+    }
+}
+
 TEST(Pipeline, SuggestedThresholdSeparatesFluidFromTissue)
 {
     const fp::SegmentationResult result = fp::segmentPrintMask(scene(), {});
