@@ -30,6 +30,27 @@ double parseNumber(const std::string& option, const std::string& text)
     return value;
 }
 
+// "X0,X1,Y0,Y1,Z0,Z1": inclusive voxel index ranges; checked against the volume's dimensions once it is read.
+CropBox parseCrop(const std::string& option, const std::string& text)
+{
+    std::vector<std::string> parts(1);
+    for (const char c : text) {
+        if (c == ',') parts.emplace_back();
+        else parts.back() += c;
+    }
+    if (parts.size() != 6)
+        throw UsageError(option + ": expected X0,X1,Y0,Y1,Z0,Z1 (six voxel indices), got \"" + text + "\"");
+    CropBox box;
+    for (int a = 0; a < 3; ++a) {
+        box.first[a] = parseInteger(option, parts[2 * a], 0, 1 << 20);
+        box.last[a] = parseInteger(option, parts[2 * a + 1], 0, 1 << 20);
+        if (box.first[a] > box.last[a])
+            throw UsageError(option + ": the " + std::string(1, static_cast<char>('x' + a)) + " range " +
+                             parts[2 * a] + ".." + parts[2 * a + 1] + " is reversed");
+    }
+    return box;
+}
+
 class ArgumentCursor {
 public:
     explicit ArgumentCursor(const std::vector<std::string>& args) : m_args(args) {}
@@ -53,7 +74,7 @@ const char* usageText()
     return "usage: fetalprint-cli convert INPUT [-t T|auto] [--connectivity 6|18|26] [--no-fill-cavities]\n"
            "                      [--smoothing laplacian|taubin|none] [--iterations N] [--lambda L] [--mu M]\n"
            "                      [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM] [-o OUT.stl] [-q]\n"
-           "                      [--backend auto|cpu|gpu]\n"
+           "                      [--backend auto|cpu|gpu] [--crop X0,X1,Y0,Y1,Z0,Z1]\n"
            "       fetalprint-cli info INPUT [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM]\n"
            "\n"
            "convert  threshold the volume, keep the largest connected part (the fetus), fill enclosed cavities,\n"
@@ -63,6 +84,8 @@ const char* usageText()
            "         --backend: where the surface is extracted. gpu: an OpenGL 4.3 compute shader on a headless\n"
            "         context (EGL on a GPU, else OSMesa on the CPU); auto (default): the GPU only when it is real\n"
            "         hardware; cpu: the CPU reference. All give identical meshes; any GPU failure falls back to the CPU.\n"
+           "         --crop: keep only the voxels with X0 <= x <= X1, Y0 <= y <= Y1, Z0 <= z <= Z1 (voxel indices,\n"
+           "         inclusive; see info for the dimensions), applied before the largest part is chosen.\n"
            "info     print dimensions, spacing, intensity mapping, histogram percentiles, suggested threshold.\n"
            "\n"
            "Inputs: .mha .mhd .nrrd .nhdr .nii .nii.gz .hdr/.img .vol (GE Kretz) .raw (needs --raw-dims).\n"
@@ -134,6 +157,8 @@ CliOptions parseCommandLine(const std::vector<std::string>& args)
             else if (v == "cpu") options.backend = SurfaceBackend::Cpu;
             else if (v == "gpu") options.backend = SurfaceBackend::Gpu;
             else throw UsageError("--backend: expected auto, cpu or gpu, got \"" + v + "\"");
+        } else if (arg == "--crop") {
+            options.pipeline.crop = parseCrop(arg, cursor.value(arg));
         } else if (arg == "-q" || arg == "--quiet") {
             options.quiet = true;
         } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
@@ -146,6 +171,7 @@ CliOptions parseCommandLine(const std::vector<std::string>& args)
     }
     if (options.input.empty()) throw UsageError("no INPUT volume given");
     if (options.command == Command::Info && options.output) throw UsageError("info does not write a file (-o)");
+    if (options.command == Command::Info && options.pipeline.crop) throw UsageError("--crop applies to convert only");
     SmoothingOptions& smoothing = options.pipeline.smoothing;
     if ((iterations || lambda || mu) && smoothing_set && smoothing.method == SmoothingMethod::None)
         throw UsageError("--iterations/--lambda/--mu given with --smoothing none");

@@ -156,6 +156,12 @@ int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress,
     if (seg.surface_split_voxels > 0)
         std::printf("note: %lld voxels touching the kept part only diagonally were dropped so the print is one piece\n",
                     static_cast<long long>(seg.surface_split_voxels));
+    if (const auto& crop = options.pipeline.crop)
+        std::printf("crop: x %lld..%lld, y %lld..%lld, z %lld..%lld; %lld voxels at or above the threshold cut away\n",
+                    static_cast<long long>(crop->first[0]), static_cast<long long>(crop->last[0]),
+                    static_cast<long long>(crop->first[1]), static_cast<long long>(crop->last[1]),
+                    static_cast<long long>(crop->first[2]), static_cast<long long>(crop->last[2]),
+                    static_cast<long long>(seg.region_removed_voxels));
     std::printf("cavities: %s\n", options.pipeline.fill_cavities
                                       ? (std::to_string(seg.cavity_voxels_filled) + " enclosed voxels filled").c_str()
                                       : "not filled (--no-fill-cavities)");

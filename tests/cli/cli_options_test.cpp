@@ -74,6 +74,34 @@ TEST(CliOptions, BadValuesAreUsageErrors)
         EXPECT_THROW(parseCommandLine(args), UsageError) << args.back();
 }
 
+TEST(CliOptions, CropTakesSixInclusiveVoxelIndices)
+{
+    EXPECT_FALSE(parseCommandLine({"convert", "a.mha"}).pipeline.crop.has_value());
+    const auto options = parseCommandLine({"convert", "a.mha", "--crop", "10,100,0,79,5,5"});
+    ASSERT_TRUE(options.pipeline.crop.has_value());
+    EXPECT_EQ(*options.pipeline.crop, (fp::CropBox{{10, 0, 5}, {100, 79, 5}}));
+}
+
+TEST(CliOptions, BadCropsAreUsageErrorsNamingTheProblem)
+{
+    auto message = [](const std::string& value) -> std::string {
+        try {
+            parseCommandLine({"convert", "a.mha", "--crop", value});
+        } catch (const UsageError& e) {
+            return e.what();
+        }
+        return "<no error>";
+    };
+    EXPECT_EQ(message("1,2,3,4,5"), "--crop: expected X0,X1,Y0,Y1,Z0,Z1 (six voxel indices), got \"1,2,3,4,5\"");
+    EXPECT_EQ(message("1,2,3,4,5,6,7"), "--crop: expected X0,X1,Y0,Y1,Z0,Z1 (six voxel indices), got \"1,2,3,4,5,6,7\"");
+    EXPECT_EQ(message("0,9,8,2,0,9"), "--crop: the y range 8..2 is reversed");
+    EXPECT_NE(message("0,9,-1,2,0,9").find("expected an integer 0..1048576, got \"-1\""), std::string::npos);
+    EXPECT_NE(message("0,9,,2,0,9").find("expected an integer"), std::string::npos);
+    EXPECT_NE(message("0,9,1.5,2,0,9").find("expected an integer"), std::string::npos);
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--crop"}), UsageError);
+    EXPECT_THROW(parseCommandLine({"info", "a.mha", "--crop", "0,1,0,1,0,1"}), UsageError);
+}
+
 TEST(CliOptions, BackendDefaultsToAutoAndParsesEachChoice)
 {
     EXPECT_EQ(parseCommandLine({"convert", "a.mha"}).backend, fp::cli::SurfaceBackend::Auto);

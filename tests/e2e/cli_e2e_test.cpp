@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <csignal>
@@ -172,6 +173,57 @@ void expectRefused(const RunResult& r, const std::filesystem::path& out, const s
     EXPECT_EQ(r.exit_code, 3) << r.output;
     EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
     EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+std::array<std::array<double, 2>, 3> boundsOf(const fp::TriangleMesh& mesh)
+{
+    std::array<std::array<double, 2>, 3> bounds;
+    for (auto& b : bounds) b = {1e30, -1e30};
+    for (const auto& v : mesh.vertices)
+        for (int a = 0; a < 3; ++a) bounds[a] = {std::min(bounds[a][0], double{v[a]}), std::max(bounds[a][1], double{v[a]})};
+    return bounds;
+}
+
+TEST(CliEndToEnd, CropKeepsThePrintInsideTheBoxAndStillOneShell)
+{
+    fp::test::TempDir dir;
+    const auto whole_out = dir / "whole.stl";
+    const auto cropped_out = dir / "cropped.stl";
+    ASSERT_EQ(run("convert " + quoted(sample()) + " -q -o " + quoted(whole_out)).exit_code, 0);
+    const RunResult r = run("convert " + quoted(sample()) + " --crop 10,117,16,111,24,100 -o " + quoted(cropped_out));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(std::regex_search(r.output, std::regex("crop: x 10\\.\\.117, y 16\\.\\.111, z 24\\.\\.100; [1-9][0-9]* voxels")))
+        << r.output;
+    const fp::TriangleMesh cropped = fp::readStl(cropped_out);
+    const fp::MeshCheck check = fp::checkMesh(fp::weldByPosition(cropped));
+    EXPECT_TRUE(check.printable()) << check.problems();
+    EXPECT_EQ(check.shell_count, 1);
+
+    // The sample's grid: identity direction, voxel i spans [i, i + 1] * spacing.
+    const fp::Volume volume = fp::readVolume(sample());
+    const std::array<int64_t, 3> first{10, 16, 24};
+    const std::array<int64_t, 3> last{117, 111, 100};
+    const auto inside = boundsOf(cropped);
+    const auto outside = boundsOf(fp::readStl(whole_out));
+    bool crop_cut_something = false;
+    for (int a = 0; a < 3; ++a) {
+        const double lo = volume.origin[a] + (static_cast<double>(first[a]) - 0.5) * volume.spacing[a];
+        const double hi = volume.origin[a] + (static_cast<double>(last[a]) + 0.5) * volume.spacing[a];
+        EXPECT_GE(inside[a][0], lo - 1e-3) << "axis " << a;
+        EXPECT_LE(inside[a][1], hi + 1e-3) << "axis " << a;
+        crop_cut_something |= outside[a][0] < lo - volume.spacing[a] || outside[a][1] > hi + volume.spacing[a];
+    }
+    EXPECT_TRUE(crop_cut_something) << "the uncropped print must reach beyond the box, or this test proves nothing";
+}
+
+TEST(CliEndToEnd, CropOutsideTheVolumeNamesTheAxisAndWritesNothing)
+{
+    fp::test::TempDir dir;
+    expectRefused(run("convert " + quoted(sample()) + " -q --crop 0,127,0,128,0,127 -o " + quoted(dir / "x.stl")),
+                  dir / "x.stl", "crop: the y range 0..128 reaches outside the volume, whose y indices are 0..127");
+    const RunResult usage = run("convert " + quoted(sample()) + " --crop 5,1,0,1,0,1");
+    EXPECT_EQ(usage.exit_code, 2) << usage.output;
+    EXPECT_NE(usage.output.find("--crop: the x range 5..1 is reversed"), std::string::npos) << usage.output;
 }
 
 TEST(CliEndToEnd, BlankVolumeSaysSoAndWritesNothing)
