@@ -95,7 +95,7 @@ if(TARGET fetalprint_app_lib)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
   set(FETALPRINT_APP_TEST_CLASSES
     BackgroundTaskTest ExportControllerTest ExportNamingTest HistogramWidgetTest MainWindowOpenTest
-    MeshViewTest SliceGeometryTest SliceViewTest)
+    MeshViewTest PrintPrepPanelTest PrintSizeTest RegionEditorTest SliceGeometryTest SliceRegionToolTest SliceViewTest)
   add_executable(fetalprint_app_tests
     app/app_test_main.cpp
     app/app_test_support.cpp
@@ -105,7 +105,11 @@ if(TARGET fetalprint_app_lib)
     app/histogram_widget_test.cpp
     app/main_window_open_test.cpp
     app/mesh_view_test.cpp
+    app/print_prep_panel_test.cpp
+    app/print_size_test.cpp
+    app/region_editor_test.cpp
     app/slice_geometry_test.cpp
+    app/slice_region_tool_test.cpp
     app/slice_view_test.cpp
   )
   set_target_properties(fetalprint_app_tests PROPERTIES AUTOMOC ON)

@@ -13,9 +13,13 @@ add_library(fetalprint_app_lib STATIC
   mesh_view.cpp
   placeholder_label.cpp
   print_mask_preview.cpp
+  print_prep_panel.cpp
+  print_size.cpp
+  region_editor.cpp
   scan_document.cpp
   screenshot_tour.cpp
   slice_geometry.cpp
+  slice_region_tool.cpp
   slice_view.cpp
   stage_progress_widget.cpp
   surface_extractor_factory.cpp

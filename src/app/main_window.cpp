@@ -8,6 +8,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QMenuBar>
 #include <QMimeData>
 #include <QProgressBar>
 #include <QStatusBar>
@@ -15,6 +16,8 @@
 #include "app/export_controller.h"
 #include "app/export_naming.h"
 #include "app/print_mask_preview.h"
+#include "app/print_prep_panel.h"
+#include "app/region_editor.h"
 #include "app/user_dialogs.h"
 #include "app/volume_textures.h"
 #include "core/io/volume_reader.h"
@@ -56,6 +59,7 @@ MainWindow::MainWindow(QWidget* parent)
     setUpSidePanel();
     setUpStatusBar();
     setUpMenus();
+    setUpPrintPreparation();
     onVolumeChanged();
     updateBusy();
 }
@@ -193,6 +197,29 @@ void MainWindow::setUpMenus()
         updateBusy();
         if (!m_queued_path.isEmpty()) openFile(std::exchange(m_queued_path, QString()));
     });
+}
+
+// The crop box and scissors: the panel under the surface settings, the views' overlay, Edit → Undo / Redo.
+void MainWindow::setUpPrintPreparation()
+{
+    m_region_editor = new RegionEditor(m_document, this);
+    m_prep_panel = new PrintPrepPanel(m_region_editor, this);
+    QWidget* anchor = m_ui->surfaceGroup;
+    if (auto* box = qobject_cast<QBoxLayout*>(anchor->parentWidget()->layout()))
+        box->insertWidget(box->indexOf(anchor) + 1, m_prep_panel);
+    else
+        anchor->parentWidget()->layout()->addWidget(m_prep_panel);
+    for (SliceAxis a : {SliceAxis::Axial, SliceAxis::Coronal, SliceAxis::Sagittal})
+        sliceView(a)->setRegionEditor(m_region_editor);
+    auto* edit = new QMenu(tr("&Edit"), this);
+    edit->setObjectName(QStringLiteral("editMenu"));
+    QAction* undo = m_region_editor->undoStack()->createUndoAction(edit, tr("&Undo"));
+    undo->setShortcuts(QKeySequence::Undo);
+    QAction* redo = m_region_editor->undoStack()->createRedoAction(edit, tr("&Redo"));
+    redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    edit->addAction(undo);
+    edit->addAction(redo);
+    menuBar()->insertMenu(m_ui->viewMenu->menuAction(), edit);
 }
 
 void MainWindow::showMessage(const QString& text)

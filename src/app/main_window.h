@@ -24,6 +24,8 @@ class ExportController;
 struct ExportOutcome;
 class MeshView;
 class PrintMaskPreview;
+class PrintPrepPanel;
+class RegionEditor;
 class SliceView;
 class UserDialogs;
 class VolumeTextures;
@@ -47,6 +49,8 @@ public:
     MeshView* meshView() const;
     ExportController* exporter() const { return m_exporter; }
     PrintMaskPreview* printMaskPreview() const { return m_preview; }
+    RegionEditor* regionEditor() const { return m_region_editor; }
+    PrintPrepPanel* printPrepPanel() const { return m_prep_panel; }
     const VolumeTextures& textures() const { return *m_textures; }
     bool loading() const { return m_load_task->running(); }
 
@@ -68,6 +72,7 @@ private:
     void setUpSidePanel();
     void setUpStatusBar();
     void setUpMenus();
+    void setUpPrintPreparation();
     /// The status bar's message (right side; the left shows the voxel under the mouse).
     void showMessage(const QString& text);
     void chooseFile();
@@ -97,6 +102,8 @@ private:
     QLabel* m_message_label = nullptr;
     QString m_message;
     QProgressBar* m_load_progress = nullptr;
+    RegionEditor* m_region_editor = nullptr;
+    PrintPrepPanel* m_prep_panel = nullptr;
 };
 
 }  // namespace fp::app

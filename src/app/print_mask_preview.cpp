@@ -15,6 +15,9 @@ QString describe(const PrintMaskSummary& s, const fp::Volume& volume)
                                        .arg(others)
                                        .arg(others == 1 ? QObject::tr("piece") : QObject::tr("pieces"))
                                        .arg(s.discarded_voxels * voxel_mm3 / 1000.0, 0, 'f', 1);
+    if (s.region_removed_voxels > 0)
+        text += QLatin1Char(' ') + QObject::tr("The crop box and scissors cut away %1 cm³.")
+                                       .arg(s.region_removed_voxels * voxel_mm3 / 1000.0, 0, 'f', 1);
     return text;
 }
 
@@ -39,6 +42,7 @@ PrintMaskPreview::PrintMaskPreview(ScanDocument* document, QObject* parent)
     connect(&m_task, &BackgroundTask::ended, this, &PrintMaskPreview::onEnded);
     connect(document, &ScanDocument::volumeChanged, this, &PrintMaskPreview::schedule);
     connect(document, &ScanDocument::thresholdChanged, this, &PrintMaskPreview::schedule);
+    connect(document, &ScanDocument::regionChanged, this, &PrintMaskPreview::schedule);
     connect(document, &ScanDocument::optionsChanged, this, [this] {
         if (!m_document->printMask()) schedule();  // smoothing changes do not drop the mask
     });
@@ -67,6 +71,7 @@ void PrintMaskPreview::startNow()
     result->volume = m_document->volume();
     result->summary.volume_generation = m_document->volumeGeneration();
     result->summary.connectivity = options.connectivity;
+    result->summary.region_generation = m_document->regionGeneration();
     m_result = result;
     m_task.start([result, options](const fp::Progress& progress) {
         fp::SegmentationResult segmentation = fp::segmentPrintMask(*result->volume, options, progress);
@@ -75,6 +80,7 @@ void PrintMaskPreview::startNow()
         result->summary.component_count = segmentation.components.component_count;
         result->summary.discarded_voxels = segmentation.components.discarded_voxels;
         result->summary.cavity_voxels_filled = segmentation.cavity_voxels_filled;
+        result->summary.region_removed_voxels = segmentation.region_removed_voxels;
         result->mask = std::make_shared<fp::BinaryMask>(std::move(segmentation.mask));
     });
 }

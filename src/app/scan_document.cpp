@@ -28,11 +28,15 @@ void ScanDocument::setVolume(const QString& path, std::shared_ptr<const fp::Volu
     m_suggested_threshold = fp::suggestThreshold(m_histogram);
     m_threshold = m_suggested_threshold;
     for (int a = 0; a < 3; ++a) m_cursor[a] = static_cast<int>(m_volume->dims[a] / 2);
+    m_options.crop.reset();
+    m_options.scissors.clear();
+    ++m_region_generation;
     dropPrintMask();
     m_mesh.reset();
     emit volumeChanged();
     emit thresholdChanged(m_threshold);
     emit cursorChanged(m_cursor);
+    emit regionChanged();
     emit printMaskChanged();
     emit meshChanged();
 }
@@ -83,10 +87,50 @@ void ScanDocument::setSlice(SliceAxis axis, int index)
     setCursor(cursor);
 }
 
+std::optional<fp::CropBox> ScanDocument::clampedCrop(std::optional<fp::CropBox> crop, const std::array<int64_t, 3>& dims)
+{
+    if (!crop) return crop;
+    for (int a = 0; a < 3; ++a) {
+        crop->first[a] = std::clamp<int64_t>(crop->first[a], 0, dims[a] - 1);
+        crop->last[a] = std::clamp<int64_t>(crop->last[a], crop->first[a], dims[a] - 1);
+    }
+    if (crop->isWhole(dims)) crop.reset();
+    return crop;
+}
+
+void ScanDocument::setCrop(std::optional<fp::CropBox> crop)
+{
+    if (!m_volume) return;
+    crop = clampedCrop(crop, m_volume->dims);
+    if (crop == m_options.crop) return;
+    m_options.crop = crop;
+    ++m_region_generation;
+    dropPrintMask();
+    emit regionChanged();
+    emit printMaskChanged();
+}
+
+void ScanDocument::setScissors(std::vector<fp::ScissorsCut> scissors)
+{
+    if (!m_volume || scissors == m_options.scissors) return;
+    m_options.scissors = std::move(scissors);
+    ++m_region_generation;
+    dropPrintMask();
+    emit regionChanged();
+    emit printMaskChanged();
+}
+
+void ScanDocument::setPrintSize(const PrintSize& size)
+{
+    if (size == m_print_size) return;
+    m_print_size = size;
+    emit printSizeChanged();
+}
+
 void ScanDocument::setPrintMask(std::shared_ptr<const fp::BinaryMask> mask, const PrintMaskSummary& summary)
 {
     if (!m_volume || summary.volume_generation != m_volume_generation || summary.threshold != m_threshold ||
-        summary.connectivity != m_options.connectivity)
+        summary.connectivity != m_options.connectivity || summary.region_generation != m_region_generation)
         return;
     if (!mask || mask->dims != m_volume->dims) return;
     m_print_mask = std::move(mask);

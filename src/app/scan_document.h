@@ -7,7 +7,10 @@
 
 #include <array>
 #include <memory>
+#include <optional>
+#include <vector>
 
+#include "app/print_size.h"
 #include "core/binary_mask.h"
 #include "core/pipeline.h"
 #include "core/segmentation/threshold.h"
@@ -32,6 +35,8 @@ struct PrintMaskSummary {
     int64_t component_count = 0;
     int64_t discarded_voxels = 0;
     int64_t cavity_voxels_filled = 0;
+    quint64 region_generation = 0;  ///< ScanDocument::regionGeneration() of the crop and cuts it honours
+    int64_t region_removed_voxels = 0;  ///< voxels at or above the threshold the crop and cuts removed
 };
 
 class ScanDocument : public QObject {
@@ -53,6 +58,17 @@ public:
     fp::SmoothingOptions smoothing() const { return m_options.smoothing; }
     /// The options an export runs with: the current threshold, connectivity and smoothing.
     fp::PipelineOptions pipelineOptions() const;
+
+    /// The crop box (empty: the whole volume) and the scissors cuts, applied before the largest piece is chosen.
+    const std::optional<fp::CropBox>& crop() const { return m_options.crop; }
+    const std::vector<fp::ScissorsCut>& scissors() const { return m_options.scissors; }
+    /// The box clamped into a grid (each range at least one voxel); one covering the whole grid becomes none.
+    static std::optional<fp::CropBox> clampedCrop(std::optional<fp::CropBox> crop, const std::array<int64_t, 3>& dims);
+    /// Increases with every change of the crop box or the cuts.
+    quint64 regionGeneration() const { return m_region_generation; }
+
+    /// The size the model prints at (kept when another scan is opened).
+    const PrintSize& printSize() const { return m_print_size; }
 
     /// The voxel the three views meet at; each view shows the slice through it.
     Voxel cursor() const { return m_cursor; }
@@ -78,6 +94,11 @@ public slots:
     /// Clamped into the volume; ignored without one.
     void setCursor(const Voxel& cursor);
     void setSlice(SliceAxis axis, int index);
+    /// Stored clampedCrop(crop). Ignored without a volume.
+    void setCrop(std::optional<fp::CropBox> crop);
+    /// Precondition: every cut passes fp::validateScissorsCut(). Ignored without a volume.
+    void setScissors(std::vector<fp::ScissorsCut> scissors);
+    void setPrintSize(const PrintSize& size);
     /// Installs the print mask computed for summary's inputs; ignored if the volume, threshold or connectivity
     /// has changed since.
     void setPrintMask(std::shared_ptr<const fp::BinaryMask> mask, const PrintMaskSummary& summary);
@@ -89,6 +110,9 @@ signals:
     /// Connectivity or smoothing changed.
     void optionsChanged();
     void cursorChanged(const fp::app::Voxel& cursor);
+    /// The crop box or the scissors cuts changed (the print mask is dropped and recomputed).
+    void regionChanged();
+    void printSizeChanged();
     /// The print mask was installed or dropped (printMask() may now be null).
     void printMaskChanged();
     void meshChanged();
@@ -104,6 +128,8 @@ private:
     int m_threshold = 128;
     fp::PipelineOptions m_options;
     Voxel m_cursor{0, 0, 0};
+    quint64 m_region_generation = 0;
+    PrintSize m_print_size;
     std::shared_ptr<const fp::BinaryMask> m_print_mask;
     quint64 m_print_mask_generation = 0;
     PrintMaskSummary m_print_mask_summary;

@@ -3,6 +3,7 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLShaderProgram>
+#include <QPainter>
 #include <QLabel>
 #include <QResizeEvent>
 #include <QWheelEvent>
@@ -11,6 +12,7 @@
 #include <cmath>
 
 #include "app/placeholder_label.h"
+#include "app/region_editor.h"
 #include "app/volume_textures.h"
 
 namespace fp::app {
@@ -55,6 +57,18 @@ void SliceView::setDocument(ScanDocument* document, std::shared_ptr<VolumeTextur
     connect(document, &ScanDocument::thresholdChanged, this, repaint);
     connect(document, &ScanDocument::cursorChanged, this, repaint);
     connect(document, &ScanDocument::printMaskChanged, this, repaint);
+}
+
+void SliceView::setRegionEditor(RegionEditor* editor)
+{
+    Q_ASSERT(m_document && editor);
+    m_region_tool.setEditor(editor);
+    connect(m_document, &ScanDocument::regionChanged, this, [this] { update(); });
+    connect(editor, &RegionEditor::toolChanged, this, [this](RegionEditor::Tool tool) {
+        if (tool == RegionEditor::Tool::Scissors) setCursor(Qt::CrossCursor);
+        else unsetCursor();
+        update();
+    });
 }
 
 void SliceView::setAxis(SliceAxis axis)
@@ -144,7 +158,10 @@ void SliceView::paintGL()
     }
     m_textures->sync(*this);
     showPlaceholder(m_textures->error());
-    if (m_textures->error().isEmpty()) drawSlice();
+    if (!m_textures->error().isEmpty()) return;
+    drawSlice();
+    QPainter painter(this);
+    m_region_tool.paint(painter);
 }
 
 void SliceView::drawSlice()
@@ -231,6 +248,10 @@ void SliceView::wheelEvent(QWheelEvent* event)
 
 void SliceView::keyPressEvent(QKeyEvent* event)
 {
+    if (m_region_tool.keyPress(event)) {
+        event->accept();
+        return;
+    }
     const int step = (event->modifiers() & Qt::ShiftModifier) ? 10 : 1;
     const QPointF centre(width() / 2.0, height() / 2.0);
     switch (event->key()) {
@@ -253,6 +274,10 @@ void SliceView::keyPressEvent(QKeyEvent* event)
 void SliceView::mousePressEvent(QMouseEvent* event)
 {
     m_last_mouse = event->position();
+    if (m_region_tool.mousePress(event)) {
+        event->accept();
+        return;
+    }
     if (event->button() == Qt::LeftButton) {
         m_drag = Drag::Cursor;
         moveCursorTo(event->position());
@@ -266,9 +291,10 @@ void SliceView::mousePressEvent(QMouseEvent* event)
 void SliceView::mouseMoveEvent(QMouseEvent* event)
 {
     const QPointF pos = event->position();
-    if (m_drag == Drag::Cursor) {
+    const bool used = m_region_tool.mouseMove(event);
+    if (!used && m_drag == Drag::Cursor) {
         moveCursorTo(pos);
-    } else if (m_drag == Drag::Pan) {
+    } else if (!used && m_drag == Drag::Pan) {
         const double s = sliceGeometry().pixelsPerMm();
         setPan(m_pan_mm + (pos - m_last_mouse) / s);
     }
@@ -279,9 +305,19 @@ void SliceView::mouseMoveEvent(QMouseEvent* event)
 
 void SliceView::mouseReleaseEvent(QMouseEvent* event)
 {
+    if (m_region_tool.mouseRelease(event)) {
+        event->accept();
+        return;
+    }
     if (m_drag == Drag::Pan) unsetCursor();
     m_drag = Drag::None;
     event->accept();
+}
+
+void SliceView::mouseDoubleClickEvent(QMouseEvent* event)
+{
+    if (m_region_tool.mouseDoubleClick(event)) event->accept();
+    else QOpenGLWidget::mouseDoubleClickEvent(event);
 }
 
 void SliceView::leaveEvent(QEvent* event)

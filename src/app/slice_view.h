@@ -12,12 +12,14 @@
 
 #include "app/scan_document.h"
 #include "app/slice_geometry.h"
+#include "app/slice_region_tool.h"
 
 class QLabel;
 class QOpenGLShaderProgram;
 
 namespace fp::app {
 
+class RegionEditor;
 class VolumeTextures;
 
 /// The identity colour of each view: its title bar and the crosshair line that marks its slice elsewhere.
@@ -33,6 +35,10 @@ public:
 
     /// Connects the view to the document and the shared textures. Call once, before the view is shown.
     void setDocument(ScanDocument* document, std::shared_ptr<VolumeTextures> textures);
+    /// Shows the crop box and scissors cuts and lets the mouse edit them (see SliceRegionTool).
+    void setRegionEditor(RegionEditor* editor);
+    ScanDocument* document() const { return m_document; }
+    const SliceRegionTool& regionTool() const { return m_region_tool; }
     void setAxis(SliceAxis axis);
     SliceAxis axis() const { return m_axis; }
 
@@ -60,6 +66,7 @@ protected:
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
     void leaveEvent(QEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
 
@@ -86,6 +93,7 @@ private:
     Drag m_drag = Drag::None;
     QPointF m_last_mouse;
     int m_wheel_remainder = 0;  // eighths of a degree not yet turned into a slice step
+    SliceRegionTool m_region_tool{*this};
 };
 
 }  // namespace fp::app

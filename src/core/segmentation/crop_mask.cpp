@@ -190,4 +190,23 @@ int64_t applyCropMask(BinaryMask& mask, const std::optional<CropBox>& crop, cons
     return total;
 }
 
+std::optional<CropBox> maskBoundingBox(const BinaryMask& mask)
+{
+    std::optional<CropBox> box;
+    const int64_t nx = mask.dims[0];
+    for (int64_t z = 0; z < mask.dims[2]; ++z)
+        for (int64_t y = 0; y < mask.dims[1]; ++y) {
+            const uint8_t* row = mask.data.data() + mask.index(0, y, z);
+            const uint8_t* first = std::find(row, row + nx, uint8_t{1});
+            if (first == row + nx) continue;
+            const int64_t x0 = first - row;
+            int64_t x1 = nx - 1;
+            while (row[x1] == 0) --x1;
+            if (!box) box = CropBox{{x0, y, z}, {x1, y, z}};
+            box->first = {std::min(box->first[0], x0), std::min(box->first[1], y), box->first[2]};
+            box->last = {std::max(box->last[0], x1), std::max(box->last[1], y), z};
+        }
+    return box;
+}
+
 }  // namespace fp

@@ -64,4 +64,7 @@ std::vector<uint8_t> fillPolygon(const std::vector<std::array<double, 2>>& polyg
 int64_t applyCropMask(BinaryMask& mask, const std::optional<CropBox>& crop, const std::vector<ScissorsCut>& scissors,
                       const Progress& progress = {});
 
+/// The smallest crop box that keeps every set voxel of the mask; none when no voxel is set.
+std::optional<CropBox> maskBoundingBox(const BinaryMask& mask);
+
 }  // namespace fp

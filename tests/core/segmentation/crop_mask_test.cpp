@@ -201,6 +201,34 @@ TEST(CropMask, BadPolygonsAreRefused)
     EXPECT_EQ(errorOf(std::nullopt, {{1, triangle, false}}), "<no error>");
 }
 
+TEST(CropMask, BoundingBoxIsTheTightestBoxAroundTheSetVoxels)
+{
+    std::mt19937 rng(9);
+    for (int trial = 0; trial < 20; ++trial) {
+        fp::BinaryMask mask({9, 7, 8});
+        std::uniform_int_distribution<int> count(0, 6);
+        const int n = count(rng);
+        fp::CropBox expected{{99, 99, 99}, {-1, -1, -1}};
+        for (int i = 0; i < n; ++i) {
+            const std::array<int64_t, 3> v{std::uniform_int_distribution<int64_t>(0, 8)(rng),
+                                           std::uniform_int_distribution<int64_t>(0, 6)(rng),
+                                           std::uniform_int_distribution<int64_t>(0, 7)(rng)};
+            mask.set(v[0], v[1], v[2], 1);
+            for (int a = 0; a < 3; ++a) {
+                expected.first[a] = std::min(expected.first[a], v[a]);
+                expected.last[a] = std::max(expected.last[a], v[a]);
+            }
+        }
+        const std::optional<fp::CropBox> box = fp::maskBoundingBox(mask);
+        if (n == 0) {
+            EXPECT_FALSE(box.has_value());
+        } else {
+            ASSERT_TRUE(box.has_value());
+            EXPECT_EQ(*box, expected) << "trial " << trial;
+        }
+    }
+}
+
 TEST(CropMask, CutPlaneAxesAreTheOtherTwoInOrder)
 {
     EXPECT_EQ(fp::cutPlaneAxes(0), (std::array<int, 2>{1, 2}));
