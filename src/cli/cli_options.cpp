@@ -48,6 +48,27 @@ CutPlane parseCutPlane(const std::string& option, const std::string& text)
     return {{values[0], values[1], values[2]}, {values[3], values[4], values[5]}};
 }
 
+// "X0,X1,Y0,Y1,Z0,Z1": inclusive voxel index ranges; checked against the volume's dimensions once it is read.
+CropBox parseCrop(const std::string& option, const std::string& text)
+{
+    std::vector<std::string> parts(1);
+    for (const char c : text) {
+        if (c == ',') parts.emplace_back();
+        else parts.back() += c;
+    }
+    if (parts.size() != 6)
+        throw UsageError(option + ": expected X0,X1,Y0,Y1,Z0,Z1 (six voxel indices), got \"" + text + "\"");
+    CropBox box;
+    for (int a = 0; a < 3; ++a) {
+        box.first[a] = parseInteger(option, parts[2 * a], 0, 1 << 20);
+        box.last[a] = parseInteger(option, parts[2 * a + 1], 0, 1 << 20);
+        if (box.first[a] > box.last[a])
+            throw UsageError(option + ": the " + std::string(1, static_cast<char>('x' + a)) + " range " +
+                             parts[2 * a] + ".." + parts[2 * a + 1] + " is reversed");
+    }
+    return box;
+}
+
 class ArgumentCursor {
 public:
     explicit ArgumentCursor(const std::vector<std::string>& args) : m_args(args) {}
@@ -74,6 +95,7 @@ const char* usageText()
            "                      [--backend auto|cpu|gpu] [--threads N] [--filter median3|median5|gaussian:SIGMA]\n"
            "                      [--frame N] [--average-frames K] [--max-triangles N | --no-decimate] [--max-error-mm E]\n"
            "                      [--size-mm L] [--cut-plane PX,PY,PZ,NX,NY,NZ]\n"
+           "                      [--crop X0,X1,Y0,Y1,Z0,Z1]\n"
            "       fetalprint-cli info INPUT [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM] [--frame N]\n"
            "\n"
            "convert  threshold the volume, keep the largest connected part (the fetus), fill enclosed cavities,\n"
@@ -99,6 +121,8 @@ const char* usageText()
            "         the printer's frame (base on z = 0 facing down, centred on x = y = 0); without, in the scan's.\n"
            "         A print summary (size, volume, PLA), the overhang needing support and parts thinner than 0.8 mm\n"
            "         at that size are reported.\n"
+           "         --crop: keep only the voxels with X0 <= x <= X1, Y0 <= y <= Y1, Z0 <= z <= Z1 (voxel indices,\n"
+           "         inclusive; see info for the dimensions), applied before the largest part is chosen.\n"
            "info     print dimensions, spacing, intensity mapping, histogram percentiles, suggested threshold.\n"
            "\n"
            "Inputs: .mha .mhd .nrrd .nhdr .nii .nii.gz .hdr/.img .vol (GE Kretz) .raw (needs --raw-dims),\n"
@@ -200,6 +224,8 @@ CliOptions parseCommandLine(const std::vector<std::string>& args)
             options.pipeline.print_size_mm = size;
         } else if (arg == "--cut-plane") {
             options.pipeline.cut_plane = parseCutPlane(arg, cursor.value(arg));
+        } else if (arg == "--crop") {
+            options.pipeline.crop = parseCrop(arg, cursor.value(arg));
         } else if (arg == "-q" || arg == "--quiet") {
             options.quiet = true;
         } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
@@ -212,6 +238,7 @@ CliOptions parseCommandLine(const std::vector<std::string>& args)
     }
     if (options.input.empty()) throw UsageError("no INPUT volume given");
     if (options.command == Command::Info && options.output) throw UsageError("info does not write a file (-o)");
+    if (options.command == Command::Info && options.pipeline.crop) throw UsageError("--crop applies to convert only");
     SmoothingOptions& smoothing = options.pipeline.smoothing;
     if ((iterations || lambda || mu) && smoothing_set && smoothing.method == SmoothingMethod::None)
         throw UsageError("--iterations/--lambda/--mu given with --smoothing none");
