@@ -152,12 +152,12 @@ void BM_WholePipeline(benchmark::State& state)
 constexpr auto kLaplacian = static_cast<int64_t>(fp::SmoothingMethod::Laplacian);
 constexpr auto kTaubin = static_cast<int64_t>(fp::SmoothingMethod::Taubin);
 
-BENCHMARK(BM_ReadMetaImage)->Args({300, 0})->Args({300, 1})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Threshold)->Arg(128)->Arg(300)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Components)->Args({128, 0})->Args({300, 0})->Args({300, 32})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FillCavities)->Arg(300)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SegmentLargestComponent)->Args({300, 0})->Args({300, 32})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MarchingTetrahedra)->Arg(128)->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadMetaImage)->Args({300, 0})->Args({300, 1})->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Threshold)->Arg(128)->Arg(300)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Components)->Args({128, 0})->Args({300, 0})->Args({300, 32})->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FillCavities)->Arg(300)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SegmentLargestComponent)->Args({300, 0})->Args({300, 32})->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MarchingTetrahedra)->Arg(128)->Arg(300)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Smoothing)->Args({300, kLaplacian})->Args({300, kTaubin})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MeshCheck)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ExportVerified)->Arg(300)->Unit(benchmark::kMillisecond);

@@ -302,12 +302,18 @@ TriangleMesh extractMarchingTetrahedra(const BinaryMask& mask, const Progress& p
 
 void transformToPhysical(TriangleMesh& mesh, const Volume& geometry)
 {
-    for (auto& v : mesh.vertices) {
-        const auto p = geometry.toPhysical(v[0], v[1], v[2]);
-        v = {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])};
-    }
-    if (geometry.mirrored())
-        for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
+    const bool mirrored = geometry.mirrored();
+    parallelFor(static_cast<int64_t>(mesh.vertices.size()), [&](int64_t begin, int64_t end) {
+        for (int64_t i = begin; i < end; ++i) {
+            auto& v = mesh.vertices[static_cast<size_t>(i)];
+            const auto p = geometry.toPhysical(v[0], v[1], v[2]);
+            v = {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])};
+        }
+    }, int64_t{1} << 16);
+    if (mirrored)
+        parallelFor(static_cast<int64_t>(mesh.triangles.size()), [&](int64_t begin, int64_t end) {
+            for (int64_t i = begin; i < end; ++i) std::swap(mesh.triangles[static_cast<size_t>(i)][1], mesh.triangles[static_cast<size_t>(i)][2]);
+        }, int64_t{1} << 16);
 }
 
 }  // namespace fp
