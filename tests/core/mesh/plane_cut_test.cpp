@@ -193,17 +193,27 @@ TEST(PlaneCut, HonoursCancellation)
     EXPECT_THROW(fp::cutByPlane(sphere, {{0, 0, 0}, {0, 0, 1}}, fp::Progress{nullptr, &cancel}), fp::CancelledError);
 }
 
-// The phantom's print mesh, 128³ (1.17 mm voxels), as the pipeline makes it.
-const fp::PrintMesh& phantomPrint()
+// The phantom's print mask and mesh, 128³ (1.17 mm voxels), as the pipeline makes them.
+struct PhantomPrint {
+    fp::SegmentationResult segmentation;
+    fp::PrintMesh print;
+};
+
+const PhantomPrint& phantomPrintAndMask()
 {
-    static const fp::PrintMesh print = [] {
+    static const PhantomPrint made = [] {
         const fp::Phantom phantom = fp::makeFetalPhantom({128, 1});
         fp::PipelineOptions options;
         options.threshold = phantom.suggested_threshold;
-        return fp::buildPrintMesh(phantom.volume, options);
+        PhantomPrint result;
+        result.segmentation = fp::segmentPrintMask(phantom.volume, options);
+        result.print = fp::meshPrintMask(phantom.volume, result.segmentation, options);
+        return result;
     }();
-    return print;
+    return made;
 }
+
+const fp::PrintMesh& phantomPrint() { return phantomPrintAndMask().print; }
 
 // Area of the print mask's section by the plane z = z_mm (voxel centres at (k + 0.5) * spacing): the nearest slice.
 double maskSectionArea(const fp::BinaryMask& mask, double spacing, double z_mm)
@@ -226,7 +236,7 @@ TEST(PlaneCut, PhantomThroughTheHead)
             const fp::PlaneCutResult cut = fp::cutByPlane(print.mesh, {{0, 0, z}, {0, 0, sign}});
             expectCleanCut(cut);
             if (cut.dropped_pieces > 0) continue;  // the base then covers only the kept piece's part of the section
-            const double mask_area = maskSectionArea(print.segmentation.mask, spacing, z);
+            const double mask_area = maskSectionArea(phantomPrintAndMask().segmentation.mask, spacing, z);
             EXPECT_NEAR(cut.base_area_mm2, mask_area, 0.08 * mask_area) << "z " << z << " sign " << sign;
         }
     }
