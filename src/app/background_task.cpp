@@ -2,8 +2,14 @@
 
 #include <QMetaObject>
 #include <QPointer>
+#include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <new>
 
 #include "core/error.h"
@@ -12,12 +18,29 @@ namespace fp::app {
 
 enum class Outcome { Succeeded, Failed, InputFailed, Cancelled };
 
+namespace {
+
+// The core's stages use every core; the GUI thread must still win them when it has work (painting, input), so
+// workers run at a lower scheduling priority. On Linux the nice value is per thread and the threads the core
+// starts inherit it. Background pool threads only ever run such work, so the value is never raised again.
+void lowerThisThreadsPriority()
+{
+    constexpr int kWorkerNice = 10;
+    const auto tid = static_cast<id_t>(::syscall(SYS_gettid));
+    errno = 0;
+    const int current = ::getpriority(PRIO_PROCESS, tid);
+    if (errno == 0 && current < kWorkerNice) ::setpriority(PRIO_PROCESS, tid, kWorkerNice);
+}
+
+}  // namespace
+
 struct BackgroundTask::Shared {
     std::atomic<bool> cancel{false};
     std::mutex mutex;
     QString stage;        // latest report, guarded by mutex
     double fraction = 0.0;
-    bool delivery_pending = false;
+    bool delivery_pending = false;  // a delivery is queued or the GUI is in its quiet interval after one
+    bool newer_report = false;      // a report arrived during the quiet interval
     Outcome outcome = Outcome::Succeeded;
     QString message;
 };
@@ -46,12 +69,16 @@ void BackgroundTask::start(Work work)
         std::lock_guard lock(shared->mutex);
         shared->stage = QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size()));
         shared->fraction = fraction;
-        if (shared->delivery_pending) return;
+        if (shared->delivery_pending) {
+            shared->newer_report = true;
+            return;
+        }
         shared->delivery_pending = true;
         QMetaObject::invokeMethod(
             self.data(), [self, shared] { if (self) self->deliverProgress(shared); }, Qt::QueuedConnection);
     };
     m_watcher.setFuture(QtConcurrent::run([shared, progress, work = std::move(work)] {
+        lowerThisThreadsPriority();
         try {
             work(progress);
             shared->outcome = Outcome::Succeeded;
@@ -86,9 +113,20 @@ void BackgroundTask::deliverProgress(const std::shared_ptr<Shared>& shared)
         std::lock_guard lock(shared->mutex);
         stage = shared->stage;
         fraction = shared->fraction;
-        shared->delivery_pending = false;
+        shared->newer_report = false;
     }
     emit progressed(stage, fraction);
+    // At most one delivery per interval: each can repaint the window, which is slow on a software renderer, and
+    // back-to-back deliveries would starve the GUI's timers and input.
+    QTimer::singleShot(kProgressIntervalMs, this, [this, shared] {
+        bool deliver_again = false;
+        {
+            std::lock_guard lock(shared->mutex);
+            deliver_again = shared->newer_report;
+            if (!deliver_again) shared->delivery_pending = false;
+        }
+        if (deliver_again) deliverProgress(shared);
+    });
 }
 
 void BackgroundTask::onFinished()

@@ -29,6 +29,9 @@ public:
     /// Asks the running work to stop at its next progress report (it then emits cancelled()).
     void cancel();
     bool running() const { return m_running; }
+
+    /// progressed() is emitted at most once per this interval (the latest report wins).
+    static constexpr int kProgressIntervalMs = 50;
     /// Blocks until the work ends (tests, shutdown); signals still arrive through the event loop.
     void waitForFinished();
 
