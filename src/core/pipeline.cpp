@@ -272,10 +272,10 @@ ExportReport exportPrintableStl(const std::filesystem::path& path, const Triangl
     AtomicFile file(path);
     writeStl(file, mesh, stlHeader(description), progress);
     file.finishWriting();
+    clock.finish(Stage::Write);
     // The file as written is checked as a slicer reads it: welded by float32 position. When its facets are the
     // mesh's triangles vertex for vertex and no two mesh vertices share a position, that weld is the mesh
     // itself, so the mesh is checked without a second copy; otherwise the file is read back and welded.
-    clock.finish(Stage::Write);
     progress.report(Stage::Verify, 0.0);
     std::vector<char> coincident;
     const bool weld_is_the_mesh =

@@ -117,7 +117,7 @@ void writeStl(AtomicFile& file, const TriangleMesh& mesh, const std::string& hea
     const size_t total = mesh.triangles.size();
     LargeVector<uint8_t> buffer(std::min(total, kFacetsPerGroup) * kFacetBytes);
     for (size_t first = 0; first < total; first += kFacetsPerGroup) {
-        progress.report("write", static_cast<double>(first) / static_cast<double>(total));
+        progress.report(Stage::Write, static_cast<double>(first) / static_cast<double>(total));
         const size_t last = std::min(total, first + kFacetsPerGroup);
         parallelFor(static_cast<int64_t>(last - first), [&](int64_t begin, int64_t end) {
             serialiseFacets(mesh, first + static_cast<size_t>(begin), first + static_cast<size_t>(end),
@@ -125,7 +125,7 @@ void writeStl(AtomicFile& file, const TriangleMesh& mesh, const std::string& hea
         });
         file.write(buffer.data(), (last - first) * kFacetBytes);
     }
-    progress.report("write", 1.0);
+    progress.report(Stage::Write, 1.0);
 }
 
 void writeStl(const std::filesystem::path& path, const TriangleMesh& mesh, const std::string& header,
@@ -153,7 +153,7 @@ bool stlMatchesMesh(const std::filesystem::path& path, const TriangleMesh& mesh,
     LargeVector<uint8_t> buffer(std::min(total, kFacetsPerGroup) * kFacetBytes);
     std::atomic<bool> same{true};
     for (size_t first = 0; first < total && same; first += kFacetsPerGroup) {
-        progress.report("verify", 0.5 * static_cast<double>(first) / static_cast<double>(total));
+        progress.report(Stage::Verify, 0.5 * static_cast<double>(first) / static_cast<double>(total));
         const size_t last = std::min(total, first + kFacetsPerGroup);
         parallelFor(static_cast<int64_t>(last - first), [&](int64_t begin, int64_t end) {
             uint8_t* bytes = buffer.data() + static_cast<size_t>(begin) * kFacetBytes;

@@ -210,7 +210,7 @@ SmoothingReport makePrintSafe(TriangleMesh& mesh, const OriginalShape& original,
     constexpr int kHalvingRounds = 6;
     constexpr int kMaxRounds = 64;
     for (int round = 0;; ++round) {
-        progress.report("smoothing", 1.0);
+        progress.report(Stage::Smoothing, 1.0);
         bad.clear();
         for (uint32_t f : unsound_triangles)
             for (uint32_t v : mesh.triangles[f]) bad.push_back(v);
@@ -296,7 +296,7 @@ SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, 
     const auto lambda = static_cast<float>(options.lambda);
     const auto mu = static_cast<float>(options.mu);
     for (int i = 0; i < options.iterations; ++i) {
-        progress.report("smoothing", 0.95 * static_cast<double>(i) / options.iterations);
+        progress.report(Stage::Smoothing, 0.95 * static_cast<double>(i) / options.iterations);
         umbrellaStep(rings, next, a, b, lambda);
         if (options.method == SmoothingMethod::Taubin) umbrellaStep(rings, next, b, a, mu);
         else std::swap(a, b);

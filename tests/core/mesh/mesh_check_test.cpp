@@ -10,6 +10,7 @@
 #include <set>
 
 #include "core/mesh/marching_tetrahedra.h"
+#include "core/parallel_for.h"
 #include "support/mask_shapes.h"
 
 namespace {
@@ -254,6 +255,15 @@ TEST(MeshCheck, MatchesTheReferenceOnALargeDamagedSurface)
     for (size_t f = 5; f < mesh.triangles.size(); f += 15013) mesh.triangles.erase(mesh.triangles.begin() + static_cast<long>(f));
     mesh.triangles[1234][2] = mesh.triangles[70000][0];
     expectSameCheck(fp::checkMesh(mesh), referenceCheck(mesh));
+    // And the same bits for any thread count (area and volume are summed in fixed blocks, in order).
+    fp::setThreadLimit(1);
+    const fp::MeshCheck one = fp::checkMesh(mesh);
+    fp::setThreadLimit(3);
+    const fp::MeshCheck three = fp::checkMesh(mesh);
+    fp::setThreadLimit(0);
+    expectSameCheck(one, three);
+    EXPECT_EQ(one.area_mm2, three.area_mm2);
+    EXPECT_EQ(one.volume_mm3, three.volume_mm3);
 }
 
 TEST(MeshCheck, MarksCoincidentVerticesAndCountsSignedZeroAsZero)

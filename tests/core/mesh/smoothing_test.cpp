@@ -8,6 +8,7 @@
 
 #include "core/mesh/marching_tetrahedra.h"
 #include "core/mesh/mesh_check.h"
+#include "core/parallel_for.h"
 #include "support/mask_shapes.h"
 
 namespace {
@@ -203,13 +204,16 @@ TEST(Smoothing, SafetyPassLeavesNoCollapsedFoldedOrCoincidentTriangle)
     EXPECT_EQ(fp::markCoincidentVertices(mesh.vertices, coincident), 0);
 }
 
-TEST(Smoothing, TaubinGivesTheSameBytesEveryRun)
+TEST(Smoothing, TaubinGivesTheSameBytesForOneAndThreeThreads)
 {
     const fp::TriangleMesh input = fp::extractMarchingTetrahedra(fp::test::sphereMask(90, 40.0));
     fp::TriangleMesh first = input;
     fp::TriangleMesh second = input;
+    fp::setThreadLimit(1);
     fp::smoothMesh(first, fp::defaultSmoothing(fp::SmoothingMethod::Taubin));
+    fp::setThreadLimit(3);
     fp::smoothMesh(second, fp::defaultSmoothing(fp::SmoothingMethod::Taubin));
+    fp::setThreadLimit(0);
     ASSERT_EQ(first.vertices.size(), second.vertices.size());
     EXPECT_EQ(std::memcmp(first.vertices.data(), second.vertices.data(), first.vertices.size() * 12), 0);
     EXPECT_NE(first.vertices, input.vertices);
