@@ -7,6 +7,7 @@ add_library(fetalprint_core STATIC
   segmentation/connected_components.cpp
   segmentation/mask_runs.cpp
   segmentation/speckle_filter.cpp
+  segmentation/crop_mask.cpp
   mesh/marching_tetrahedra.cpp
   mesh/mesh_check.cpp
   mesh/smoothing.cpp

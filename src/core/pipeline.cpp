@@ -126,7 +126,8 @@ std::pair<int, int> intensityRange(const Histogram& histogram)
 
 bool sameSegmentationInputs(const PipelineOptions& a, const PipelineOptions& b)
 {
-    return a.threshold == b.threshold && a.connectivity == b.connectivity && a.fill_cavities == b.fill_cavities;
+    return a.threshold == b.threshold && a.connectivity == b.connectivity && a.fill_cavities == b.fill_cavities &&
+           a.crop == b.crop && a.scissors == b.scissors;
 }
 
 namespace {
@@ -137,6 +138,8 @@ SegmentationResult segmentCheckedVolume(const Volume& volume, const PipelineOpti
 {
     SegmentationResult result;
     StageClock clock(result.timings);
+    if (options.crop) validateCropBox(*options.crop, volume.dims);
+    for (const ScissorsCut& cut : options.scissors) validateScissorsCut(cut);
     if ((volume.dims[0] + 2) * (volume.dims[1] + 2) * (volume.dims[2] + 2) > int64_t{UINT32_MAX})
         throw Error("", "volume", "more than 4 billion voxels; crop or downsample the volume first");
     progress.report(Stage::Threshold, 0.0);
@@ -156,6 +159,28 @@ SegmentationResult segmentCheckedVolume(const Volume& volume, const PipelineOpti
                     "no voxel is at or above the threshold " + std::to_string(result.threshold) +
                         "; choose a lower threshold (the brightest voxel is " + std::to_string(brightest) + ")");
     if (result.threshold <= darkest) refuseWholeVolume(result.threshold, darkest, histogram, false);
+    if (options.crop || !options.scissors.empty()) {
+        // A region to cut: the threshold mask is made whole first, cut, then labelled.
+        result.mask = thresholdVolume(volume, result.threshold, progress);
+        result.region_removed_voxels = applyCropMask(result.mask, options.crop, options.scissors, progress);
+        if (result.region_removed_voxels > 0 && !std::any_of(result.mask.data.begin(), result.mask.data.end(),
+                                                             [](uint8_t v) { return v != 0; }))
+            throw Error("", "crop", "nothing at or above the threshold " + std::to_string(result.threshold) +
+                                        " is left inside the crop box and scissors cuts; widen the box or undo a cut");
+        clock.finish(Stage::Threshold);
+        result.components = keepLargestComponent(result.mask, options.connectivity, progress);
+        if (options.connectivity != Connectivity::Six) {
+            const ComponentReport split = keepLargestComponent(result.mask, Connectivity::Tetrahedral14, progress);
+            result.surface_split_voxels = split.discarded_voxels;
+            result.components.kept_voxels = split.kept_voxels;
+        }
+        clock.finish(Stage::Components);
+        if (options.fill_cavities) result.cavity_voxels_filled = fillCavities(result.mask, progress);
+        clock.finish(Stage::Cavities);
+        if (result.components.kept_voxels + result.cavity_voxels_filled == volume.voxelCount())
+            refuseWholeVolume(result.threshold, darkest, histogram, true);
+        return result;
+    }
     LargestComponentMask segmented = segmentLargestComponent(volume, result.threshold, options.connectivity,
                                                              options.fill_cavities, progress);
     result.mask = std::move(segmented.mask);
@@ -193,6 +218,7 @@ SegmentationResult segmentationReports(const SegmentationResult& segmentation)
     reports.components = segmentation.components;
     reports.surface_split_voxels = segmentation.surface_split_voxels;
     reports.cavity_voxels_filled = segmentation.cavity_voxels_filled;
+    reports.region_removed_voxels = segmentation.region_removed_voxels;
     reports.timings = segmentation.timings;
     return reports;
 }

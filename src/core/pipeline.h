@@ -10,6 +10,7 @@
 #include "core/binary_mask.h"
 #include "core/segmentation/connected_components.h"
 #include "core/mesh/decimation.h"
+#include "core/segmentation/crop_mask.h"
 #include "core/mesh/mesh_check.h"
 #include "core/mesh/print_preparation.h"
 #include "core/progress.h"
@@ -32,6 +33,8 @@ struct PipelineOptions {
     double max_decimation_error = kDefaultDecimationErrorMm;
     std::optional<CutPlane> cut_plane;    ///< flat base (scan mm frame; the normal's side is kept); empty = no cut
     std::optional<double> print_size_mm;  ///< longest side at print size; with it or a cut: the printer's frame
+    std::optional<CropBox> crop;        ///< voxels outside it never print; empty = the whole volume
+    std::vector<ScissorsCut> scissors;  ///< applied with the crop, before the connected components
 };
 
 /// True when a and b give the same print mask (threshold, connectivity, cavity fill, and every other option that
@@ -60,6 +63,7 @@ struct SegmentationResult {
     ComponentReport components;
     int64_t surface_split_voxels = 0;  ///< voxels dropped because 18/26-connected pieces touch only diagonally
     int64_t cavity_voxels_filled = 0;
+    int64_t region_removed_voxels = 0;  ///< voxels at or above the threshold removed by the crop box and scissors
     StageTimings timings;              ///< threshold, components, cavities
 };
 
@@ -74,12 +78,14 @@ struct PrintMesh {
     StageTimings timings;  ///< every stage this run went through, segmentation included when it ran
 };
 
-/// Threshold, keep the largest component, fill cavities (stages threshold, components, cavities). For 18/26
+/// Threshold, clear what the crop box and scissors cuts remove, keep the largest component, fill cavities
+/// (stages threshold, components, cavities). For 18/26
 /// connectivity the kept component is further reduced to its largest piece under the surface's own
 /// connectivity, so the surface is exactly one shell. histogram: the volume's, when the caller has it already.
 /// Throws Error (one line naming the field; see docs/bad_inputs.md) for a volume under 2 voxels along an axis,
 /// a blank, all-NaN or constant volume, a threshold above every voxel, and a threshold whose print would be the
-/// whole volume; CancelledError if cancelled.
+/// whole volume, a crop box or scissors cut that validateCropBox() or validateScissorsCut() refuses, and a crop
+/// and cuts that leave nothing at or above the threshold; CancelledError if cancelled.
 SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions& options, const Progress& progress = {},
                                     const Histogram* histogram = nullptr);
 
