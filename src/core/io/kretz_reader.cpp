@@ -130,8 +130,9 @@ private:
     void takeItem(RawHeader& header, uint16_t group, uint16_t element, uint64_t pos, uint64_t length)
     {
         if (group == kWaveletGroup && std::ranges::find(kWaveletElements, element) != std::end(kWaveletElements))
-            fail(tagText(group, element), "the file is wavelet-compressed, which cannot be read; re-export it from "
-                                          "GE 4D View with wavelet compression set to None");
+            fail(tagText(group, element), "the file is wavelet-compressed (GE's proprietary compression, which no "
+                                          "open reader decodes); open it in GE 4D View and save it again as .vol "
+                                          "with \"Wavelet compression\" set to None");
         for (int a = 0; a < 3; ++a)
             if (kDims[a].is(group, element)) header.dims[a] = readU16(kDims[a], length);
         if (kResolution.is(group, element)) header.resolution_m = readDouble(kResolution, length);

@@ -69,6 +69,19 @@ TEST(RawReader, RefusesSizeMismatchStatingBothSizes)
     expectInputError(dir / "long.raw", rawOptions({2, 2, 2}), "--raw-dims", "need 8 bytes, but the file has 9 (too long)");
 }
 
+TEST(RawReader, ASizeThatFitsNoVolumeSaysWhatItCouldBe)
+{
+    fp::test::TempDir dir;
+    fp::test::writeFile(dir / "slices.raw", std::string(4 * 3 * 7, 'a'));
+    expectInputError(dir / "slices.raw", rawOptions({4, 3, 5}), "--raw-dims",
+                     "(too long); that is 7 slices of 4 x 3 (--raw-dims 4 3 7?)");
+    fp::test::writeFile(dir / "wide.raw", std::string(2 * 4 * 3 * 5, 'a'));
+    expectInputError(dir / "wide.raw", rawOptions({4, 3, 5}), "--raw-dims", "exactly 2 bytes per voxel: 16-bit samples");
+    fp::test::writeFile(dir / "odd.raw", std::string(61, 'a'));
+    expectInputError(dir / "odd.raw", rawOptions({4, 3, 5}), "--raw-dims",
+                     "not a whole number of 4 x 3 slices, so the dims are wrong or the file has a header");
+}
+
 TEST(RawReader, RefusesBadDimsSpacingAndFiles)
 {
     fp::test::TempDir dir;
