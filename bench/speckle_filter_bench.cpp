@@ -82,10 +82,14 @@ void BM_Median3NthElement(benchmark::State& state)
     label(state, volume);
 }
 
-BENCHMARK_CAPTURE(BM_SpeckleFilter, median3, "median3")->Arg(96)->Arg(300)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_SpeckleFilter, median5, "median5")->Arg(300)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_SpeckleFilter, gaussian_1mm, "gaussian:1")->Arg(300)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_Median3NthElement)->Arg(96)->Unit(benchmark::kMillisecond)->UseRealTime();
+// Wall time, and CPU time summed over every thread (on a busy shared machine the second is the steadier one).
+BENCHMARK_CAPTURE(BM_SpeckleFilter, median3, "median3")->Arg(96)->Arg(300)->Unit(benchmark::kMillisecond)
+    ->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(BM_SpeckleFilter, median5, "median5")->Arg(300)->Unit(benchmark::kMillisecond)
+    ->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(BM_SpeckleFilter, gaussian_1mm, "gaussian:1")->Arg(300)->Unit(benchmark::kMillisecond)
+    ->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_Median3NthElement)->Arg(96)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
 }  // namespace
 
