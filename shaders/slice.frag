@@ -2,6 +2,8 @@
 // One slice of the volume: grey intensities, tinted by what the threshold and the print mask say about each
 // voxel, with the crosshair of the other two views. Everything a user changes (slice, threshold, zoom, pan)
 // is a uniform, so a change re-renders without uploading anything.
+//   exactly 0                             -> neutral grey (outside the scanned region: scan conversion
+//                                            leaves it 0; it is not fluid, so it is never tinted)
 //   below the threshold                   -> blue (amniotic fluid)
 //   in the print mask                     -> amber (what will print)
 //   above the threshold, not in the mask  -> dimmed, red-hatched (mother, debris: left out)
@@ -24,12 +26,15 @@ const vec3 kBackground = vec3(0.085, 0.09, 0.10);
 const vec3 kFluid = vec3(0.16, 0.42, 1.0);
 const vec3 kPrint = vec3(1.0, 0.62, 0.22);
 const vec3 kDiscard = vec3(0.90, 0.16, 0.14);
+const vec3 kOutsideScan = vec3(0.0);  // the voxel's own (zero) grey, untinted
 const float kGapPx = 9.0;       // the crosshair leaves the voxel under the cursor visible
 
 vec3 voxelColour(vec3 tex)
 {
     float value = texture(u_volume, tex).r;
     vec3 grey = vec3(value);
+    if (value == 0.0)  // GL_R8 with nearest filtering: exactly 0 only for a stored 0
+        return kOutsideScan;
     if (value * 255.0 < u_threshold - 0.5)
         return mix(grey, kFluid, 0.55);
     if (!u_show_mask)

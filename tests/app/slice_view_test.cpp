@@ -3,7 +3,12 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
+#include <QTemporaryDir>
 #include <QTest>
+
+#include <algorithm>
+
+#include "core/io/metaimage_writer.h"
 
 #include "app/main_window.h"
 #include "app/slice_view.h"
@@ -30,7 +35,9 @@ private slots:
         QCOMPARE(w.document()->threshold(), threshold);
         const fp::Volume& volume = *w.document()->volume();
         auto value = [&](const Voxel& v) { return volume.at(v[0], v[1], v[2]); };
-        const auto fluid = findVoxelOnSlice(w, SliceAxis::Axial, 2, [&](const Voxel& v) { return value(v) < threshold - 20; });
+        const auto fluid = findVoxelOnSlice(w, SliceAxis::Axial, 2, [&](const Voxel& v) {
+            return value(v) > 0 && value(v) < threshold - 20;
+        });
         const auto tissue = findVoxelOnSlice(w, SliceAxis::Axial, 2, [&](const Voxel& v) { return value(v) >= threshold + 20; });
         QVERIFY(fluid && tissue);
 
@@ -41,6 +48,38 @@ private slots:
         QVERIFY2(looksBlue(below), qPrintable(below.name()));
         QVERIFY2(!looksBlue(above), qPrintable(above.name()));
         QVERIFY2(std::abs(above.red() - above.blue()) < 12, qPrintable(above.name()));
+    }
+
+    void outsideTheScanIsNeutralNotFluid()
+    {
+        // A scan-converted fan: 0 outside the scanned region, dark fluid and bright tissue inside it.
+        fp::Volume volume;
+        volume.dims = {48, 48, 48};
+        volume.voxels.resize(48 * 48 * 48);
+        for (int64_t z = 0; z < 48; ++z)
+            for (int64_t y = 0; y < 48; ++y)
+                for (int64_t x = 0; x < 48; ++x)
+                    volume.voxels[volume.index(x, y, z)] = x < 16 ? 0 : (x < 32 || y < 12 || y >= 36) ? 30 : 190;
+        const QTemporaryDir folder;
+        const QString path = folder.filePath(QStringLiteral("fan.mha"));
+        fp::writeMetaImage(path.toStdString(), volume, true);
+        MainWindow& w = *m_window->window;
+        QVERIFY(openAndWait(w, path));
+        w.findChild<QSpinBox*>(QStringLiteral("thresholdSpin"))->setValue(100);
+        const fp::Volume& shown = *w.document()->volume();
+        auto value = [&](const Voxel& v) { return shown.at(v[0], v[1], v[2]); };
+        const auto outside = findVoxelOnSlice(w, SliceAxis::Axial, 2, [&](const Voxel& v) { return value(v) == 0; });
+        const auto fluid = findVoxelOnSlice(w, SliceAxis::Axial, 2, [&](const Voxel& v) { return value(v) == 30; });
+        QVERIFY(outside && fluid);
+
+        SliceView* view = w.sliceView(SliceAxis::Axial);
+        const QImage frame = view->grabFramebuffer();
+        const QColor zero = pixelAt(frame, *view, *outside);
+        const QColor dark = pixelAt(frame, *view, *fluid);
+        QVERIFY2(looksBlue(dark), qPrintable(dark.name()));
+        QVERIFY2(!looksBlue(zero), qPrintable(zero.name()));
+        QVERIFY2(std::max({zero.red(), zero.green(), zero.blue()}) - std::min({zero.red(), zero.green(), zero.blue()}) < 8,
+                 qPrintable(zero.name()));
     }
 
     void printMaskIsAmberDiscardedTissueIsNot()
