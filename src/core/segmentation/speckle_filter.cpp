@@ -90,7 +90,8 @@ struct PaddedVolume {
 
 PaddedVolume padVolume(const Volume& volume, int64_t r, const Progress& progress)
 {
-    const auto [sx, sy, sz] = volume.dims;
+    // Plain names, not a structured binding: clang 14 cannot capture those in the lambda below.
+    const int64_t sx = volume.dims[0], sy = volume.dims[1], sz = volume.dims[2];
     PaddedVolume p{sx + 2 * r + kLanes, sy + 2 * r, sz + 2 * r, {}};
     p.voxels.resize(static_cast<size_t>(p.nx * p.ny * p.nz));
     forEachChunk(p.ny * p.nz, static_cast<double>(p.nx), 1 << 23, progress, 0.0, 0.05, [&](int64_t b, int64_t e) {
@@ -322,7 +323,7 @@ Volume gaussianFilter(const Volume& volume, double sigma_mm, const Progress& pro
     std::array<std::vector<float>, 3> kernels;
     for (int a = 0; a < 3; ++a)
         kernels[a] = gaussianKernel(sigma_mm / volume.spacing[a], std::max<int64_t>(volume.dims[a] - 1, 0));
-    const auto [nx, ny, nz] = volume.dims;
+    const int64_t nx = volume.dims[0], ny = volume.dims[1], nz = volume.dims[2];
     std::vector<float> blurred(volume.voxels.size());
     const double slice_cost = static_cast<double>(nx * ny) * static_cast<double>(kernels[0].size() + kernels[1].size() + 2);
     forEachChunk(nz, slice_cost, 1 << 24, progress, 0.0, 0.6, [&](int64_t b, int64_t e) {
