@@ -244,18 +244,8 @@ void gaussianRowsZ(const std::array<int64_t, 3>& dims, const std::vector<float>&
     }
 }
 
-Volume sameGeometry(const Volume& volume)
-{
-    Volume out;
-    out.dims = volume.dims;
-    out.spacing = volume.spacing;
-    out.origin = volume.origin;
-    out.direction = volume.direction;
-    out.mapping = volume.mapping;
-    out.frames = volume.frames;
-    out.voxels.resize(volume.voxels.size());
-    return out;
-}
+/// A copy whose voxels the filter overwrites: every other field (geometry, mapping, frames) carries over.
+Volume sameGeometry(const Volume& volume) { return volume; }
 
 }  // namespace
 
