@@ -71,7 +71,7 @@ const char* usageText()
     return "usage: fetalprint-cli convert INPUT [-t T|auto] [--connectivity 6|18|26] [--no-fill-cavities]\n"
            "                      [--smoothing laplacian|taubin|none] [--iterations N] [--lambda L] [--mu M]\n"
            "                      [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM] [-o OUT.stl] [-q]\n"
-           "                      [--backend auto|cpu|gpu] [--size-mm L] [--cut-plane PX,PY,PZ,NX,NY,NZ]\n"
+           "                      [--backend auto|cpu|gpu] [--threads N] [--size-mm L] [--cut-plane PX,PY,PZ,NX,NY,NZ]\n"
            "       fetalprint-cli info INPUT [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM]\n"
            "\n"
            "convert  threshold the volume, keep the largest connected part (the fetus), fill enclosed cavities,\n"
@@ -81,6 +81,7 @@ const char* usageText()
            "         --backend: where the surface is extracted. gpu: an OpenGL 4.3 compute shader on a headless\n"
            "         context (EGL on a GPU, else OSMesa on the CPU); auto (default): the GPU only when it is real\n"
            "         hardware; cpu: the CPU reference. All give identical meshes; any GPU failure falls back to the CPU.\n"
+           "         --threads: at most N threads (default: every core; $FETALPRINT_THREADS); the output is the same.\n"
            "         --cut-plane: a flat base. Cuts the model by the plane through point P (mm, scan frame) with\n"
            "         normal N, keeps the side N points to and caps the cut flat; where the cut severs pieces (a hand),\n"
            "         keeps the largest. --size-mm: the longest side of the print in mm. With either, the file is in\n"
@@ -158,6 +159,8 @@ CliOptions parseCommandLine(const std::vector<std::string>& args)
             else if (v == "cpu") options.backend = SurfaceBackend::Cpu;
             else if (v == "gpu") options.backend = SurfaceBackend::Gpu;
             else throw UsageError("--backend: expected auto, cpu or gpu, got \"" + v + "\"");
+        } else if (arg == "--threads") {
+            options.threads = static_cast<int>(parseInteger(arg, cursor.value(arg), 1, 256));
         } else if (arg == "--size-mm") {
             const double size = parseNumber(arg, cursor.value(arg));
             if (size < 1.0 || size > 2000.0) throw UsageError("--size-mm: must be 1..2000 mm");

@@ -17,7 +17,7 @@ namespace {
 
 using Vec3 = std::array<double, 3>;
 
-constexpr const char* kStage = "cut";
+constexpr Stage kStage = Stage::Cut;
 constexpr const char* kField = "cut plane";
 constexpr double kPi = 3.14159265358979323846;
 

@@ -16,7 +16,7 @@ PrintReport framePrint(TriangleMesh& mesh, const PrintOptions& options, const st
 {
     PrintReport report;
     report.base = base;
-    progress.report("frame", 0.0);
+    progress.report(Stage::Frame, 0.0);
     PrintFrameOptions frame_options;
     if (base) frame_options.base = base->plane;
     frame_options.size_mm = options.size_mm;
@@ -34,7 +34,7 @@ PrintReport framePrint(TriangleMesh& mesh, const PrintOptions& options, const st
         }
     }
     report.summary = summarizePrint(mesh, options.filament);
-    progress.report("frame", 1.0);
+    progress.report(Stage::Frame, 1.0);
     return report;
 }
 

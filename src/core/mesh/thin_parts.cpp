@@ -12,7 +12,7 @@ namespace {
 
 using Vec3 = std::array<double, 3>;
 
-constexpr const char* kStage = "frame";
+constexpr Stage kStage = Stage::Frame;
 constexpr double kBaseToleranceMm = 0.05;
 constexpr int kLeafSize = 4;
 

@@ -193,16 +193,24 @@ TEST(PlaneCut, HonoursCancellation)
     EXPECT_THROW(fp::cutByPlane(sphere, {{0, 0, 0}, {0, 0, 1}}, fp::Progress{nullptr, &cancel}), fp::CancelledError);
 }
 
-// The phantom's print mesh, 128³ (1.17 mm voxels), as the pipeline makes it.
-const fp::PrintMesh& phantomPrint()
+// The phantom's print mesh, 128³ (1.17 mm voxels), as the pipeline makes it, with the mask it was made from.
+struct PhantomPrint {
+    fp::SegmentationResult segmentation;
+    fp::PrintMesh print;
+};
+
+const PhantomPrint& phantomPrint()
 {
-    static const fp::PrintMesh print = [] {
+    static const PhantomPrint made = [] {
         const fp::Phantom phantom = fp::makeFetalPhantom({128, 1});
         fp::PipelineOptions options;
         options.threshold = phantom.suggested_threshold;
-        return fp::buildPrintMesh(phantom.volume, options);
+        PhantomPrint result;
+        result.segmentation = fp::segmentPrintMask(phantom.volume, options);
+        result.print = fp::meshPrintMask(phantom.volume, result.segmentation, options);
+        return result;
     }();
-    return print;
+    return made;
 }
 
 // Area of the print mask's section by the plane z = z_mm (voxel centres at (k + 0.5) * spacing): the nearest slice.
@@ -217,7 +225,7 @@ double maskSectionArea(const fp::BinaryMask& mask, double spacing, double z_mm)
 
 TEST(PlaneCut, PhantomThroughTheHead)
 {
-    const fp::PrintMesh& print = phantomPrint();
+    const fp::PrintMesh& print = phantomPrint().print;
     ASSERT_TRUE(print.check.printable()) << print.check.problems();
     const double spacing = 150.0 / 128.0;
     // Across the head above the face (keep the crown), and below it (keep the body, hand, face): several loops.
@@ -226,7 +234,7 @@ TEST(PlaneCut, PhantomThroughTheHead)
             const fp::PlaneCutResult cut = fp::cutByPlane(print.mesh, {{0, 0, z}, {0, 0, sign}});
             expectCleanCut(cut);
             if (cut.dropped_pieces > 0) continue;  // the base then covers only the kept piece's part of the section
-            const double mask_area = maskSectionArea(print.segmentation.mask, spacing, z);
+            const double mask_area = maskSectionArea(phantomPrint().segmentation.mask, spacing, z);
             EXPECT_NEAR(cut.base_area_mm2, mask_area, 0.08 * mask_area) << "z " << z << " sign " << sign;
         }
     }
@@ -234,7 +242,7 @@ TEST(PlaneCut, PhantomThroughTheHead)
 
 TEST(PlaneCut, PhantomThroughTheFingersAndAFacePlane)
 {
-    const fp::PrintMesh& print = phantomPrint();
+    const fp::PrintMesh& print = phantomPrint().print;
     // Through the hand beside the face, at an angle: fingers, thumb and face each leave a loop.
     // Through the fingers beside the face: keeping the body, each finger and the face leave a loop of one base;
     // keeping the crown, the severed fingertips are dropped pieces.
@@ -257,7 +265,7 @@ TEST(PlaneCut, PhantomThroughTheFingersAndAFacePlane)
 TEST(PlaneCut, PhantomUnderManyRandomPlanes)
 {
     // Any plane through the model gives a clean one-piece result; the fixed seed makes the planes the same each run.
-    const fp::PrintMesh& print = phantomPrint();
+    const fp::PrintMesh& print = phantomPrint().print;
     std::mt19937_64 random(20261216);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
     int cuts = 0, retried = 0;
