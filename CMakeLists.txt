@@ -36,7 +36,15 @@ if(FETALPRINT_FUZZ)
 endif()
 
 find_package(ZLIB REQUIRED)
+# Voluson .3dv/.4dv ZIP containers: the archive directory and inflate from Debian's libminizip-dev.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
+find_package(GDCM 3.0 REQUIRED CONFIG)  # DICOM reading (core, PRIVATE) and the tests' DICOM writer
 find_package(Threads REQUIRED)
+# meshoptimizer: the simplifier decimation was measured against; minizip (zlib's contrib): the 3MF zip package.
+find_package(meshoptimizer REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET GLOBAL minizip)
 
 add_subdirectory(src/core)
 add_subdirectory(src/phantom)

@@ -7,6 +7,7 @@
 
 #include "core/pipeline.h"
 #include "core/io/volume_reader.h"
+#include "core/segmentation/speckle_filter.h"
 
 namespace fp::cli {
 
@@ -14,6 +15,9 @@ enum class Command { Convert, Info, Help };
 
 /// Where the surface is extracted (--backend): auto = the GPU only on a hardware renderer, else the CPU.
 enum class SurfaceBackend { Auto, Cpu, Gpu };
+
+/// The file format written: chosen by the output's extension (.3mf, else STL).
+enum class OutputFormat { Stl, Threemf };
 
 /// Exit codes: distinct per failure class so scripts can tell them apart.
 enum ExitCode : int {
@@ -31,6 +35,7 @@ struct CliOptions {
     std::optional<std::filesystem::path> output;
     ReadOptions read;
     PipelineOptions pipeline;
+    SpeckleFilter filter;  ///< --filter: applied between reading and the pipeline
     SurfaceBackend backend = SurfaceBackend::Auto;
     int threads = 0;  ///< --threads; 0 = the default (every core, or $FETALPRINT_THREADS)
     bool quiet = false;
@@ -47,6 +52,9 @@ CliOptions parseCommandLine(const std::vector<std::string>& args);
 
 /// The usage text.
 const char* usageText();
+
+/// The format the output path's extension asks for: .3mf (any case) is 3MF, anything else binary STL.
+OutputFormat outputFormatFor(const std::filesystem::path& output);
 
 /// Default output: the input's file name with its volume extension(s) replaced by .stl, in the current folder.
 std::filesystem::path defaultOutputPath(const std::filesystem::path& input);

@@ -8,9 +8,11 @@
 #include <vector>
 
 #include "cli/cli_options.h"
+#include "core/conversion_memory.h"
 #include "core/error.h"
 #include "core/parallel_for.h"
 #include "core/pipeline.h"
+#include "core/segmentation/speckle_filter.h"
 #include "core/segmentation/threshold.h"
 #include "core/io/volume_reader.h"
 #ifdef FETALPRINT_HAVE_GL
@@ -122,6 +124,12 @@ void printMapping(const fp::Volume& volume)
                 m.source_type.c_str(), m.toSource(0), m.toSource(255), m.offset, m.scale);
 }
 
+// What the reader decided (DICOM series, spacing from positions, rescale, frames), one line each.
+void printReaderNotes(const fp::Volume& volume)
+{
+    for (const std::string& note : volume.notes) std::printf("reader: %s\n", note.c_str());
+}
+
 void printGeometry(const fp::Volume& volume)
 {
     std::printf("dimensions: %lld x %lld x %lld voxels\n", static_cast<long long>(volume.dims[0]),
@@ -133,10 +141,53 @@ void printGeometry(const fp::Volume& volume)
                 volume.mirrored() ? " (direction matrix mirrors space; normals are corrected)" : "");
 }
 
+// Bytes per sample of the file's type ("uint8", "int16 big endian", "float32", ...).
+int64_t sourceSampleBytes(const std::string& type)
+{
+    if (type.find("64") != std::string::npos) return 8;
+    if (type.find("32") != std::string::npos) return 4;
+    if (type.find("16") != std::string::npos) return 2;
+    return 1;
+}
+
+void printMemoryEstimate(const fp::Volume& volume)
+{
+    const fp::ConversionMemory m =
+        fp::estimateConversionMemory(volume.dims, sourceSampleBytes(volume.mapping.source_type));
+    auto mb = [](int64_t bytes) { return static_cast<double>(bytes) / 1e6; };
+    std::printf("memory to convert: about %.0f MB at the peak (volume %.0f MB, mask %.0f MB, segmentation %.0f MB; "
+                "for a mesh of ~%.2f M triangles: %.0f MB + %.0f MB for smoothing, check and write)\n",
+                mb(m.peakBytes()), mb(m.volume_bytes), mb(m.mask_bytes), mb(m.segmentation_bytes),
+                static_cast<double>(m.expected_triangles) / 1e6, mb(m.mesh_bytes), mb(m.mesh_stage_bytes));
+}
+
+// Files holding several volumes (Voluson 4D): which one this is and how to choose another.
+void printFrames(const fp::Volume& volume, bool list)
+{
+    const fp::FrameSelection& f = volume.frames;
+    if (f.count <= 1) return;
+    if (list) {
+        std::printf("frames: %lld volumes in the file (4D):", static_cast<long long>(f.count));
+        for (int64_t n = 0; n < f.count; ++n) std::printf(" %lld", static_cast<long long>(n));
+        std::printf("\n");
+    }
+    if (f.averaged > 1)
+        std::printf("note: frames %lld..%lld of %lld averaged (--average-frames %lld)\n", static_cast<long long>(f.first),
+                    static_cast<long long>(f.first + f.averaged - 1), static_cast<long long>(f.count),
+                    static_cast<long long>(f.averaged));
+    else
+        std::printf("note: using frame %lld of %lld (0..%lld; choose with --frame N, or average K consecutive frames "
+                    "with --average-frames K)\n",
+                    static_cast<long long>(f.first), static_cast<long long>(f.count),
+                    static_cast<long long>(f.count - 1));
+}
+
 int runInfo(const fp::cli::CliOptions& options, const fp::Progress& progress)
 {
     const fp::Volume volume = fp::readVolume(options.input, options.read, progress);
     std::printf("file: %s\n", options.input.c_str());
+    printFrames(volume, true);
+    printReaderNotes(volume);
     printGeometry(volume);
     printMapping(volume);
     const fp::Histogram histogram = fp::computeHistogram(volume);
@@ -148,6 +199,7 @@ int runInfo(const fp::cli::CliOptions& options, const fp::Progress& progress)
     std::printf("suggested threshold (Otsu, non-zero voxels): %d", t);
     if (!volume.mapping.identity()) std::printf(" (file value %.6g)", volume.mapping.toSource(t));
     std::printf("\n");
+    printMemoryEstimate(volume);
     return fp::cli::kExitOk;
 }
 
@@ -177,16 +229,43 @@ fp::SurfaceExtractor chooseExtractor(fp::cli::SurfaceBackend backend, ProgressPr
 #endif
 }
 
+void printDecimation(const fp::cli::CliOptions& options, const fp::PrintMesh& result)
+{
+    const fp::DecimationReport& d = result.decimation;
+    const int64_t target = fp::decimationTarget(options.pipeline.max_triangles);
+    if (target == 0) {
+        std::printf("decimation: off (%lld triangles kept)\n", static_cast<long long>(result.mesh.triangles.size()));
+    } else if (d.input_triangles == 0) {
+        std::printf("decimation: not needed (%lld triangles, at most %lld %s)\n",
+                    static_cast<long long>(result.mesh.triangles.size()), static_cast<long long>(target),
+                    options.pipeline.max_triangles < 0 ? "for a 50 MB STL" : "asked");
+    } else {
+        std::printf("decimation: %lld -> %lld triangles (quadric edge collapse; error bound %.3g mm, estimate %.3g mm)\n",
+                    static_cast<long long>(d.input_triangles), static_cast<long long>(d.output_triangles),
+                    options.pipeline.max_decimation_error, d.error_estimate);
+        if (!d.reason.empty()) std::printf("note: decimation stopped above %lld triangles: %s\n",
+                                           static_cast<long long>(target), d.reason.c_str());
+    }
+}
+
 int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress, ProgressPrinter& printer)
 {
     fp::StageTimings timings;
     fp::StageClock clock(timings);
-    const fp::Volume volume = fp::readVolume(options.input, options.read, progress);
+    fp::Volume volume = fp::readVolume(options.input, options.read, progress);
     clock.finish(fp::Stage::Read);
     printer.finish();
+    printFrames(volume, false);
     if (!options.quiet) {
+        printReaderNotes(volume);
         printGeometry(volume);
         printMapping(volume);
+    }
+    if (options.filter.kind != fp::SpeckleFilterKind::None) {
+        volume = fp::applySpeckleFilter(volume, options.filter, progress);
+        clock.finish(fp::Stage::Filter);
+        printer.finish();
+        std::printf("filter: %s\n", fp::speckleFilterName(options.filter).c_str());
     }
     const fp::SurfaceExtractor extractor = chooseExtractor(options.backend, printer);
     const fp::PrintMesh result = fp::buildPrintMesh(volume, options.pipeline, progress, extractor);
@@ -217,14 +296,19 @@ int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress,
         std::printf("; %lld vertices held back where smoothing would have collapsed thin parts",
                     static_cast<long long>(result.smoothing.vertices_restored));
     std::printf("\n");
+    printDecimation(options, result);
     printPreparation(result.print);
     if (!result.check.printable())
         throw fp::MeshCheckError(options.input.string(), "mesh check", "the surface is not printable: " +
                                                                            result.check.problems());
     const std::filesystem::path output = options.output ? *options.output : fp::cli::defaultOutputPath(options.input);
-    const fp::ExportReport written = fp::exportPrintableStl(
-        output, result.mesh, "from " + options.input.filename().string() + ", threshold " + std::to_string(seg.threshold),
-        progress);
+    const fp::ExportReport written =
+        fp::cli::outputFormatFor(output) == fp::cli::OutputFormat::Threemf
+            ? fp::exportPrintable3mf(output, result.mesh, output.stem().string(), progress)
+            : fp::exportPrintableStl(output, result.mesh,
+                                     "from " + options.input.filename().string() + ", threshold " +
+                                         std::to_string(seg.threshold),
+                                     progress);
     const fp::MeshCheck& file_check = written.check;
     timings.insert(timings.end(), written.timings.begin(), written.timings.end());
     printer.finish();

@@ -5,9 +5,13 @@ add_library(fetalprint_core STATIC
   volume.cpp
   segmentation/threshold.cpp
   segmentation/connected_components.cpp
+  segmentation/mask_runs.cpp
+  segmentation/speckle_filter.cpp
   mesh/marching_tetrahedra.cpp
   mesh/mesh_check.cpp
   mesh/smoothing.cpp
+  mesh/vertex_rings.cpp
+  mesh/decimation.cpp
   mesh/polygon_triangulation.cpp
   mesh/plane_cut.cpp
   mesh/print_frame.cpp
@@ -16,8 +20,10 @@ add_library(fetalprint_core STATIC
   mesh/print_preparation.cpp
   io/atomic_file.cpp
   io/stl.cpp
+  io/threemf_writer.cpp
   pipeline.cpp
   stage.cpp
+  conversion_memory.cpp
   io/kretz_reader.cpp
   io/header_text.cpp
   io/data_file.cpp
@@ -28,6 +34,14 @@ add_library(fetalprint_core STATIC
   io/nifti_reader.cpp
   io/raw_reader.cpp
   io/volume_reader.cpp
+  io/zip_archive_reader.cpp
+  io/dicom_structure.cpp
+  io/dicom_file.cpp
+  io/slice_stack.cpp
+  io/dicom_reader.cpp
 )
 target_include_directories(fetalprint_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fetalprint_core PUBLIC Threads::Threads PRIVATE ZLIB::ZLIB fetalprint_warnings)
+target_link_libraries(fetalprint_core PUBLIC Threads::Threads
+  PRIVATE ZLIB::ZLIB meshoptimizer::meshoptimizer PkgConfig::MINIZIP gdcmMSFF fetalprint_warnings)
+# GDCM's headers are not ours to keep warning-free.
+target_include_directories(fetalprint_core SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/mesh/marching_tetrahedra.h"
 #include "core/io/stl.h"
+#include "core/io/threemf_writer.h"
 #include "core/segmentation/threshold.h"
 
 namespace fp {
@@ -155,22 +156,20 @@ SegmentationResult segmentCheckedVolume(const Volume& volume, const PipelineOpti
                     "no voxel is at or above the threshold " + std::to_string(result.threshold) +
                         "; choose a lower threshold (the brightest voxel is " + std::to_string(brightest) + ")");
     if (result.threshold <= darkest) refuseWholeVolume(result.threshold, darkest, histogram, false);
-    result.mask = thresholdVolume(volume, result.threshold, progress);
-    clock.finish(Stage::Threshold);
-
-    result.components = keepLargestComponent(result.mask, options.connectivity, progress);
+    LargestComponentMask segmented = segmentLargestComponent(volume, result.threshold, options.connectivity,
+                                                             options.fill_cavities, progress);
+    result.mask = std::move(segmented.mask);
+    result.components = std::move(segmented.components);
+    result.surface_split_voxels = segmented.surface_split_voxels;
+    result.cavity_voxels_filled = segmented.cavity_voxels_filled;
     assert(result.components.kept_voxels > 0);  // the threshold is at most the brightest voxel
-    if (options.connectivity != Connectivity::Six) {
-        const ComponentReport split = keepLargestComponent(result.mask, Connectivity::Tetrahedral14, progress);
-        result.surface_split_voxels = split.discarded_voxels;
-        result.components.kept_voxels = split.kept_voxels;
-    }
-    clock.finish(Stage::Components);
-
-    if (options.fill_cavities) result.cavity_voxels_filled = fillCavities(result.mask, progress);
+    clock.finish(Stage::Threshold);
+    // The fused call times its own phases; the histogram and checks before it count as threshold.
+    result.timings.back().seconds -= segmented.components_seconds + segmented.cavities_seconds;
+    result.timings.push_back({Stage::Components, segmented.components_seconds});
+    result.timings.push_back({Stage::Cavities, segmented.cavities_seconds});
     if (result.components.kept_voxels + result.cavity_voxels_filled == volume.voxelCount())
         refuseWholeVolume(result.threshold, darkest, histogram, true);
-    clock.finish(Stage::Cavities);
     return result;
 }
 
@@ -222,6 +221,14 @@ void finishPrintMesh(const PipelineOptions& options, const Progress& progress, P
     if (base) clock.finish(Stage::Cut);
     result.print = framePrint(result.mesh, print_options, base, progress);
     if (result.print.frame.printer_frame) clock.finish(Stage::Frame);
+    const int64_t target = decimationTarget(options.max_triangles);
+    if (target > 0 && static_cast<int64_t>(result.mesh.triangles.size()) > target) {
+        const DecimationOptions decimation{target, options.max_decimation_error, DecimationMethod::Quadric};
+        result.mesh = decimateMesh(result.mesh, decimation, result.decimation, progress);
+        result.print.summary.triangles = static_cast<int64_t>(result.mesh.triangles.size());
+        result.print.summary.stl_bytes = stlFileBytes(result.print.summary.triangles);
+        clock.finish(Stage::Decimate);
+    }
     progress.report(Stage::Check, 0.0);
     result.check = checkMesh(result.mesh);
     progress.report(Stage::Check, 1.0);
@@ -265,15 +272,49 @@ ExportReport exportPrintableStl(const std::filesystem::path& path, const Triangl
     AtomicFile file(path);
     writeStl(file, mesh, stlHeader(description), progress);
     file.finishWriting();
+    // The file as written is checked as a slicer reads it: welded by float32 position. When its facets are the
+    // mesh's triangles vertex for vertex and no two mesh vertices share a position, that weld is the mesh
+    // itself, so the mesh is checked without a second copy; otherwise the file is read back and welded.
     clock.finish(Stage::Write);
-    // Reports between the steps: on a large mesh each takes a good fraction of a second.
     progress.report(Stage::Verify, 0.0);
-    const TriangleMesh written = readStl(file.tempPath());
-    progress.report(Stage::Verify, 0.25);
-    const TriangleMesh welded = weldByPosition(written);
+    std::vector<char> coincident;
+    const bool weld_is_the_mesh =
+        stlMatchesMesh(file.tempPath(), mesh, progress) && markCoincidentVertices(mesh.vertices, coincident) == 0;
+    coincident = {};
     progress.report(Stage::Verify, 0.5);
-    report.check = checkMesh(welded);
+    report.check = weld_is_the_mesh ? checkMesh(mesh) : checkMesh(weldByPosition(readStl(file.tempPath())));
     progress.report(Stage::Verify, 1.0);
+    if (!report.check.printable())
+        throw MeshCheckError(path.string(), "mesh check", "refusing to write a mesh a slicer cannot print: " +
+                                                              report.check.problems());
+    file.commit();
+    clock.finish(Stage::Verify);
+    return report;
+}
+
+int64_t decimationTarget(int64_t max_triangles)
+{
+    if (max_triangles < 0) return stlTrianglesForBytes(kDefaultMaxStlBytes);
+    return max_triangles == 0 ? 0 : std::max<int64_t>(max_triangles, 4);
+}
+
+ExportReport exportPrintable3mf(const std::filesystem::path& path, const TriangleMesh& mesh, const std::string& name,
+                                const Progress& progress)
+{
+    if (mesh.empty()) throw MeshCheckError(path.string(), "mesh check", "the mesh is empty; nothing to print");
+    ExportReport report;
+    StageClock clock(report.timings);
+    AtomicFile file(path);
+    writeThreemf(file, mesh, name, progress);
+    file.finishWriting();
+    clock.finish(Stage::Write);
+    progress.report(Stage::Verify, 0.0);
+    const ThreemfModel written = readThreemf(file.tempPath());
+    progress.report(Stage::Verify, 0.5);
+    report.check = checkMesh(written.mesh);
+    progress.report(Stage::Verify, 1.0);
+    if (written.unit != "millimeter")
+        throw MeshCheckError(path.string(), "unit", "the written 3MF says unit \"" + written.unit + "\"");
     if (!report.check.printable())
         throw MeshCheckError(path.string(), "mesh check", "refusing to write a mesh a slicer cannot print: " +
                                                               report.check.problems());

@@ -9,6 +9,7 @@
 
 #include "core/binary_mask.h"
 #include "core/segmentation/connected_components.h"
+#include "core/mesh/decimation.h"
 #include "core/mesh/mesh_check.h"
 #include "core/mesh/print_preparation.h"
 #include "core/progress.h"
@@ -25,6 +26,10 @@ struct PipelineOptions {
     Connectivity connectivity = Connectivity::Six;
     bool fill_cavities = true;
     SmoothingOptions smoothing = defaultSmoothing(SmoothingMethod::Laplacian);
+    /// Decimation target: -1 = fit an STL of kDefaultMaxStlBytes (50 MB), 0 = never decimate, N = at most N.
+    int64_t max_triangles = -1;
+    /// Decimation error bound in the mesh's units (mm at print scale).
+    double max_decimation_error = kDefaultDecimationErrorMm;
     std::optional<CutPlane> cut_plane;    ///< flat base (scan mm frame; the normal's side is kept); empty = no cut
     std::optional<double> print_size_mm;  ///< longest side at print size; with it or a cut: the printer's frame
 };
@@ -32,6 +37,9 @@ struct PipelineOptions {
 /// True when a and b give the same print mask (threshold, connectivity, cavity fill, and every other option that
 /// changes the mask), so a mask segmented for a can be meshed for b. Add each new mask-changing option here.
 bool sameSegmentationInputs(const PipelineOptions& a, const PipelineOptions& b);
+
+/// The triangle target PipelineOptions::max_triangles asks for: 0 when no decimation is wanted.
+int64_t decimationTarget(int64_t max_triangles);
 
 /// What the surface stage actually ran, filled in by the extractor (the GPU policy in src/gl says why not).
 struct SurfaceReport {
@@ -59,6 +67,7 @@ struct PrintMesh {
     SegmentationResult segmentation;  ///< the reports and timings; the mask is released once the surface exists
     TriangleMesh mesh;  ///< millimetres, outward normals
     SmoothingReport smoothing;
+    DecimationReport decimation;  ///< input_triangles 0 when decimation did not run (under the target)
     MeshCheck check;    ///< of the in-memory indexed mesh
     PrintReport print;  ///< base, frame, overhang, thin parts, summary (frame identity without cut or size)
     SurfaceReport surface;
@@ -74,18 +83,19 @@ struct PrintMesh {
 SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions& options, const Progress& progress = {},
                                     const Histogram* histogram = nullptr);
 
-/// The mesh stages (surface, smoothing, cut and frame when options ask for them, check) on a mask segmented earlier for volume with options that
+/// The mesh stages (surface, smoothing, …, check) on a mask segmented earlier for volume with options that
 /// sameSegmentationInputs() accepts; segmentation is not run again and its mask is not copied. The result's
 /// segmentation holds segmentation's reports without the mask; its timings hold only the stages run here.
 /// Throws Error for geometry a float32 STL cannot hold (see buildPrintMesh()), CancelledError if cancelled.
 PrintMesh meshPrintMask(const Volume& volume, const SegmentationResult& segmentation, const PipelineOptions& options,
                         const Progress& progress = {}, const SurfaceExtractor& extractor = {});
 
-/// Runs every stage from the volume to the checked mesh: segmentPrintMask(), then the mesh stages.
-/// With a cut plane or a print size, the mesh is cut, capped and moved into the printer's frame after smoothing
-/// (cutBase(), framePrint()). Throws Error as segmentPrintMask() does, for geometry a float32 STL cannot hold (a
-/// spacing that is not positive, coordinates beyond 1e6 mm, voxels too fine to keep apart where they lie), and
-/// for a cut plane that misses the model or a print size that is not positive; CancelledError if cancelled.
+/// Runs every stage from the volume to the checked mesh: segmentPrintMask(), then the mesh stages. With a cut
+/// plane or a print size, the mesh is cut, capped and moved into the printer's frame after smoothing, and
+/// decimated (at print scale) after that; a cut plane that misses the model or a print size that is not
+/// positive throws Error.
+/// Throws Error as segmentPrintMask() does, and for geometry a float32 STL cannot hold (a spacing that is not
+/// positive, coordinates beyond 1e6 mm, voxels too fine to keep apart where they lie); CancelledError if cancelled.
 PrintMesh buildPrintMesh(const Volume& volume, const PipelineOptions& options, const Progress& progress = {},
                          const SurfaceExtractor& extractor = {});
 
@@ -100,5 +110,12 @@ struct ExportReport {
 /// Throws MeshCheckError (nothing written, existing file untouched), OutputError, CancelledError.
 ExportReport exportPrintableStl(const std::filesystem::path& path, const TriangleMesh& mesh,
                                 const std::string& description, const Progress& progress = {});
+
+/// Writes a 3MF (one object called name, millimetres) atomically, then reads the temporary file back and
+/// checks the mesh it holds; only a printable file with the right unit is renamed into place. Returns the check
+/// of the file and the write and verify timings. Throws MeshCheckError (nothing written, existing file untouched),
+/// OutputError, CancelledError.
+ExportReport exportPrintable3mf(const std::filesystem::path& path, const TriangleMesh& mesh, const std::string& name,
+                             const Progress& progress = {});
 
 }  // namespace fp

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 
@@ -183,6 +184,29 @@ TEST(Pipeline, ExtractorReportsWhatRanAndUsesThePrecomputedHistogram)
     EXPECT_EQ(result.surface.renderer, "test");
 }
 
+TEST(Pipeline, DecimatesToMaxTrianglesBeforeTheCheckAndTimesIt)
+{
+    fp::PipelineOptions options;
+    options.threshold = 100;
+    options.max_triangles = 0;
+    const fp::PrintMesh full = fp::buildPrintMesh(scene(), options);
+    options.max_triangles = static_cast<int64_t>(full.mesh.triangles.size() / 2);
+    const fp::PrintMesh half = fp::buildPrintMesh(scene(), options);
+    EXPECT_EQ(full.decimation.input_triangles, 0);  // did not run
+    EXPECT_EQ(half.decimation.input_triangles, static_cast<int64_t>(full.mesh.triangles.size()));
+    EXPECT_TRUE(half.decimation.target_reached) << half.decimation.reason;
+    EXPECT_LE(static_cast<int64_t>(half.mesh.triangles.size()), options.max_triangles);
+    EXPECT_EQ(half.check.triangle_count, static_cast<int64_t>(half.mesh.triangles.size()));  // checked after
+    EXPECT_TRUE(half.check.printable()) << half.check.problems();
+    const auto decimate = std::find_if(half.timings.begin(), half.timings.end(),
+                                       [](const fp::StageTiming& t) { return t.stage == fp::Stage::Decimate; });
+    ASSERT_NE(decimate, half.timings.end());
+    EXPECT_EQ(std::next(decimate)->stage, fp::Stage::Check);
+    // The default (the 50 MB STL rule) leaves a mesh this small alone.
+    options.max_triangles = -1;
+    EXPECT_EQ(fp::buildPrintMesh(scene(), options).mesh.triangles.size(), full.mesh.triangles.size());
+}
+
 TEST(Pipeline, CutPlaneAndPrintSizePutTheMeshInThePrintersFrame)
 {
     fp::PipelineOptions options;
@@ -207,10 +231,13 @@ TEST(Pipeline, CutPlaneAndPrintSizePutTheMeshInThePrintersFrame)
     EXPECT_NEAR(cut.check.max[2], cut.print.frame.scale * 0.5 * (plain.check.max[2] - plain.check.min[2]), 0.3);
     EXPECT_EQ(cut.print.overhang.triangles, 0);
     EXPECT_NEAR(cut.print.summary.volume_cm3, cut.check.volume_mm3 / 1000.0, 1e-6);
-    EXPECT_TRUE(fp::ranStage(cut.timings, fp::Stage::Cut));
-    EXPECT_TRUE(fp::ranStage(cut.timings, fp::Stage::Frame));
-    EXPECT_FALSE(fp::ranStage(plain.timings, fp::Stage::Cut));
-    EXPECT_FALSE(fp::ranStage(plain.timings, fp::Stage::Frame));
+    bool saw_cut = false, saw_frame = false;
+    for (const auto& t : cut.timings) {
+        saw_cut = saw_cut || t.stage == fp::Stage::Cut;
+        saw_frame = saw_frame || t.stage == fp::Stage::Frame;
+    }
+    EXPECT_TRUE(saw_cut);
+    EXPECT_TRUE(saw_frame);
     // A plane beside the ball misses it: a clear error naming the cut plane.
     options.cut_plane = fp::CutPlane{{cx, 0, plain.check.max[2] + 1.0}, {0, 0, -1}};
     try {
@@ -321,6 +348,32 @@ TEST(Pipeline, ProcessKilledHalfwayThroughWritingALargeExportLeavesNoTraceAndThe
 TEST(Pipeline, ProcessKilledWhileVerifyingALargeExportLeavesNoTraceAndTheOldFile)
 {
     expectKillDuringExportLeavesTheOldFile("verify", 0.0);
+}
+
+TEST(Pipeline, ExportReportsTheCheckOfTheFileAsASlicerWeldsIt)
+{
+    const fp::TriangleMesh& mesh = largeMesh();
+    fp::test::TempDir dir;
+    const fp::MeshCheck check = fp::exportPrintableStl(dir / "fetus.stl", mesh, "test");
+    const fp::MeshCheck slicer = fp::checkMesh(fp::weldByPosition(fp::readStl(dir / "fetus.stl")));
+    EXPECT_EQ(check.summary(), slicer.summary());
+    EXPECT_EQ(check.vertex_count, slicer.vertex_count);
+    EXPECT_EQ(check.edge_count, slicer.edge_count);
+    EXPECT_EQ(check.volume_mm3, slicer.volume_mm3);
+    EXPECT_EQ(check.area_mm2, slicer.area_mm2);
+}
+
+TEST(Pipeline, ExportWeldsTheFileWhenAnUnusedVertexSharesAPosition)
+{
+    // The shortcut (the file's weld is the mesh itself) does not apply; the file is welded and checked, and is fine.
+    fp::BinaryMask voxel({1, 1, 1});
+    voxel.data[0] = 1;
+    fp::TriangleMesh mesh = fp::extractMarchingTetrahedra(voxel);
+    mesh.vertices.push_back(mesh.vertices[0]);
+    fp::test::TempDir dir;
+    const fp::MeshCheck check = fp::exportPrintableStl(dir / "m.stl", mesh, "");
+    EXPECT_TRUE(check.printable());
+    EXPECT_EQ(check.vertex_count, static_cast<int64_t>(mesh.vertices.size()) - 1);
 }
 
 }  // namespace

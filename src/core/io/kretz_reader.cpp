@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "core/parallel_for.h"
 
 namespace fp {
 namespace {
@@ -38,6 +39,7 @@ constexpr Tag kOffset2{0xC200, 0x0002, "offset2"};
 constexpr Tag kPhiTable{0xC300, 0x0001, "phi angle table"};
 constexpr Tag kThetaTable{0xC300, 0x0002, "theta angle table"};
 constexpr Tag kGreyVoxels{0xD000, 0x0001, "grey voxels"};
+constexpr Tag kFrames{0xD600, 0x0001, "4D frames"};
 constexpr Tag kCartesianSpacing{0x0010, 0x0022, "Cartesian spacing"};
 constexpr uint16_t kWaveletGroup = 0x0002;
 constexpr uint16_t kWaveletElements[3] = {0x1000, 0x1100, 0x1200};
@@ -64,8 +66,10 @@ struct RawHeader {
     std::optional<double> resolution_m, offset1, offset2, cartesian_spacing;
     std::optional<std::vector<double>> theta, phi;
     std::optional<uint64_t> voxel_offset, voxel_bytes;
+    std::optional<uint64_t> frames_offset, frames_bytes;
 };
 
+/// Walks the tagged items of a Kretz file held on disk (read piecewise) or in memory (a whole file).
 class ItemScanner {
 public:
     explicit ItemScanner(const std::filesystem::path& path) : m_file(path.string())
@@ -73,8 +77,13 @@ public:
         std::error_code ec;
         m_size = std::filesystem::file_size(path, ec);
         if (ec) fail("", "cannot read the file size: " + ec.message());
-        m_in.open(path, std::ios::binary);
-        if (!m_in) fail("", "cannot open the file");
+        m_in.emplace(path, std::ios::binary);
+        if (!*m_in) fail("", "cannot open the file");
+    }
+
+    ItemScanner(std::span<const uint8_t> bytes, std::string name)
+        : m_file(std::move(name)), m_bytes(bytes), m_size(bytes.size())
+    {
     }
 
     RawHeader scan()
@@ -85,6 +94,7 @@ public:
             fail("magic", "not a Kretz file (does not start with \"KRETZFILE 1.0\")");
         RawHeader header;
         uint64_t pos = kMagic.size();
+        m_pos = pos;
         while (pos < m_size) {
             if (m_size - pos < kItemHeaderBytes)
                 fail("item at byte " + std::to_string(pos), "truncated item header (" + std::to_string(m_size - pos) +
@@ -97,19 +107,19 @@ public:
             if (length > m_size - pos)
                 fail(tagText(group, element), "item claims " + std::to_string(length) + " bytes but only " +
                                                   std::to_string(m_size - pos) + " remain in the file");
+            m_pos = pos;
             takeItem(header, group, element, pos, length);
             pos += length;
-            m_in.seekg(static_cast<std::streamoff>(pos));
+            m_pos = pos;
         }
         return header;
     }
 
-    /// The grey voxels found by scan(), read now that the header has been validated.
-    std::vector<uint8_t> readVoxels(const RawHeader& header)
+    /// count bytes at offset, typically voxels found by scan(), read once the header has been validated.
+    std::vector<uint8_t> readAt(uint64_t offset, uint64_t count)
     {
-        m_in.clear();
-        m_in.seekg(static_cast<std::streamoff>(*header.voxel_offset));
-        return read(*header.voxel_bytes);
+        m_pos = offset;
+        return read(count);
     }
 
     [[noreturn]] void fail(const std::string& field, const std::string& reason) const
@@ -134,6 +144,10 @@ private:
         if (kGreyVoxels.is(group, element)) {
             header.voxel_offset = pos;
             header.voxel_bytes = length;
+        }
+        if (kFrames.is(group, element)) {
+            header.frames_offset = pos;
+            header.frames_bytes = length;
         }
     }
 
@@ -167,12 +181,23 @@ private:
         return values;
     }
 
+    /// The next count bytes at the read position, which then moves past them.
     std::vector<uint8_t> read(uint64_t count)
     {
+        if (count > m_size || m_pos > m_size - count)
+            fail("", "cannot read " + std::to_string(count) + " bytes at byte " + std::to_string(m_pos) +
+                         " (the file changed or is unreadable)");
         std::vector<uint8_t> bytes(count);
-        m_in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(count));
-        if (static_cast<uint64_t>(m_in.gcount()) != count)
-            fail("", "cannot read " + std::to_string(count) + " bytes (the file changed or is unreadable)");
+        if (m_in) {
+            m_in->clear();
+            m_in->seekg(static_cast<std::streamoff>(m_pos));
+            m_in->read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(count));
+            if (static_cast<uint64_t>(m_in->gcount()) != count)
+                fail("", "cannot read " + std::to_string(count) + " bytes (the file changed or is unreadable)");
+        } else {
+            std::copy_n(m_bytes.begin() + static_cast<ptrdiff_t>(m_pos), count, bytes.begin());
+        }
+        m_pos += count;
         return bytes;
     }
 
@@ -184,8 +209,10 @@ private:
     static uint64_t le64(const uint8_t* p) { return le32(p) | (le32(p + 4) << 32); }
 
     std::string m_file;
-    std::ifstream m_in;
+    std::optional<std::ifstream> m_in;  ///< set when reading from disk
+    std::span<const uint8_t> m_bytes;   ///< the whole file when reading from memory
     uint64_t m_size = 0;
+    uint64_t m_pos = 0;  ///< the next byte read() returns
 };
 
 /// The sweep half of the inverse map: φ and r·cos θ from (y, z), on the branch |φ| < π/2, r·cos θ > 0.
@@ -310,6 +337,14 @@ KretzGeometry validate(const ItemScanner& scanner, const RawHeader& raw, const R
         scanner.fail(fieldOf(kGreyVoxels), "holds " + std::to_string(*raw.voxel_bytes) + " bytes but I*J*K = " +
                                                std::to_string(count));
     requireVoxelLimit(scanner, fieldOf(kGreyVoxels), "the sample grid", g.sample_dims, options.max_voxels);
+    if (raw.frames_bytes) {
+        const uint64_t frame_bytes = static_cast<uint64_t>(count);
+        if (*raw.frames_bytes == 0 || *raw.frames_bytes % frame_bytes != 0)
+            scanner.fail(fieldOf(kFrames), "holds " + std::to_string(*raw.frames_bytes) +
+                                               " bytes, not a whole number of frames of I*J*K = " +
+                                               std::to_string(count) + " samples");
+        g.frame_count = static_cast<int64_t>(*raw.frames_bytes / frame_bytes);
+    }
 
     if (!raw.theta && !raw.phi && raw.cartesian_spacing) {
         const double s = *raw.cartesian_spacing;
@@ -483,7 +518,7 @@ Volume scanConvertKretz(const KretzGeometry& geometry, std::span<const uint8_t> 
     };
     {
         // Slices are dealt out one at a time; only this thread reports, so callbacks need not be thread-safe.
-        const int64_t helpers = std::min<int64_t>(std::max(1u, std::thread::hardware_concurrency()), slices) - 1;
+        const int64_t helpers = std::min<int64_t>(threadLimit(), slices) - 1;
         std::vector<std::jthread> workers;
         for (int64_t t = 0; t < helpers; ++t)
             workers.emplace_back([&](std::stop_token stop) {
@@ -497,14 +532,74 @@ Volume scanConvertKretz(const KretzGeometry& geometry, std::span<const uint8_t> 
     return volume;
 }
 
+namespace {
+
+/// The frames options ask for, checked against what the file holds.
+FrameSelection chooseFrames(const ItemScanner& scanner, const KretzGeometry& g, const ReadOptions& options)
+{
+    if (options.frame < 0) scanner.fail("frame", "must be 0 or more, got " + std::to_string(options.frame));
+    if (options.average_frames < 1)
+        scanner.fail("average_frames", "must be 1 or more, got " + std::to_string(options.average_frames));
+    const FrameSelection chosen{g.frame_count, options.frame, options.average_frames};
+    if (chosen.first + chosen.averaged <= g.frame_count) return chosen;
+    const std::string asked = chosen.averaged == 1 ? "frame " + std::to_string(chosen.first)
+                                                   : "frames " + std::to_string(chosen.first) + ".." +
+                                                         std::to_string(chosen.first + chosen.averaged - 1);
+    if (g.frame_count == 1)
+        scanner.fail(fieldOf(kGreyVoxels), asked + " asked for, but the file holds one volume (no 4D frames " +
+                                               tagText(kFrames.group, kFrames.element) + ")");
+    scanner.fail(fieldOf(kFrames), asked + " asked for, but the file holds " + std::to_string(g.frame_count) +
+                                       " frames (0.." + std::to_string(g.frame_count - 1) + ")");
+}
+
+/// The chosen frame's samples, or the rounded mean of the chosen run of frames.
+std::vector<uint8_t> readFrames(ItemScanner& scanner, const RawHeader& raw, const FrameSelection& chosen,
+                                const Progress& progress)
+{
+    const uint64_t frame_bytes = *raw.voxel_bytes;
+    if (!raw.frames_offset) return scanner.readAt(*raw.voxel_offset, frame_bytes);
+    auto frameAt = [&](int64_t frame) {
+        return scanner.readAt(*raw.frames_offset + static_cast<uint64_t>(frame) * frame_bytes, frame_bytes);
+    };
+    if (chosen.averaged == 1) return frameAt(chosen.first);
+    std::vector<uint32_t> sum(frame_bytes, 0);
+    for (int64_t n = 0; n < chosen.averaged; ++n) {
+        progress.report("reading frames", static_cast<double>(n) / static_cast<double>(chosen.averaged));
+        const std::vector<uint8_t> frame = frameAt(chosen.first + n);
+        for (size_t v = 0; v < frame.size(); ++v) sum[v] += frame[v];
+    }
+    progress.report("reading frames", 1.0);
+    const auto count = static_cast<uint32_t>(chosen.averaged);
+    std::vector<uint8_t> mean(frame_bytes);
+    for (size_t v = 0; v < mean.size(); ++v) mean[v] = static_cast<uint8_t>((sum[v] + count / 2) / count);
+    return mean;
+}
+
+Volume readScanned(ItemScanner& scanner, const ReadOptions& options, const Progress& progress)
+{
+    const RawHeader raw = scanner.scan();
+    const KretzGeometry geometry = validate(scanner, raw, options);
+    const FrameSelection chosen = chooseFrames(scanner, geometry, options);
+    std::vector<uint8_t> samples = readFrames(scanner, raw, chosen, progress);
+    Volume volume = geometry.cartesian ? cartesianVolume(geometry, std::move(samples))
+                                       : scanConvertKretz(geometry, samples, progress);
+    volume.frames = chosen;
+    return volume;
+}
+
+}  // namespace
+
 Volume readKretz(const std::filesystem::path& path, const ReadOptions& options, const Progress& progress)
 {
     ItemScanner scanner(path);
-    const RawHeader raw = scanner.scan();
-    const KretzGeometry geometry = validate(scanner, raw, options);
-    std::vector<uint8_t> samples = scanner.readVoxels(raw);
-    if (geometry.cartesian) return cartesianVolume(geometry, std::move(samples));
-    return scanConvertKretz(geometry, samples, progress);
+    return readScanned(scanner, options, progress);
+}
+
+Volume readKretzBytes(std::span<const uint8_t> bytes, const std::string& name, const ReadOptions& options,
+                      const Progress& progress)
+{
+    ItemScanner scanner(bytes, name);
+    return readScanned(scanner, options, progress);
 }
 
 }  // namespace fp
