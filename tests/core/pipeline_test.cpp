@@ -354,7 +354,7 @@ TEST(Pipeline, ExportReportsTheCheckOfTheFileAsASlicerWeldsIt)
 {
     const fp::TriangleMesh& mesh = largeMesh();
     fp::test::TempDir dir;
-    const fp::MeshCheck check = fp::exportPrintableStl(dir / "fetus.stl", mesh, "test");
+    const fp::MeshCheck check = fp::exportPrintableStl(dir / "fetus.stl", mesh, "test").check;
     const fp::MeshCheck slicer = fp::checkMesh(fp::weldByPosition(fp::readStl(dir / "fetus.stl")));
     EXPECT_EQ(check.summary(), slicer.summary());
     EXPECT_EQ(check.vertex_count, slicer.vertex_count);
@@ -371,7 +371,7 @@ TEST(Pipeline, ExportWeldsTheFileWhenAnUnusedVertexSharesAPosition)
     fp::TriangleMesh mesh = fp::extractMarchingTetrahedra(voxel);
     mesh.vertices.push_back(mesh.vertices[0]);
     fp::test::TempDir dir;
-    const fp::MeshCheck check = fp::exportPrintableStl(dir / "m.stl", mesh, "");
+    const fp::MeshCheck check = fp::exportPrintableStl(dir / "m.stl", mesh, "").check;
     EXPECT_TRUE(check.printable());
     EXPECT_EQ(check.vertex_count, static_cast<int64_t>(mesh.vertices.size()) - 1);
 }
