@@ -266,6 +266,10 @@ DicomFile parseDicomFile(std::span<const uint8_t> bytes, const std::string& name
 {
     silenceToolkit();
     const DicomStructure structure = checkDicomStructure(bytes, name);
+    // An unknown transfer syntax makes GDCM guess the encoding (and its guesser asserts).
+    if (gdcm::TransferSyntax::GetTSType(structure.transfer_syntax.c_str()) == gdcm::TransferSyntax::TS_END)
+        throw InputError(name, "TransferSyntaxUID (0002,0010)",
+                         quoteForMessage(structure.transfer_syntax) + " is not a transfer syntax this reader knows");
     if (structure.big_endian)
         throw InputError(name, "TransferSyntaxUID (0002,0010)",
                          "explicit VR big endian (1.2.840.10008.1.2.2, retired) is not supported");

@@ -226,10 +226,12 @@ DicomStructure checkDicomStructure(std::span<const uint8_t> bytes, const std::st
         walker.encoding.explicit_vr = ts != "1.2.840.10008.1.2";
         walker.encoding.big_endian = ts == "1.2.840.10008.1.2.2";
     } else {
-        if (bytes.size() < 8) throw InputError(file, "", "the file is too short to be DICOM");
-        // No preamble: guess the VR form from the first element, as toolkits do for bare data sets.
-        walker.encoding.explicit_vr = bytes[4] >= 'A' && bytes[4] <= 'Z' && bytes[5] >= 'A' && bytes[5] <= 'Z';
+        // A bare data set (no preamble, e.g. ACR-NEMA) makes GDCM guess its encoding, and its guesser asserts.
+        throw InputError(file, "", "no \"DICM\" at byte 128: not a DICOM file with the standard preamble and meta "
+                                   "information (re-export it as DICOM Part 10)");
     }
+    // GDCM asserts on a file that ends right after its meta information.
+    if (pos >= bytes.size()) throw InputError(file, "", "the file ends after its meta information: no data set (truncated)");
     walker.walk(pos, bytes.size(), 0, false);
     return walker.encoding;
 }

@@ -24,7 +24,8 @@ bool hasDicomMagic(std::span<const uint8_t> bytes);
 
 /// Walks every element of the file (nested sequences and items included, at most 32 levels deep) and checks that
 /// each length fits in what is left of its container and of the file.
-/// Returns the encoding it found. Throws InputError(file, "(gggg,eeee)", reason) for a length past the end, a
+/// Returns the encoding it found. Throws InputError(file, "(gggg,eeee)", reason) for a file without the preamble and
+/// "DICM" magic (a bare data set), a length past the end, a
 /// sequence or item that never ends, nesting deeper than 32 levels, or a deflated data set (not supported).
 DicomStructure checkDicomStructure(std::span<const uint8_t> bytes, const std::string& file);
 

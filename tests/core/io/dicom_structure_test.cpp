@@ -103,13 +103,15 @@ TEST(DicomStructure, UnknownValueRepresentationIsRefused)
 
 namespace {
 
-// Fuzz findings that reached GDCM: a sequence delimiter inside a defined-length sequence (a GDCM assertion aborts)
-// native pixel data shorter than the image (GDCM's raw codec reads past it), a rescale value of the wrong VR (an
-// assertion in GDCM's ImageReader, no longer used). The first two are InputErrors now; the third reads.
+// Fuzz findings that reached GDCM: a sequence delimiter inside a defined-length sequence (a GDCM assertion), native
+// pixel data shorter than the image (its raw codec read past it), a rescale value of the wrong VR (an assertion in
+// its ImageReader, no longer used), a file ending after its meta group and a bare data set without preamble (both
+// GDCM assertions). All but the rescale file are InputErrors now; that one reads.
 TEST(DicomStructure, FuzzFindingsReadCleanlyOrAreInputErrors)
 {
     for (const char* name :
-         {"dicom-delimiter-in-defined-sequence.dcm", "dicom-pixel-data-short.dcm", "dicom-rescale-wrong-vr.dcm"}) {
+         {"dicom-delimiter-in-defined-sequence.dcm", "dicom-pixel-data-short.dcm", "dicom-rescale-wrong-vr.dcm",
+          "dicom-no-data-set.dcm", "dicom-bare-data-set.dcm"}) {
         const auto path = fp::test::sourceDir() / "tests/data/regressions" / name;
         const std::string f = fp::test::inputErrorField([&] { fp::readVolume(path); });
         if (std::string(name) != "dicom-rescale-wrong-vr.dcm") {
