@@ -4,8 +4,9 @@ set(FETALPRINT_TEST_DEFS
   FETALPRINT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
 add_library(fetalprint_test_support STATIC support/test_support.cpp support/mask_shapes.cpp support/compression.cpp support/kretz_writer.cpp
-  support/dicom_writer.cpp)
-target_link_libraries(fetalprint_test_support PUBLIC fetalprint_core PRIVATE GTest::gtest ZLIB::ZLIB gdcmMSFF)
+  support/zip_writer.cpp support/dicom_writer.cpp support/blobby_mask.cpp support/mesh_distance.cpp
+  support/mesh_shapes.cpp)
+target_link_libraries(fetalprint_test_support PUBLIC fetalprint_core PRIVATE GTest::gtest ZLIB::ZLIB PkgConfig::MINIZIP gdcmMSFF)
 target_include_directories(fetalprint_test_support SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
 target_include_directories(fetalprint_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fetalprint_test_support PRIVATE ${FETALPRINT_TEST_DEFS})
@@ -17,12 +18,22 @@ add_executable(fetalprint_core_tests
   core/segmentation/threshold_test.cpp
   core/segmentation/connected_components_test.cpp
   core/segmentation/mask_runs_test.cpp
+  core/segmentation/speckle_filter_test.cpp
+  core/segmentation/crop_mask_test.cpp
   core/mesh/tetrahedra_table_test.cpp
   core/mesh/marching_tetrahedra_test.cpp
   core/mesh/mesh_check_test.cpp
   core/mesh/smoothing_test.cpp
   core/mesh/vertex_rings_test.cpp
+  core/mesh/decimation_test.cpp
+  core/mesh/polygon_triangulation_test.cpp
+  core/mesh/plane_cut_test.cpp
+  core/mesh/print_frame_test.cpp
+  core/mesh/thin_parts_test.cpp
+  core/mesh/print_summary_test.cpp
+  core/mesh/print_preparation_test.cpp
   core/io/stl_test.cpp
+  core/io/threemf_writer_test.cpp
   core/pipeline_test.cpp
   core/stage_test.cpp
   core/io/atomic_file_test.cpp
@@ -37,6 +48,7 @@ add_executable(fetalprint_core_tests
   core/io/nifti_reader_test.cpp
   core/io/raw_reader_test.cpp
   core/io/volume_reader_test.cpp
+  core/io/zip_archive_reader_test.cpp
   core/io/dicom_reader_test.cpp
   core/io/dicom_structure_test.cpp
   core/io/slice_stack_test.cpp
@@ -50,8 +62,8 @@ add_executable(fetalprint_cli_tests cli/cli_options_test.cpp)
 target_link_libraries(fetalprint_cli_tests PRIVATE fetalprint_cli_options GTest::gtest_main fetalprint_warnings)
 gtest_discover_tests(fetalprint_cli_tests PROPERTIES LABELS core TIMEOUT 60 DISCOVERY_TIMEOUT 60)
 
-add_executable(fetalprint_e2e_tests e2e/cli_e2e_test.cpp e2e/phantom_e2e_test.cpp e2e/cancellation_test.cpp
-  e2e/dicom_e2e_test.cpp)
+add_executable(fetalprint_e2e_tests e2e/cli_e2e_test.cpp e2e/cli_print_e2e_test.cpp e2e/phantom_e2e_test.cpp
+  e2e/cancellation_test.cpp e2e/dicom_e2e_test.cpp)
 target_link_libraries(fetalprint_e2e_tests PRIVATE fetalprint_core fetalprint_phantom fetalprint_test_support GTest::gtest_main fetalprint_warnings)
 target_compile_definitions(fetalprint_e2e_tests PRIVATE ${FETALPRINT_TEST_DEFS} FETALPRINT_CLI_PATH="$<TARGET_FILE:fetalprint-cli>")
 if(FETALPRINT_SANITIZE)
@@ -76,7 +88,6 @@ if(TARGET fetalprint_gl)
   set(FETALPRINT_GL_TEST_SOURCES
     gl/gl_test_context.cpp
     gl/mesh_compare.cpp
-    gl/blobby_mask.cpp
     gl/gl_functions_test.cpp
     gl/gl_buffer_test.cpp
     gl/shader_program_test.cpp
@@ -106,7 +117,7 @@ if(TARGET fetalprint_app_lib)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
   set(FETALPRINT_APP_TEST_CLASSES
     BackgroundTaskTest ExportControllerTest ExportNamingTest HistogramWidgetTest MainWindowOpenTest
-    MeshViewTest SliceGeometryTest SliceViewTest)
+    MeshViewTest PrintPrepPanelTest PrintSizeTest RegionEditorTest SliceGeometryTest SliceRegionToolTest SliceViewTest)
   add_executable(fetalprint_app_tests
     app/app_test_main.cpp
     app/app_test_support.cpp
@@ -116,7 +127,11 @@ if(TARGET fetalprint_app_lib)
     app/histogram_widget_test.cpp
     app/main_window_open_test.cpp
     app/mesh_view_test.cpp
+    app/print_prep_panel_test.cpp
+    app/print_size_test.cpp
+    app/region_editor_test.cpp
     app/slice_geometry_test.cpp
+    app/slice_region_tool_test.cpp
     app/slice_view_test.cpp
   )
   set_target_properties(fetalprint_app_tests PROPERTIES AUTOMOC ON)

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/parallel_for.h"
 #include "core/pipeline.h"
+#include "core/segmentation/speckle_filter.h"
 #include "core/segmentation/threshold.h"
 #include "core/io/volume_reader.h"
 #ifdef FETALPRINT_HAVE_GL
@@ -54,6 +55,60 @@ private:
     std::string m_stage;
     int m_percent = -1;
 };
+
+// The base, frame, support, thin-part and summary lines of a convert run.
+void printPreparation(const fp::PrintReport& print)
+{
+    if (print.base) {
+        const fp::BaseReport& b = *print.base;
+        std::printf("base: flat cut through (%.2f, %.2f, %.2f) mm, normal (%.3f, %.3f, %.3f); %.1f mm2", b.plane.point[0],
+                    b.plane.point[1], b.plane.point[2], b.plane.normal[0], b.plane.normal[1], b.plane.normal[2],
+                    b.area_mm2);
+        std::printf(" at scan size, %lld loop%s", static_cast<long long>(b.loops), b.loops == 1 ? "" : "s");
+        if (b.holes > 0) std::printf(" (%lld hole%s)", static_cast<long long>(b.holes), b.holes == 1 ? "" : "s");
+        std::printf("\n");
+        if (b.shift_mm > 1e-3 || b.tilt_deg > 0.0)
+            std::printf("note: the plane was moved %.3f mm and tilted %.2f deg so the cap closes cleanly\n", b.shift_mm,
+                        b.tilt_deg);
+        if (b.dropped_pieces > 0)
+            std::printf("note: the cut severed %lld piece%s (%.2f cm3 at scan size); kept the largest so the print is one "
+                        "piece\n",
+                        static_cast<long long>(b.dropped_pieces), b.dropped_pieces == 1 ? "" : "s",
+                        b.dropped_volume_mm3 / 1000.0);
+    }
+    const fp::PrintFrame& f = print.frame;
+    if (f.printer_frame) {
+        std::printf("print frame: %.1f x %.1f x %.1f mm (scale %.1f %%), %s, centred on x = y = 0\n", f.size_mm[0],
+                    f.size_mm[1], f.size_mm[2], f.scale * 100.0,
+                    print.base ? "base on z = 0 facing down" : "lowest point on z = 0");
+        if (print.overhang.triangles > 0)
+            std::printf("support: %.1f mm2 of down-facing surface above the base is steeper than 45 deg (centred at "
+                        "%.1f, %.1f, %.1f mm)\n",
+                        print.overhang.area_mm2, print.overhang.centroid_mm[0], print.overhang.centroid_mm[1],
+                        print.overhang.centroid_mm[2]);
+        else
+            std::printf("support: none needed (no down-facing surface steeper than 45 deg above the base)\n");
+    }
+    constexpr size_t kShown = 10;
+    for (size_t i = 0; i < print.thin_parts.size() && i < kShown; ++i) {
+        const fp::ThinPart& p = print.thin_parts[i].part;
+        const auto& s = print.thin_parts[i].scan_centroid_mm;
+        std::printf("warning: thin part, %.2f mm thick (under 0.8 mm; thinnest %.2f), %.1f mm2 of surface, %.1f x %.1f x "
+                    "%.1f mm, at (%.1f, %.1f, %.1f) mm in the print, (%.1f, %.1f, %.1f) mm in the scan\n",
+                    p.median_thickness_mm, p.min_thickness_mm, p.area_mm2, p.size_mm[0], p.size_mm[1], p.size_mm[2], p.centroid_mm[0],
+                    p.centroid_mm[1], p.centroid_mm[2], s[0], s[1], s[2]);
+    }
+    if (print.thin_parts.size() > kShown)
+        std::printf("warning: %zu more thin parts\n", print.thin_parts.size() - kShown);
+    const fp::PrintSummary& s = print.summary;
+    const fp::FilamentModel model;
+    std::printf("print summary: %.1f x %.1f x %.1f mm, %.2f cm3; PLA %.1f g solid, %.1f g at %.0f %% infill (%d perimeters "
+                "of %.2f mm, %d top/bottom layers of %.1f mm), %.1f m of 1.75 mm filament; %lld triangles, %.1f MB STL\n",
+                s.size_mm[0], s.size_mm[1], s.size_mm[2], s.volume_cm3, s.filament_solid_g, s.filament_infill_g,
+                model.infill * 100.0, model.perimeters, model.line_width_mm, model.top_bottom_layers,
+                model.layer_height_mm, s.filament_length_m, static_cast<long long>(s.triangles),
+                static_cast<double>(s.stl_bytes) / 1e6);
+}
 
 void printMapping(const fp::Volume& volume)
 {
@@ -106,10 +161,32 @@ void printMemoryEstimate(const fp::Volume& volume)
                 static_cast<double>(m.expected_triangles) / 1e6, mb(m.mesh_bytes), mb(m.mesh_stage_bytes));
 }
 
+// Files holding several volumes (Voluson 4D): which one this is and how to choose another.
+void printFrames(const fp::Volume& volume, bool list)
+{
+    const fp::FrameSelection& f = volume.frames;
+    if (f.count <= 1) return;
+    if (list) {
+        std::printf("frames: %lld volumes in the file (4D):", static_cast<long long>(f.count));
+        for (int64_t n = 0; n < f.count; ++n) std::printf(" %lld", static_cast<long long>(n));
+        std::printf("\n");
+    }
+    if (f.averaged > 1)
+        std::printf("note: frames %lld..%lld of %lld averaged (--average-frames %lld)\n", static_cast<long long>(f.first),
+                    static_cast<long long>(f.first + f.averaged - 1), static_cast<long long>(f.count),
+                    static_cast<long long>(f.averaged));
+    else
+        std::printf("note: using frame %lld of %lld (0..%lld; choose with --frame N, or average K consecutive frames "
+                    "with --average-frames K)\n",
+                    static_cast<long long>(f.first), static_cast<long long>(f.count),
+                    static_cast<long long>(f.count - 1));
+}
+
 int runInfo(const fp::cli::CliOptions& options, const fp::Progress& progress)
 {
     const fp::Volume volume = fp::readVolume(options.input, options.read, progress);
     std::printf("file: %s\n", options.input.c_str());
+    printFrames(volume, true);
     printReaderNotes(volume);
     printGeometry(volume);
     printMapping(volume);
@@ -152,17 +229,43 @@ fp::SurfaceExtractor chooseExtractor(fp::cli::SurfaceBackend backend, ProgressPr
 #endif
 }
 
+void printDecimation(const fp::cli::CliOptions& options, const fp::PrintMesh& result)
+{
+    const fp::DecimationReport& d = result.decimation;
+    const int64_t target = fp::decimationTarget(options.pipeline.max_triangles);
+    if (target == 0) {
+        std::printf("decimation: off (%lld triangles kept)\n", static_cast<long long>(result.mesh.triangles.size()));
+    } else if (d.input_triangles == 0) {
+        std::printf("decimation: not needed (%lld triangles, at most %lld %s)\n",
+                    static_cast<long long>(result.mesh.triangles.size()), static_cast<long long>(target),
+                    options.pipeline.max_triangles < 0 ? "for a 50 MB STL" : "asked");
+    } else {
+        std::printf("decimation: %lld -> %lld triangles (quadric edge collapse; error bound %.3g mm, estimate %.3g mm)\n",
+                    static_cast<long long>(d.input_triangles), static_cast<long long>(d.output_triangles),
+                    options.pipeline.max_decimation_error, d.error_estimate);
+        if (!d.reason.empty()) std::printf("note: decimation stopped above %lld triangles: %s\n",
+                                           static_cast<long long>(target), d.reason.c_str());
+    }
+}
+
 int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress, ProgressPrinter& printer)
 {
     fp::StageTimings timings;
     fp::StageClock clock(timings);
-    const fp::Volume volume = fp::readVolume(options.input, options.read, progress);
+    fp::Volume volume = fp::readVolume(options.input, options.read, progress);
     clock.finish(fp::Stage::Read);
     printer.finish();
+    printFrames(volume, false);
     if (!options.quiet) {
         printReaderNotes(volume);
         printGeometry(volume);
         printMapping(volume);
+    }
+    if (options.filter.kind != fp::SpeckleFilterKind::None) {
+        volume = fp::applySpeckleFilter(volume, options.filter, progress);
+        clock.finish(fp::Stage::Filter);
+        printer.finish();
+        std::printf("filter: %s\n", fp::speckleFilterName(options.filter).c_str());
     }
     const fp::SurfaceExtractor extractor = chooseExtractor(options.backend, printer);
     const fp::PrintMesh result = fp::buildPrintMesh(volume, options.pipeline, progress, extractor);
@@ -184,6 +287,12 @@ int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress,
     if (seg.surface_split_voxels > 0)
         std::printf("note: %lld voxels touching the kept part only diagonally were dropped so the print is one piece\n",
                     static_cast<long long>(seg.surface_split_voxels));
+    if (const auto& crop = options.pipeline.crop)
+        std::printf("crop: x %lld..%lld, y %lld..%lld, z %lld..%lld; %lld voxels at or above the threshold cut away\n",
+                    static_cast<long long>(crop->first[0]), static_cast<long long>(crop->last[0]),
+                    static_cast<long long>(crop->first[1]), static_cast<long long>(crop->last[1]),
+                    static_cast<long long>(crop->first[2]), static_cast<long long>(crop->last[2]),
+                    static_cast<long long>(seg.region_removed_voxels));
     std::printf("cavities: %s\n", options.pipeline.fill_cavities
                                       ? (std::to_string(seg.cavity_voxels_filled) + " enclosed voxels filled").c_str()
                                       : "not filled (--no-fill-cavities)");
@@ -193,13 +302,19 @@ int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress,
         std::printf("; %lld vertices held back where smoothing would have collapsed thin parts",
                     static_cast<long long>(result.smoothing.vertices_restored));
     std::printf("\n");
+    printDecimation(options, result);
+    printPreparation(result.print);
     if (!result.check.printable())
         throw fp::MeshCheckError(options.input.string(), "mesh check", "the surface is not printable: " +
                                                                            result.check.problems());
     const std::filesystem::path output = options.output ? *options.output : fp::cli::defaultOutputPath(options.input);
-    const fp::ExportReport written = fp::exportPrintableStl(
-        output, result.mesh, "from " + options.input.filename().string() + ", threshold " + std::to_string(seg.threshold),
-        progress);
+    const fp::ExportReport written =
+        fp::cli::outputFormatFor(output) == fp::cli::OutputFormat::Threemf
+            ? fp::exportPrintable3mf(output, result.mesh, output.stem().string(), progress)
+            : fp::exportPrintableStl(output, result.mesh,
+                                     "from " + options.input.filename().string() + ", threshold " +
+                                         std::to_string(seg.threshold),
+                                     progress);
     const fp::MeshCheck& file_check = written.check;
     timings.insert(timings.end(), written.timings.begin(), written.timings.end());
     printer.finish();

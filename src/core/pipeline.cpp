@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/mesh/marching_tetrahedra.h"
 #include "core/io/stl.h"
+#include "core/io/threemf_writer.h"
 #include "core/segmentation/threshold.h"
 
 namespace fp {
@@ -125,7 +126,8 @@ std::pair<int, int> intensityRange(const Histogram& histogram)
 
 bool sameSegmentationInputs(const PipelineOptions& a, const PipelineOptions& b)
 {
-    return a.threshold == b.threshold && a.connectivity == b.connectivity && a.fill_cavities == b.fill_cavities;
+    return a.threshold == b.threshold && a.connectivity == b.connectivity && a.fill_cavities == b.fill_cavities &&
+           a.crop == b.crop && a.scissors == b.scissors;
 }
 
 namespace {
@@ -136,6 +138,8 @@ SegmentationResult segmentCheckedVolume(const Volume& volume, const PipelineOpti
 {
     SegmentationResult result;
     StageClock clock(result.timings);
+    if (options.crop) validateCropBox(*options.crop, volume.dims);
+    for (const ScissorsCut& cut : options.scissors) validateScissorsCut(cut);
     if ((volume.dims[0] + 2) * (volume.dims[1] + 2) * (volume.dims[2] + 2) > int64_t{UINT32_MAX})
         throw Error("", "volume", "more than 4 billion voxels; crop or downsample the volume first");
     progress.report(Stage::Threshold, 0.0);
@@ -155,6 +159,28 @@ SegmentationResult segmentCheckedVolume(const Volume& volume, const PipelineOpti
                     "no voxel is at or above the threshold " + std::to_string(result.threshold) +
                         "; choose a lower threshold (the brightest voxel is " + std::to_string(brightest) + ")");
     if (result.threshold <= darkest) refuseWholeVolume(result.threshold, darkest, histogram, false);
+    if (options.crop || !options.scissors.empty()) {
+        // A region to cut: the threshold mask is made whole first, cut, then labelled.
+        result.mask = thresholdVolume(volume, result.threshold, progress);
+        result.region_removed_voxels = applyCropMask(result.mask, options.crop, options.scissors, progress);
+        if (result.region_removed_voxels > 0 && !std::any_of(result.mask.data.begin(), result.mask.data.end(),
+                                                             [](uint8_t v) { return v != 0; }))
+            throw Error("", "crop", "nothing at or above the threshold " + std::to_string(result.threshold) +
+                                        " is left inside the crop box and scissors cuts; widen the box or undo a cut");
+        clock.finish(Stage::Threshold);
+        result.components = keepLargestComponent(result.mask, options.connectivity, progress);
+        if (options.connectivity != Connectivity::Six) {
+            const ComponentReport split = keepLargestComponent(result.mask, Connectivity::Tetrahedral14, progress);
+            result.surface_split_voxels = split.discarded_voxels;
+            result.components.kept_voxels = split.kept_voxels;
+        }
+        clock.finish(Stage::Components);
+        if (options.fill_cavities) result.cavity_voxels_filled = fillCavities(result.mask, progress);
+        clock.finish(Stage::Cavities);
+        if (result.components.kept_voxels + result.cavity_voxels_filled == volume.voxelCount())
+            refuseWholeVolume(result.threshold, darkest, histogram, true);
+        return result;
+    }
     LargestComponentMask segmented = segmentLargestComponent(volume, result.threshold, options.connectivity,
                                                              options.fill_cavities, progress);
     result.mask = std::move(segmented.mask);
@@ -192,6 +218,7 @@ SegmentationResult segmentationReports(const SegmentationResult& segmentation)
     reports.components = segmentation.components;
     reports.surface_split_voxels = segmentation.surface_split_voxels;
     reports.cavity_voxels_filled = segmentation.cavity_voxels_filled;
+    reports.region_removed_voxels = segmentation.region_removed_voxels;
     reports.timings = segmentation.timings;
     return reports;
 }
@@ -213,6 +240,21 @@ void finishPrintMesh(const PipelineOptions& options, const Progress& progress, P
     StageClock clock(result.timings);
     result.smoothing = smoothMesh(result.mesh, options.smoothing, progress);
     clock.finish(Stage::Smoothing);
+    PrintOptions print_options;
+    print_options.cut_plane = options.cut_plane;
+    print_options.size_mm = options.print_size_mm;
+    const std::optional<BaseReport> base = cutBase(result.mesh, print_options, progress);
+    if (base) clock.finish(Stage::Cut);
+    result.print = framePrint(result.mesh, print_options, base, progress);
+    if (result.print.frame.printer_frame) clock.finish(Stage::Frame);
+    const int64_t target = decimationTarget(options.max_triangles);
+    if (target > 0 && static_cast<int64_t>(result.mesh.triangles.size()) > target) {
+        const DecimationOptions decimation{target, options.max_decimation_error, DecimationMethod::Quadric};
+        result.mesh = decimateMesh(result.mesh, decimation, result.decimation, progress);
+        result.print.summary.triangles = static_cast<int64_t>(result.mesh.triangles.size());
+        result.print.summary.stl_bytes = stlFileBytes(result.print.summary.triangles);
+        clock.finish(Stage::Decimate);
+    }
     progress.report(Stage::Check, 0.0);
     result.check = checkMesh(result.mesh);
     progress.report(Stage::Check, 1.0);
@@ -268,6 +310,37 @@ ExportReport exportPrintableStl(const std::filesystem::path& path, const Triangl
     progress.report(Stage::Verify, 0.5);
     report.check = weld_is_the_mesh ? checkMesh(mesh) : checkMesh(weldByPosition(readStl(file.tempPath())));
     progress.report(Stage::Verify, 1.0);
+    if (!report.check.printable())
+        throw MeshCheckError(path.string(), "mesh check", "refusing to write a mesh a slicer cannot print: " +
+                                                              report.check.problems());
+    file.commit();
+    clock.finish(Stage::Verify);
+    return report;
+}
+
+int64_t decimationTarget(int64_t max_triangles)
+{
+    if (max_triangles < 0) return stlTrianglesForBytes(kDefaultMaxStlBytes);
+    return max_triangles == 0 ? 0 : std::max<int64_t>(max_triangles, 4);
+}
+
+ExportReport exportPrintable3mf(const std::filesystem::path& path, const TriangleMesh& mesh, const std::string& name,
+                                const Progress& progress)
+{
+    if (mesh.empty()) throw MeshCheckError(path.string(), "mesh check", "the mesh is empty; nothing to print");
+    ExportReport report;
+    StageClock clock(report.timings);
+    AtomicFile file(path);
+    writeThreemf(file, mesh, name, progress);
+    file.finishWriting();
+    clock.finish(Stage::Write);
+    progress.report(Stage::Verify, 0.0);
+    const ThreemfModel written = readThreemf(file.tempPath());
+    progress.report(Stage::Verify, 0.5);
+    report.check = checkMesh(written.mesh);
+    progress.report(Stage::Verify, 1.0);
+    if (written.unit != "millimeter")
+        throw MeshCheckError(path.string(), "unit", "the written 3MF says unit \"" + written.unit + "\"");
     if (!report.check.printable())
         throw MeshCheckError(path.string(), "mesh check", "refusing to write a mesh a slicer cannot print: " +
                                                               report.check.problems());

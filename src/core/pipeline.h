@@ -9,7 +9,10 @@
 
 #include "core/binary_mask.h"
 #include "core/segmentation/connected_components.h"
+#include "core/mesh/decimation.h"
+#include "core/segmentation/crop_mask.h"
 #include "core/mesh/mesh_check.h"
+#include "core/mesh/print_preparation.h"
 #include "core/progress.h"
 #include "core/segmentation/threshold.h"
 #include "core/stage.h"
@@ -24,11 +27,22 @@ struct PipelineOptions {
     Connectivity connectivity = Connectivity::Six;
     bool fill_cavities = true;
     SmoothingOptions smoothing = defaultSmoothing(SmoothingMethod::Laplacian);
+    /// Decimation target: -1 = fit an STL of kDefaultMaxStlBytes (50 MB), 0 = never decimate, N = at most N.
+    int64_t max_triangles = -1;
+    /// Decimation error bound in the mesh's units (mm at print scale).
+    double max_decimation_error = kDefaultDecimationErrorMm;
+    std::optional<CutPlane> cut_plane;    ///< flat base (scan mm frame; the normal's side is kept); empty = no cut
+    std::optional<double> print_size_mm;  ///< longest side at print size; with it or a cut: the printer's frame
+    std::optional<CropBox> crop;        ///< voxels outside it never print; empty = the whole volume
+    std::vector<ScissorsCut> scissors;  ///< applied with the crop, before the connected components
 };
 
 /// True when a and b give the same print mask (threshold, connectivity, cavity fill, and every other option that
 /// changes the mask), so a mask segmented for a can be meshed for b. Add each new mask-changing option here.
 bool sameSegmentationInputs(const PipelineOptions& a, const PipelineOptions& b);
+
+/// The triangle target PipelineOptions::max_triangles asks for: 0 when no decimation is wanted.
+int64_t decimationTarget(int64_t max_triangles);
 
 /// What the surface stage actually ran, filled in by the extractor (the GPU policy in src/gl says why not).
 struct SurfaceReport {
@@ -49,6 +63,7 @@ struct SegmentationResult {
     ComponentReport components;
     int64_t surface_split_voxels = 0;  ///< voxels dropped because 18/26-connected pieces touch only diagonally
     int64_t cavity_voxels_filled = 0;
+    int64_t region_removed_voxels = 0;  ///< voxels at or above the threshold removed by the crop box and scissors
     StageTimings timings;              ///< threshold, components, cavities
 };
 
@@ -56,17 +71,21 @@ struct PrintMesh {
     SegmentationResult segmentation;  ///< the reports and timings; the mask is released once the surface exists
     TriangleMesh mesh;  ///< millimetres, outward normals
     SmoothingReport smoothing;
+    DecimationReport decimation;  ///< input_triangles 0 when decimation did not run (under the target)
     MeshCheck check;    ///< of the in-memory indexed mesh
+    PrintReport print;  ///< base, frame, overhang, thin parts, summary (frame identity without cut or size)
     SurfaceReport surface;
     StageTimings timings;  ///< every stage this run went through, segmentation included when it ran
 };
 
-/// Threshold, keep the largest component, fill cavities (stages threshold, components, cavities). For 18/26
+/// Threshold, clear what the crop box and scissors cuts remove, keep the largest component, fill cavities
+/// (stages threshold, components, cavities). For 18/26
 /// connectivity the kept component is further reduced to its largest piece under the surface's own
 /// connectivity, so the surface is exactly one shell. histogram: the volume's, when the caller has it already.
 /// Throws Error (one line naming the field; see docs/bad_inputs.md) for a volume under 2 voxels along an axis,
 /// a blank, all-NaN or constant volume, a threshold above every voxel, and a threshold whose print would be the
-/// whole volume; CancelledError if cancelled.
+/// whole volume, a crop box or scissors cut that validateCropBox() or validateScissorsCut() refuses, and a crop
+/// and cuts that leave nothing at or above the threshold; CancelledError if cancelled.
 SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions& options, const Progress& progress = {},
                                     const Histogram* histogram = nullptr);
 
@@ -77,7 +96,10 @@ SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions&
 PrintMesh meshPrintMask(const Volume& volume, const SegmentationResult& segmentation, const PipelineOptions& options,
                         const Progress& progress = {}, const SurfaceExtractor& extractor = {});
 
-/// Runs every stage from the volume to the checked mesh: segmentPrintMask(), then the mesh stages.
+/// Runs every stage from the volume to the checked mesh: segmentPrintMask(), then the mesh stages. With a cut
+/// plane or a print size, the mesh is cut, capped and moved into the printer's frame after smoothing, and
+/// decimated (at print scale) after that; a cut plane that misses the model or a print size that is not
+/// positive throws Error.
 /// Throws Error as segmentPrintMask() does, and for geometry a float32 STL cannot hold (a spacing that is not
 /// positive, coordinates beyond 1e6 mm, voxels too fine to keep apart where they lie); CancelledError if cancelled.
 PrintMesh buildPrintMesh(const Volume& volume, const PipelineOptions& options, const Progress& progress = {},
@@ -94,5 +116,12 @@ struct ExportReport {
 /// Throws MeshCheckError (nothing written, existing file untouched), OutputError, CancelledError.
 ExportReport exportPrintableStl(const std::filesystem::path& path, const TriangleMesh& mesh,
                                 const std::string& description, const Progress& progress = {});
+
+/// Writes a 3MF (one object called name, millimetres) atomically, then reads the temporary file back and
+/// checks the mesh it holds; only a printable file with the right unit is renamed into place. Returns the check
+/// of the file and the write and verify timings. Throws MeshCheckError (nothing written, existing file untouched),
+/// OutputError, CancelledError.
+ExportReport exportPrintable3mf(const std::filesystem::path& path, const TriangleMesh& mesh, const std::string& name,
+                             const Progress& progress = {});
 
 }  // namespace fp

@@ -70,8 +70,41 @@ TEST(CliOptions, BadValuesAreUsageErrors)
              {"convert", "a.mha", "--frobnicate"},
              {"info", "a.mha", "-o", "x.stl"},
              {"render", "a.mha"},
+             {"convert", "a.vol", "--filter", "median7"},
+             {"convert", "a.vol", "--filter", "gaussian:0"},
+             {"convert", "a.vol", "--filter"},
+             {"convert", "a.vol", "--frame", "-1"},
+             {"convert", "a.vol", "--average-frames", "0"},
          })
         EXPECT_THROW(parseCommandLine(args), UsageError) << args.back();
+}
+
+TEST(CliOptions, CropTakesSixInclusiveVoxelIndices)
+{
+    EXPECT_FALSE(parseCommandLine({"convert", "a.mha"}).pipeline.crop.has_value());
+    const auto options = parseCommandLine({"convert", "a.mha", "--crop", "10,100,0,79,5,5"});
+    ASSERT_TRUE(options.pipeline.crop.has_value());
+    EXPECT_EQ(*options.pipeline.crop, (fp::CropBox{{10, 0, 5}, {100, 79, 5}}));
+}
+
+TEST(CliOptions, BadCropsAreUsageErrorsNamingTheProblem)
+{
+    auto message = [](const std::string& value) -> std::string {
+        try {
+            parseCommandLine({"convert", "a.mha", "--crop", value});
+        } catch (const UsageError& e) {
+            return e.what();
+        }
+        return "<no error>";
+    };
+    EXPECT_EQ(message("1,2,3,4,5"), "--crop: expected X0,X1,Y0,Y1,Z0,Z1 (six voxel indices), got \"1,2,3,4,5\"");
+    EXPECT_EQ(message("1,2,3,4,5,6,7"), "--crop: expected X0,X1,Y0,Y1,Z0,Z1 (six voxel indices), got \"1,2,3,4,5,6,7\"");
+    EXPECT_EQ(message("0,9,8,2,0,9"), "--crop: the y range 8..2 is reversed");
+    EXPECT_NE(message("0,9,-1,2,0,9").find("expected an integer 0..1048576, got \"-1\""), std::string::npos);
+    EXPECT_NE(message("0,9,,2,0,9").find("expected an integer"), std::string::npos);
+    EXPECT_NE(message("0,9,1.5,2,0,9").find("expected an integer"), std::string::npos);
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--crop"}), UsageError);
+    EXPECT_THROW(parseCommandLine({"info", "a.mha", "--crop", "0,1,0,1,0,1"}), UsageError);
 }
 
 TEST(CliOptions, BackendDefaultsToAutoAndParsesEachChoice)
@@ -98,6 +131,79 @@ TEST(CliOptions, DefaultOutputReplacesVolumeExtensions)
     EXPECT_EQ(fp::cli::defaultOutputPath("scans/ct-head/"), "ct-head.stl");
     EXPECT_EQ(fp::cli::defaultOutputPath("enhanced.DCM"), "enhanced.stl");
     EXPECT_EQ(fp::cli::defaultOutputPath("noext"), "noext.stl");
+}
+
+TEST(CliOptions, FilterIsOffByDefaultAndParsesEachChoice)
+{
+    EXPECT_EQ(parseCommandLine({"convert", "a.vol"}).filter.kind, fp::SpeckleFilterKind::None);
+    EXPECT_EQ(parseCommandLine({"convert", "a.vol", "--filter", "median3"}).filter.kind, fp::SpeckleFilterKind::Median3);
+    EXPECT_EQ(parseCommandLine({"convert", "a.vol", "--filter", "median5"}).filter.kind, fp::SpeckleFilterKind::Median5);
+    const auto gaussian = parseCommandLine({"convert", "a.vol", "--filter", "gaussian:0.8"}).filter;
+    EXPECT_EQ(gaussian.kind, fp::SpeckleFilterKind::Gaussian);
+    EXPECT_DOUBLE_EQ(gaussian.sigma_mm, 0.8);
+}
+
+TEST(CliOptions, FrameAndAveragedFramesGoToTheReader)
+{
+    const auto defaults = parseCommandLine({"convert", "a.vol"});
+    EXPECT_EQ(defaults.read.frame, 0);
+    EXPECT_EQ(defaults.read.average_frames, 1);
+    const auto options = parseCommandLine({"convert", "a.vol", "--frame", "7", "--average-frames", "3"});
+    EXPECT_EQ(options.read.frame, 7);
+    EXPECT_EQ(options.read.average_frames, 3);
+    EXPECT_EQ(parseCommandLine({"info", "a.vol", "--frame", "2"}).read.frame, 2);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliOptions, DecimationDefaultsToTheFiftyMegabyteStlAndCanBeSetOrTurnedOff)
+{
+    EXPECT_EQ(parseCommandLine({"convert", "a.mha"}).pipeline.max_triangles, -1);
+    EXPECT_EQ(fp::decimationTarget(-1), fp::stlTrianglesForBytes(50'000'000));
+    EXPECT_EQ(parseCommandLine({"convert", "a.mha", "--max-triangles", "200000"}).pipeline.max_triangles, 200000);
+    EXPECT_EQ(parseCommandLine({"convert", "a.mha", "--max-triangles", "0"}).pipeline.max_triangles, 0);
+    EXPECT_EQ(parseCommandLine({"convert", "a.mha", "--no-decimate"}).pipeline.max_triangles, 0);
+    EXPECT_EQ(fp::decimationTarget(0), 0);
+    EXPECT_DOUBLE_EQ(parseCommandLine({"convert", "a.mha", "--max-error-mm", "0.1"}).pipeline.max_decimation_error, 0.1);
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--max-triangles", "3"}), UsageError);
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--max-triangles", "-5"}), UsageError);
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--max-error-mm", "0"}), UsageError);
+}
+
+TEST(CliOptions, OutputFormatFollowsTheExtension)
+{
+    EXPECT_EQ(fp::cli::outputFormatFor("baby.3mf"), fp::cli::OutputFormat::Threemf);
+    EXPECT_EQ(fp::cli::outputFormatFor("dir.x/BABY.3MF"), fp::cli::OutputFormat::Threemf);
+    EXPECT_EQ(fp::cli::outputFormatFor("baby.stl"), fp::cli::OutputFormat::Stl);
+    EXPECT_EQ(fp::cli::outputFormatFor("baby"), fp::cli::OutputFormat::Stl);
+    EXPECT_EQ(fp::cli::outputFormatFor("baby.3mf.stl"), fp::cli::OutputFormat::Stl);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliOptions, PrintSizeAndCutPlane)
+{
+    const auto plain = parseCommandLine({"convert", "a.mha"});
+    EXPECT_FALSE(plain.pipeline.print_size_mm.has_value());
+    EXPECT_FALSE(plain.pipeline.cut_plane.has_value());
+    const auto options = parseCommandLine({"convert", "a.mha", "--size-mm", "80", "--cut-plane", "1,-2.5,3e1,0,0,-1"});
+    EXPECT_EQ(options.pipeline.print_size_mm, 80.0);
+    ASSERT_TRUE(options.pipeline.cut_plane.has_value());
+    EXPECT_EQ(options.pipeline.cut_plane->point, (std::array<double, 3>{1, -2.5, 30}));
+    EXPECT_EQ(options.pipeline.cut_plane->normal, (std::array<double, 3>{0, 0, -1}));
+}
+
+TEST(CliOptions, BadPrintSizeOrCutPlaneAreUsageErrors)
+{
+    for (const char* size : {"0", "-5", "abc", "1e9", "nan"})
+        EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--size-mm", size}), UsageError) << size;
+    for (const char* plane : {"1,2,3,0,0", "1,2,3,0,0,1,7", "1,2,3,0,0,0", "1,2,,0,0,1", "a,b,c,d,e,f", ""})
+        EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--cut-plane", plane}), UsageError) << plane;
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--cut-plane"}), UsageError);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 
@@ -52,6 +53,55 @@ TEST(Pipeline, SegmentationKeepsTheFetusAndFillsItsCavity)
     EXPECT_EQ(result.mask.at(16, 18, 16), 1);  // cavity centre filled
     EXPECT_EQ(result.mask.at(34, 4, 4), 0);    // maternal block discarded
     EXPECT_EQ(result.mask.at(2, 0, 0), 0);     // speck discarded
+}
+
+TEST(Pipeline, CropBoxAppliesBeforeTheComponentsSoTheBoxedPiecePrints)
+{
+    fp::PipelineOptions options;
+    options.threshold = 100;
+    options.crop = fp::CropBox{{28, 0, 0}, {39, 12, 12}};  // around the maternal block only
+    const fp::SegmentationResult result = fp::segmentPrintMask(scene(), options);
+    EXPECT_EQ(result.components.kept_voxels, 8 * 6 * 6);
+    EXPECT_EQ(result.mask.at(34, 4, 4), 1);
+    EXPECT_EQ(result.mask.at(16, 18, 16), 0);
+    EXPECT_GT(result.region_removed_voxels, 4000);  // the ball and the specks
+}
+
+TEST(Pipeline, ScissorsCutAlongZRemovesHalfTheBallThroughTheDepth)
+{
+    fp::PipelineOptions options;
+    options.threshold = 100;
+    const fp::SegmentationResult whole = fp::segmentPrintMask(scene(), options);
+    options.scissors.push_back({2, {{-1, -1}, {16.5, -1}, {16.5, 40}, {-1, 40}}, true});  // x <= 16 removed
+    const fp::SegmentationResult cut = fp::segmentPrintMask(scene(), options);
+    for (int64_t z = 0; z < 32; ++z)
+        for (int64_t y = 0; y < 36; ++y)
+            for (int64_t x = 0; x <= 16; ++x) ASSERT_EQ(cut.mask.at(x, y, z), 0);
+    EXPECT_EQ(cut.mask.at(20, 18, 16), 1);
+    EXPECT_LT(cut.components.kept_voxels, whole.components.kept_voxels * 2 / 3);
+    EXPECT_EQ(cut.cavity_voxels_filled, 0);  // the cut opened the cavity
+}
+
+TEST(Pipeline, CropThatLeavesNothingIsAClearError)
+{
+    fp::PipelineOptions options;
+    options.threshold = 100;
+    options.crop = fp::CropBox{{36, 20, 20}, {39, 30, 30}};  // fluid only
+    try {
+        fp::segmentPrintMask(scene(), options);
+        FAIL() << "expected an error";
+    } catch (const fp::Error& e) {
+        EXPECT_EQ(e.field(), "crop");
+        EXPECT_NE(e.reason().find("nothing at or above the threshold 100"), std::string::npos) << e.what();
+    }
+    options.crop = fp::CropBox{{0, 0, 0}, {40, 35, 31}};
+    try {
+        fp::segmentPrintMask(scene(), options);
+        FAIL() << "expected an error";
+    } catch (const fp::Error& e) {
+        EXPECT_EQ(e.field(), "crop");
+        EXPECT_NE(e.reason().find("x indices are 0..39"), std::string::npos) << e.what();
+    }
 }
 
 TEST(Pipeline, SuggestedThresholdSeparatesFluidFromTissue)
@@ -159,6 +209,12 @@ TEST(Pipeline, OnlyMaskChangingOptionsMakeASegmentationStale)
     b = a;
     b.threshold.reset();
     EXPECT_FALSE(fp::sameSegmentationInputs(a, b)) << "a suggested threshold is not a fixed one";
+    b = a;
+    b.crop = fp::CropBox{{0, 0, 0}, {5, 5, 5}};
+    EXPECT_FALSE(fp::sameSegmentationInputs(a, b)) << "a crop box changes the mask";
+    b = a;
+    b.scissors.push_back(fp::ScissorsCut{});
+    EXPECT_FALSE(fp::sameSegmentationInputs(a, b)) << "a scissors cut changes the mask";
 }
 
 TEST(Pipeline, ExtractorReportsWhatRanAndUsesThePrecomputedHistogram)
@@ -181,6 +237,70 @@ TEST(Pipeline, ExtractorReportsWhatRanAndUsesThePrecomputedHistogram)
     EXPECT_EQ(calls, 1);
     EXPECT_EQ(result.surface.extractor, "gpu");
     EXPECT_EQ(result.surface.renderer, "test");
+}
+
+TEST(Pipeline, DecimatesToMaxTrianglesBeforeTheCheckAndTimesIt)
+{
+    fp::PipelineOptions options;
+    options.threshold = 100;
+    options.max_triangles = 0;
+    const fp::PrintMesh full = fp::buildPrintMesh(scene(), options);
+    options.max_triangles = static_cast<int64_t>(full.mesh.triangles.size() / 2);
+    const fp::PrintMesh half = fp::buildPrintMesh(scene(), options);
+    EXPECT_EQ(full.decimation.input_triangles, 0);  // did not run
+    EXPECT_EQ(half.decimation.input_triangles, static_cast<int64_t>(full.mesh.triangles.size()));
+    EXPECT_TRUE(half.decimation.target_reached) << half.decimation.reason;
+    EXPECT_LE(static_cast<int64_t>(half.mesh.triangles.size()), options.max_triangles);
+    EXPECT_EQ(half.check.triangle_count, static_cast<int64_t>(half.mesh.triangles.size()));  // checked after
+    EXPECT_TRUE(half.check.printable()) << half.check.problems();
+    const auto decimate = std::find_if(half.timings.begin(), half.timings.end(),
+                                       [](const fp::StageTiming& t) { return t.stage == fp::Stage::Decimate; });
+    ASSERT_NE(decimate, half.timings.end());
+    EXPECT_EQ(std::next(decimate)->stage, fp::Stage::Check);
+    // The default (the 50 MB STL rule) leaves a mesh this small alone.
+    options.max_triangles = -1;
+    EXPECT_EQ(fp::buildPrintMesh(scene(), options).mesh.triangles.size(), full.mesh.triangles.size());
+}
+
+TEST(Pipeline, CutPlaneAndPrintSizePutTheMeshInThePrintersFrame)
+{
+    fp::PipelineOptions options;
+    options.threshold = 100;
+    const fp::PrintMesh plain = fp::buildPrintMesh(scene(), options);
+    EXPECT_FALSE(plain.print.frame.printer_frame);
+    EXPECT_FALSE(plain.print.base.has_value());
+    const double cz = 0.5 * (plain.check.min[2] + plain.check.max[2]);
+    const double cx = 0.5 * (plain.check.min[0] + plain.check.max[0]);
+    // Halfway down the ball, keeping its lower half: a dome after the frame turns it base down.
+    options.cut_plane = fp::CutPlane{{cx, 0, cz}, {0, 0, -1}};
+    options.print_size_mm = 30.0;
+    const fp::PrintMesh cut = fp::buildPrintMesh(scene(), options);
+    EXPECT_TRUE(cut.check.printable()) << cut.check.problems();
+    ASSERT_TRUE(cut.print.base.has_value());
+    const double radius = 0.5 * (plain.check.max[0] - plain.check.min[0]);
+    EXPECT_NEAR(cut.print.base->area_mm2, 3.14159265 * radius * radius, 0.1 * 3.14159265 * radius * radius);
+    EXPECT_EQ(cut.check.min[2], 0.0f);
+    EXPECT_NEAR(std::max({cut.check.max[0] - cut.check.min[0], cut.check.max[1] - cut.check.min[1],
+                          cut.check.max[2] - cut.check.min[2]}), 30.0, 1e-3);
+    // Half the ball (an ellipsoid: the z spacing is coarser) stands half its height, scaled.
+    EXPECT_NEAR(cut.check.max[2], cut.print.frame.scale * 0.5 * (plain.check.max[2] - plain.check.min[2]), 0.3);
+    EXPECT_EQ(cut.print.overhang.triangles, 0);
+    EXPECT_NEAR(cut.print.summary.volume_cm3, cut.check.volume_mm3 / 1000.0, 1e-6);
+    bool saw_cut = false, saw_frame = false;
+    for (const auto& t : cut.timings) {
+        saw_cut = saw_cut || t.stage == fp::Stage::Cut;
+        saw_frame = saw_frame || t.stage == fp::Stage::Frame;
+    }
+    EXPECT_TRUE(saw_cut);
+    EXPECT_TRUE(saw_frame);
+    // A plane beside the ball misses it: a clear error naming the cut plane.
+    options.cut_plane = fp::CutPlane{{cx, 0, plain.check.max[2] + 1.0}, {0, 0, -1}};
+    try {
+        fp::buildPrintMesh(scene(), options);
+        ADD_FAILURE() << "a plane above the model cut nothing";
+    } catch (const fp::Error& error) {
+        EXPECT_EQ(error.field(), "cut plane");
+    }
 }
 
 TEST(Pipeline, DiagonallyTouchingPiecesStillGiveOneShellUnderTwentySix)
@@ -289,7 +409,7 @@ TEST(Pipeline, ExportReportsTheCheckOfTheFileAsASlicerWeldsIt)
 {
     const fp::TriangleMesh& mesh = largeMesh();
     fp::test::TempDir dir;
-    const fp::MeshCheck check = fp::exportPrintableStl(dir / "fetus.stl", mesh, "test");
+    const fp::MeshCheck check = fp::exportPrintableStl(dir / "fetus.stl", mesh, "test").check;
     const fp::MeshCheck slicer = fp::checkMesh(fp::weldByPosition(fp::readStl(dir / "fetus.stl")));
     EXPECT_EQ(check.summary(), slicer.summary());
     EXPECT_EQ(check.vertex_count, slicer.vertex_count);
@@ -306,7 +426,7 @@ TEST(Pipeline, ExportWeldsTheFileWhenAnUnusedVertexSharesAPosition)
     fp::TriangleMesh mesh = fp::extractMarchingTetrahedra(voxel);
     mesh.vertices.push_back(mesh.vertices[0]);
     fp::test::TempDir dir;
-    const fp::MeshCheck check = fp::exportPrintableStl(dir / "m.stl", mesh, "");
+    const fp::MeshCheck check = fp::exportPrintableStl(dir / "m.stl", mesh, "").check;
     EXPECT_TRUE(check.printable());
     EXPECT_EQ(check.vertex_count, static_cast<int64_t>(mesh.vertices.size()) - 1);
 }

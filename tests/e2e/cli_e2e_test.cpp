@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <csignal>
@@ -19,7 +20,9 @@
 #include "core/io/metaimage_writer.h"
 #include "core/io/stl.h"
 #include "core/io/volume_reader.h"
+#include "support/kretz_writer.h"
 #include "support/test_support.h"
+#include "support/zip_writer.h"
 
 namespace {
 
@@ -175,6 +178,57 @@ void expectRefused(const RunResult& r, const std::filesystem::path& out, const s
     EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+std::array<std::array<double, 2>, 3> boundsOf(const fp::TriangleMesh& mesh)
+{
+    std::array<std::array<double, 2>, 3> bounds;
+    for (auto& b : bounds) b = {1e30, -1e30};
+    for (const auto& v : mesh.vertices)
+        for (int a = 0; a < 3; ++a) bounds[a] = {std::min(bounds[a][0], double{v[a]}), std::max(bounds[a][1], double{v[a]})};
+    return bounds;
+}
+
+TEST(CliEndToEnd, CropKeepsThePrintInsideTheBoxAndStillOneShell)
+{
+    fp::test::TempDir dir;
+    const auto whole_out = dir / "whole.stl";
+    const auto cropped_out = dir / "cropped.stl";
+    ASSERT_EQ(run("convert " + quoted(sample()) + " -q -o " + quoted(whole_out)).exit_code, 0);
+    const RunResult r = run("convert " + quoted(sample()) + " --crop 10,117,16,111,24,100 -o " + quoted(cropped_out));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(std::regex_search(r.output, std::regex("crop: x 10\\.\\.117, y 16\\.\\.111, z 24\\.\\.100; [1-9][0-9]* voxels")))
+        << r.output;
+    const fp::TriangleMesh cropped = fp::readStl(cropped_out);
+    const fp::MeshCheck check = fp::checkMesh(fp::weldByPosition(cropped));
+    EXPECT_TRUE(check.printable()) << check.problems();
+    EXPECT_EQ(check.shell_count, 1);
+
+    // The sample's grid: identity direction, voxel i spans [i, i + 1] * spacing.
+    const fp::Volume volume = fp::readVolume(sample());
+    const std::array<int64_t, 3> first{10, 16, 24};
+    const std::array<int64_t, 3> last{117, 111, 100};
+    const auto inside = boundsOf(cropped);
+    const auto outside = boundsOf(fp::readStl(whole_out));
+    bool crop_cut_something = false;
+    for (int a = 0; a < 3; ++a) {
+        const double lo = volume.origin[a] + (static_cast<double>(first[a]) - 0.5) * volume.spacing[a];
+        const double hi = volume.origin[a] + (static_cast<double>(last[a]) + 0.5) * volume.spacing[a];
+        EXPECT_GE(inside[a][0], lo - 1e-3) << "axis " << a;
+        EXPECT_LE(inside[a][1], hi + 1e-3) << "axis " << a;
+        crop_cut_something |= outside[a][0] < lo - volume.spacing[a] || outside[a][1] > hi + volume.spacing[a];
+    }
+    EXPECT_TRUE(crop_cut_something) << "the uncropped print must reach beyond the box, or this test proves nothing";
+}
+
+TEST(CliEndToEnd, CropOutsideTheVolumeNamesTheAxisAndWritesNothing)
+{
+    fp::test::TempDir dir;
+    expectRefused(run("convert " + quoted(sample()) + " -q --crop 0,127,0,128,0,127 -o " + quoted(dir / "x.stl")),
+                  dir / "x.stl", "crop: the y range 0..128 reaches outside the volume, whose y indices are 0..127");
+    const RunResult usage = run("convert " + quoted(sample()) + " --crop 5,1,0,1,0,1");
+    EXPECT_EQ(usage.exit_code, 2) << usage.output;
+    EXPECT_NE(usage.output.find("--crop: the x range 5..1 is reversed"), std::string::npos) << usage.output;
+}
+
 TEST(CliEndToEnd, BlankVolumeSaysSoAndWritesNothing)
 {
     fp::test::TempDir dir;
@@ -273,6 +327,144 @@ TEST(CliEndToEnd, CtrlCDuringAConversionStopsItAndWritesNothing)
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130) << text;
     EXPECT_NE(text.find("cancelled; nothing was written"), std::string::npos) << text;
     EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+}
+
+// ---- Voluson 4D files, ZIP containers, speckle filter ----
+
+// A Cartesian 4D .vol: 40³ voxels at 0.5 mm, a bright ball (radius 12 voxels) that moves along x frame by frame.
+std::filesystem::path writeFourDVol(const std::filesystem::path& path, int frames)
+{
+    std::vector<std::vector<uint8_t>> all;
+    for (int f = 0; f < frames; ++f) {
+        std::vector<uint8_t> voxels(40 * 40 * 40);
+        for (int z = 0; z < 40; ++z)
+            for (int y = 0; y < 40; ++y)
+                for (int x = 0; x < 40; ++x)
+                    voxels[(z * 40 + y) * 40 + x] = std::hypot(x - 18 - f, y - 20, z - 20) < 12 ? 200 : 20;
+        all.push_back(std::move(voxels));
+    }
+    std::vector<fp::test::KretzItem> items = fp::test::kretzCartesianItems({40, 40, 40}, 0.5, all[0]);
+    fp::test::addKretzFrames(items, all);
+    fp::test::writeKretz(path, items);
+    return path;
+}
+
+TEST(CliEndToEnd, InfoListsTheFramesOfAFourDFile)
+{
+    fp::test::TempDir dir;
+    const auto in = writeFourDVol(dir / "cine.vol", 3);
+    const RunResult r = run("info " + quoted(in));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("frames: 3 volumes in the file (4D): 0 1 2"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("note: using frame 0 of 3 (0..2; choose with --frame N"), std::string::npos) << r.output;
+}
+
+TEST(CliEndToEnd, ConvertUsesTheChosenFrameOrAveragesFrames)
+{
+    fp::test::TempDir dir;
+    const auto in = writeFourDVol(dir / "cine.vol", 3);
+    const RunResult picked = run("convert " + quoted(in) + " -q --frame 2 -t 100 -o " + quoted(dir / "f2.stl"));
+    ASSERT_EQ(picked.exit_code, 0) << picked.output;
+    EXPECT_NE(picked.output.find("note: using frame 2 of 3"), std::string::npos) << picked.output;
+    const RunResult first = run("convert " + quoted(in) + " -q -t 100 -o " + quoted(dir / "f0.stl"));
+    ASSERT_EQ(first.exit_code, 0) << first.output;
+    // The ball moved 2 voxels (1 mm) along x between frames 0 and 2.
+    auto minX = [](const fp::TriangleMesh& mesh) {
+        float lo = 1e9f;
+        for (const auto& v : mesh.vertices) lo = std::min(lo, v[0]);
+        return lo;
+    };
+    EXPECT_NEAR(minX(fp::readStl(dir / "f2.stl")) - minX(fp::readStl(dir / "f0.stl")), 1.0, 0.3);
+    const RunResult averaged = run("convert " + quoted(in) + " -q --average-frames 3 -t 100 -o " + quoted(dir / "a.stl"));
+    ASSERT_EQ(averaged.exit_code, 0) << averaged.output;
+    EXPECT_NE(averaged.output.find("note: frames 0..2 of 3 averaged"), std::string::npos) << averaged.output;
+    expectRefused(run("convert " + quoted(in) + " -q --frame 3 -o " + quoted(dir / "x.stl")), dir / "x.stl",
+                  "D600,0001 (4D frames): frame 3 asked for, but the file holds 3 frames (0..2)");
+}
+
+TEST(CliEndToEnd, ZipContainersOpenTheirVolOrSayWhatTheyHold)
+{
+    fp::test::TempDir dir;
+    fp::test::writeZip(dir / "scan.4dv", {{"scan.vol", fp::test::readFile(writeFourDVol(dir / "inner.vol", 2))}});
+    const RunResult r = run("convert " + quoted(dir / "scan.4dv") + " -q -t 100 -o " + quoted(dir / "x.stl"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("note: using frame 0 of 2"), std::string::npos) << r.output;
+    std::vector<uint8_t> dicom(200, 0);
+    std::copy_n("DICM", 4, dicom.begin() + 128);
+    fp::test::writeZip(dir / "exam.3dv", {{"IM0001", dicom}});
+    expectRefused(run("convert " + quoted(dir / "exam.3dv") + " -q -o " + quoted(dir / "y.stl")), dir / "y.stl",
+                  "ZIP: a ZIP archive of DICOM files");
+}
+
+TEST(CliEndToEnd, FilterRunsBeforeThePipelineAndIsTimedAsItsOwnStage)
+{
+    fp::test::TempDir dir;
+    const RunResult r = run("convert " + quoted(sample()) + " --filter median3 -o " + quoted(dir / "x.stl"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("filter: median3"), std::string::npos) << r.output;
+    EXPECT_TRUE(std::regex_search(r.output, std::regex("stages:\n  read +[0-9.]+ s\n  filter +[0-9.]+ s\n"))) << r.output;
+    const RunResult plain = run("convert " + quoted(sample()) + " -o " + quoted(dir / "y.stl"));
+    ASSERT_EQ(plain.exit_code, 0) << plain.output;
+    EXPECT_EQ(plain.output.find("filter: "), std::string::npos) << plain.output;
+    EXPECT_EQ(run("convert " + quoted(sample()) + " --filter median4").exit_code, 2);
+}
+
+std::string prusaInfo(const std::filesystem::path& path)
+{
+    std::string info;
+    std::FILE* pipe = ::popen(("prusa-slicer --info " + quoted(path) + " 2>/dev/null").c_str(), "r");
+    if (pipe == nullptr) return info;
+    std::array<char, 4096> buffer{};
+    size_t n = 0;
+    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) info.append(buffer.data(), n);
+    ::pclose(pipe);
+    return info;
+}
+
+long facetsIn(const std::string& info)
+{
+    std::smatch match;
+    return std::regex_search(info, match, std::regex("number_of_facets = +([0-9]+)")) ? std::stol(match[1]) : -1;
+}
+
+// --max-triangles on the sample (222 776 triangles undecimated), written as STL and as 3MF: PrusaSlicer reads
+// both as one manifold part with at most that many facets.
+TEST(CliEndToEnd, MaxTrianglesGivesOneManifoldPartInStlAnd3mf)
+{
+    if (std::system("command -v prusa-slicer >/dev/null 2>&1") != 0)
+        FAIL() << "prusa-slicer is not installed (scripts/setup.sh installs it)";
+    fp::test::TempDir dir;
+    for (const char* name : {"fetus.stl", "fetus.3mf"}) {
+        SCOPED_TRACE(name);
+        const auto out = dir / name;
+        const RunResult r = run("convert " + quoted(sample()) + " --max-triangles 200000 -o " + quoted(out));
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        EXPECT_TRUE(std::regex_search(r.output, std::regex("decimation: [0-9]+ -> [0-9]+ triangles"))) << r.output;
+        const std::string info = prusaInfo(out);
+        EXPECT_NE(info.find("manifold = yes"), std::string::npos) << info;
+        EXPECT_TRUE(std::regex_search(info, std::regex("number_of_parts = +1\\n"))) << info;
+        EXPECT_GT(facetsIn(info), 100000) << info;
+        EXPECT_LE(facetsIn(info), 200000) << info;
+        for (const char* repaired : {"degenerate_facets", "edges_fixed", "facets_removed", "facets_added",
+                                     "facets_reversed", "backwards_edges"})
+            EXPECT_FALSE(std::regex_search(info, std::regex(std::string(repaired) + " = +[1-9]"))) << info;
+    }
+    // The 3MF is a zip package, not an STL with another name.
+    const std::vector<uint8_t> head = fp::test::readFile(dir / "fetus.3mf");
+    ASSERT_GE(head.size(), 4u);
+    EXPECT_EQ(std::string(head.begin(), head.begin() + 4), std::string("PK\x03\x04", 4));
+}
+
+TEST(CliEndToEnd, NoDecimateKeepsEveryTriangle)
+{
+    fp::test::TempDir dir;
+    const auto out = dir / "all.stl";
+    const RunResult r = run("convert " + quoted(sample()) + " --no-decimate -o " + quoted(out));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("decimation: off"), std::string::npos) << r.output;
+    const RunResult decimated = run("convert " + quoted(sample()) + " --max-triangles 100000 -o " + quoted(dir / "d.stl"));
+    ASSERT_EQ(decimated.exit_code, 0) << decimated.output;
+    EXPECT_GT(fp::readStl(out).triangles.size(), fp::readStl(dir / "d.stl").triangles.size());
 }
 
 }  // namespace
