@@ -227,11 +227,11 @@ void PrintPrepPanel::syncFromDocument()
     } else {
         const auto& spacing = m_document->volume()->spacing;
         auto extent = [&](int a) { return static_cast<double>(box.last[a] - box.first[a] + 1) * spacing[a]; };
-        m_crop_summary->setText(tr("<b>Crop box</b> %1%2 × %3 × %4 mm")
-                                    .arg(cropped ? QString() : tr("(whole scan) "))
-                                    .arg(extent(0), 0, 'f', 1)
-                                    .arg(extent(1), 0, 'f', 1)
-                                    .arg(extent(2), 0, 'f', 1));
+        m_crop_summary->setText(cropped ? tr("<b>Crop box</b> %1 × %2 × %3 mm")
+                                              .arg(extent(0), 0, 'f', 1)
+                                              .arg(extent(1), 0, 'f', 1)
+                                              .arg(extent(2), 0, 'f', 1)
+                                        : tr("<b>Crop box</b> whole scan"));
     }
     const int cuts = static_cast<int>(m_document->scissors().size());
     m_cut_count->setText(cuts == 0   ? tr("No scissors cuts")

@@ -4,6 +4,7 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QPushButton>
+#include <QScreen>
 #include <QSpinBox>
 #include <QTest>
 
@@ -52,7 +53,7 @@ private slots:
                 for (int64_t x = 0; x < mask.dims[0]; ++x) QCOMPARE(mask.at(x, y, z), uint8_t{0});
         }
         if (const QString folder = qEnvironmentVariable("FETALPRINT_TEST_SCREENSHOTS"); !folder.isEmpty())
-            w.grab().save(folder + QStringLiteral("/panel-typed-crop.png"));
+            w.screen()->grabWindow(0).copy(w.frameGeometry()).save(folder + QStringLiteral("/panel-typed-crop.png"));
 
         w.regionEditor()->undoStack()->undo();
         QCOMPARE(panel->lastSpin(2)->value(), 127);  // the panel follows the document
@@ -135,7 +136,7 @@ private slots:
         QVERIFY2(label->text().contains(text_for(whole, 120.0 / longest)), qPrintable(label->text()));
         QVERIFY(label->text().contains(QLatin1String("still writes scan size")));
         if (const QString folder = qEnvironmentVariable("FETALPRINT_TEST_SCREENSHOTS"); !folder.isEmpty())
-            w.grab().save(folder + QStringLiteral("/panel-print-size.png"));
+            w.screen()->grabWindow(0).copy(w.frameGeometry()).save(folder + QStringLiteral("/panel-print-size.png"));
 
         // Cropping changes what will print, and the printed size follows once the new mask is in.
         w.regionEditor()->setCrop(fp::CropBox{{0, 0, 0}, {127, 127, 70}});

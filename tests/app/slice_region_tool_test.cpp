@@ -6,6 +6,7 @@
 #include <QMenu>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QScreen>
 #include <QTest>
 
 #include "app/main_window.h"
@@ -21,8 +22,8 @@ void saveScreenshot(QWidget& window, const QString& name)
 {
     const QString folder = qEnvironmentVariable("FETALPRINT_TEST_SCREENSHOTS");
     if (folder.isEmpty()) return;
-    QTest::qWait(100);
-    window.grab().save(folder + QLatin1Char('/') + name);
+    QTest::qWait(200);
+    window.screen()->grabWindow(0).copy(window.frameGeometry()).save(folder + QLatin1Char('/') + name);
 }
 
 int64_t setVoxelsWith(const fp::BinaryMask& mask, const std::function<bool(int64_t, int64_t, int64_t)>& where)
@@ -82,6 +83,13 @@ private slots:
         QVERIFY(waitForPrintMask(w));
         QCOMPARE(setVoxelsWith(*w.document()->printMask(), [](int64_t x, int64_t, int64_t) { return x >= 64; }), 0);
         saveScreenshot(*w.window(), QStringLiteral("crop-dragged.png"));
+        // The overlay as drawn: the box's outline in the axial view; the sagittal slice (x = 64) lies outside the
+        // box, so that whole view is shaded, its empty margin darker than without the crop (checked after undo).
+        const QImage axial = view->grabFramebuffer();
+        const QPointF edge = view->sliceGeometry().widgetPos({64 * g.spacing[0], 20 * g.spacing[1]}) * view->devicePixelRatioF();
+        const QColor outline = axial.pixelColor(static_cast<int>(edge.x()), static_cast<int>(edge.y()));
+        QVERIFY2(outline.blue() > 200 && outline.green() > 150 && outline.red() < 150, qPrintable(outline.name()));
+        const int shaded = qGray(w.sliceView(SliceAxis::Sagittal)->grabFramebuffer().pixel(2, 2));
 
         view->setFocus();
         QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier);
@@ -89,6 +97,8 @@ private slots:
         QVERIFY(waitForPrintMask(w));
         QCOMPARE(setVoxelsWith(*w.document()->printMask(), [](int64_t x, int64_t, int64_t) { return x >= 64; }),
                  beyond_before);
+        const int plain = qGray(w.sliceView(SliceAxis::Sagittal)->grabFramebuffer().pixel(2, 2));
+        QVERIFY2(shaded + 6 < plain, qPrintable(QStringLiteral("%1 vs %2").arg(shaded).arg(plain)));
         QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
         QVERIFY(w.document()->crop().has_value());
         QCOMPARE(w.document()->crop()->last[0], 63);
@@ -144,7 +154,7 @@ private slots:
         const auto in_cut = [&](int64_t, int64_t y, int64_t z) { return inside[static_cast<size_t>(z * dims[1] + y)] != 0; };
         QCOMPARE(setVoxelsWith(*w.document()->printMask(), in_cut), 0);
         QVERIFY(w.document()->printMask()->countSet() < before);
-        QVERIFY(w.findChild<QLabel*>(QStringLiteral("cutCountLabel"))->text().contains(QLatin1String("1")));
+        QCOMPARE(w.findChild<QLabel*>(QStringLiteral("cutCountLabel"))->text(), QStringLiteral("1 scissors cut"));
         saveScreenshot(*w.window(), QStringLiteral("scissors-cut.png"));
 
         view->setFocus();
