@@ -1,10 +1,12 @@
 // Per-stage benchmarks of the core pipeline on the synthetic 300³ fetal phantom (and 128³ for scale).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 
 #include "core/segmentation/connected_components.h"
+#include "core/segmentation/crop_mask.h"
 #include "core/mesh/marching_tetrahedra.h"
 #include "core/mesh/mesh_check.h"
 #include "core/pipeline.h"
@@ -128,8 +130,34 @@ void BM_WholePipeline(benchmark::State& state)
 constexpr auto kLaplacian = static_cast<int64_t>(fp::SmoothingMethod::Laplacian);
 constexpr auto kTaubin = static_cast<int64_t>(fp::SmoothingMethod::Taubin);
 
+// The live preview's crop step on the threshold mask: range(1) = 0 a crop box only, 1 the box and three scissors
+// cuts (one along each axis, 64-point outlines), 2 the three cuts only. Applied again and again to one mask
+// (the result is the same each time, and so is the work).
+void BM_CropMask(benchmark::State& state)
+{
+    const int64_t n = state.range(0);
+    const auto& p = phantom(n);
+    fp::BinaryMask mask = fp::thresholdVolume(p.volume, p.suggested_threshold);
+    std::optional<fp::CropBox> crop;
+    if (state.range(1) != 2) crop = fp::CropBox{{n / 10, n / 8, n / 6}, {n - 1 - n / 10, n - 1 - n / 7, n - 1 - n / 5}};
+    std::vector<fp::ScissorsCut> cuts;
+    if (state.range(1) != 0) {
+        for (int axis = 0; axis < 3; ++axis) {
+            fp::ScissorsCut cut{axis, {}, axis != 1};
+            for (int k = 0; k < 64; ++k) {  // a wobbly ring around a third of the plane
+                const double t = 2.0 * 3.14159265358979 * k / 64.0;
+                const double r = static_cast<double>(n) * (0.3 + 0.05 * std::sin(5.0 * t));
+                cut.polygon.push_back({0.5 * n + r * std::cos(t), 0.45 * n + r * std::sin(t)});
+            }
+            cuts.push_back(std::move(cut));
+        }
+    }
+    for (auto _ : state) benchmark::DoNotOptimize(fp::applyCropMask(mask, crop, cuts));
+}
+
 BENCHMARK(BM_Threshold)->Arg(128)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Components)->Args({128, 0})->Args({300, 0})->Args({300, 32})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CropMask)->Args({300, 0})->Args({300, 1})->Args({300, 2})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FillCavities)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MarchingTetrahedra)->Arg(128)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Smoothing)->Args({300, kLaplacian})->Args({300, kTaubin})->Unit(benchmark::kMillisecond);
