@@ -31,7 +31,7 @@ public:
     bool running() const { return m_running; }
 
     /// progressed() is emitted at most once per this interval (the latest report wins).
-    static constexpr int kProgressIntervalMs = 50;
+    static constexpr int kProgressIntervalMs = 30;
     /// Blocks until the work ends (tests, shutdown); signals still arrive through the event loop.
     void waitForFinished();
 

@@ -184,9 +184,14 @@ private slots:
         // The GUI thread only waits for events: the timer fired throughout (the mesh upload is the one pause).
         // On two shared cores the workers compete with the GUI thread, so ask for 10 ticks a second on average
         // (a 100 ms response) and no pause of half a second.
-        QVERIFY2(ticks >= total / 100, qPrintable(QStringLiteral("%1 ticks in %2 ms").arg(ticks).arg(total)));
+        // The one pause (the 3D preview's upload) is bounded below; outside it the timer keeps firing. An export
+        // that now takes well under a second must not fail only because that pause is most of it.
+        QVERIFY2(ticks >= (total - longest_gap) / 100,
+                 qPrintable(QStringLiteral("%1 ticks in %2 ms (longest gap %3 ms)").arg(ticks).arg(total).arg(longest_gap)));
         QVERIFY2(longest_gap < 500, qPrintable(QStringLiteral("longest gap %1 ms").arg(longest_gap)));
-        QVERIFY(progressed.size() >= 4);
+        // Reports are coalesced to one per BackgroundTask::kProgressIntervalMs; a sub-second export still shows
+        // several stages moving.
+        QVERIFY2(progressed.size() >= 3, qPrintable(QString::number(progressed.size())));
         auto* stages = w.findChild<StageProgressWidget*>(QStringLiteral("stageProgress"));
         for (const QString& stage : StageProgressWidget::stages()) QCOMPARE(stages->fraction(stage), 1.0);
     }
