@@ -1,7 +1,5 @@
 #include "core/io/dicom_reader.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -221,29 +219,12 @@ Volume buildVolume(std::vector<SliceRef> slices, const std::string& file, const 
 
 // ---- Voluson --------------------------------------------------------------------------------------------------
 
-// Hands the Kretz file a Voluson DICOM carries to the Kretz reader, through a private temporary file (the Kretz
-// reader reads paths); errors name the DICOM file and the private tag.
+// Hands the Kretz file a Voluson DICOM carries to the Kretz reader; errors name the DICOM file and the private tag.
 Volume readVolusonDicom(const DicomFile& file, const ReadOptions& options, const Progress& progress)
 {
-    std::filesystem::path temp = std::filesystem::temp_directory_path() / "fetalprint-kretz-XXXXXX";
-    std::string pattern = temp.string();
-    const int fd = ::mkstemp(pattern.data());
-    if (fd < 0) throw InputError(file.name, "", "could not create a temporary file for the Kretz volume");
-    struct Remove {
-        std::string path;
-        ~Remove() { std::error_code ec; std::filesystem::remove(path, ec); }
-    } remove{pattern};
-    size_t done = 0;
-    while (done < file.kretz.size()) {
-        const ssize_t n = ::write(fd, file.kretz.data() + done, file.kretz.size() - done);
-        if (n <= 0) break;
-        done += static_cast<size_t>(n);
-    }
-    ::close(fd);
-    if (done != file.kretz.size()) throw InputError(file.name, "", "could not write a temporary file for the Kretz volume");
     Volume volume;
     try {
-        volume = readKretz(pattern, options, progress);
+        volume = readKretzBytes(file.kretz, file.name, options, progress);
     } catch (const InputError& error) {
         throw InputError(file.name, "Kretz data (7FE1,1101)" + (error.field().empty() ? "" : " " + error.field()),
                          error.reason());
