@@ -30,6 +30,24 @@ double parseNumber(const std::string& option, const std::string& text)
     return value;
 }
 
+// "PX,PY,PZ,NX,NY,NZ": a point and a non-zero normal, in mm.
+CutPlane parseCutPlane(const std::string& option, const std::string& text)
+{
+    std::array<double, 6> values{};
+    size_t start = 0;
+    for (size_t k = 0; k < values.size(); ++k) {
+        const size_t comma = text.find(',', start);
+        const bool last = k + 1 == values.size();
+        if ((comma == std::string::npos) != last)
+            throw UsageError(option + ": expected six numbers PX,PY,PZ,NX,NY,NZ, got \"" + text + "\"");
+        values[k] = parseNumber(option, text.substr(start, last ? std::string::npos : comma - start));
+        start = comma + 1;
+    }
+    if (values[3] == 0.0 && values[4] == 0.0 && values[5] == 0.0)
+        throw UsageError(option + ": the normal NX,NY,NZ must not be zero (it points to the side that is kept)");
+    return {{values[0], values[1], values[2]}, {values[3], values[4], values[5]}};
+}
+
 // "X0,X1,Y0,Y1,Z0,Z1": inclusive voxel index ranges; checked against the volume's dimensions once it is read.
 CropBox parseCrop(const std::string& option, const std::string& text)
 {
@@ -74,8 +92,11 @@ const char* usageText()
     return "usage: fetalprint-cli convert INPUT [-t T|auto] [--connectivity 6|18|26] [--no-fill-cavities]\n"
            "                      [--smoothing laplacian|taubin|none] [--iterations N] [--lambda L] [--mu M]\n"
            "                      [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM] [-o OUT.stl] [-q]\n"
-           "                      [--backend auto|cpu|gpu] [--crop X0,X1,Y0,Y1,Z0,Z1]\n"
-           "       fetalprint-cli info INPUT [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM]\n"
+           "                      [--backend auto|cpu|gpu] [--threads N] [--filter median3|median5|gaussian:SIGMA]\n"
+           "                      [--frame N] [--average-frames K] [--max-triangles N | --no-decimate] [--max-error-mm E]\n"
+           "                      [--size-mm L] [--cut-plane PX,PY,PZ,NX,NY,NZ]\n"
+           "                      [--crop X0,X1,Y0,Y1,Z0,Z1]\n"
+           "       fetalprint-cli info INPUT [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM] [--frame N]\n"
            "\n"
            "convert  threshold the volume, keep the largest connected part (the fetus), fill enclosed cavities,\n"
            "         extract a closed surface (marching tetrahedra), smooth it, check it and write a binary STL.\n"
@@ -84,11 +105,28 @@ const char* usageText()
            "         --backend: where the surface is extracted. gpu: an OpenGL 4.3 compute shader on a headless\n"
            "         context (EGL on a GPU, else OSMesa on the CPU); auto (default): the GPU only when it is real\n"
            "         hardware; cpu: the CPU reference. All give identical meshes; any GPU failure falls back to the CPU.\n"
+           "         --threads: at most N threads (default: every core; $FETALPRINT_THREADS); the output is the same.\n"
+           "         --filter: speckle filter before the threshold (default none): a 3x3x3 or 5x5x5 median, or a\n"
+           "         Gaussian with SIGMA in mm (0 < SIGMA <= 10).\n"
+           "         --frame N: the volume to use from a file holding several (Voluson 4D), 0 = the first;\n"
+           "         --average-frames K: average K consecutive frames from N (default 1; the fetus may move).\n"
+           "         -o OUT.3mf writes a 3MF (millimetres, one object named after the file) instead of an STL.\n"
+           "         Decimation: a surface whose STL would exceed 50 MB is simplified to fit (quadric edge collapse,\n"
+           "         still closed and 2-manifold, no triangle flipped, at most --max-error-mm from the unsimplified\n"
+           "         surface, default 0.05). --max-triangles N: at most N triangles (0 = never decimate);\n"
+           "         --no-decimate: keep every triangle. When the error bound stops it first, it says so.\n"
+           "         --cut-plane: a flat base. Cuts the model by the plane through point P (mm, scan frame) with\n"
+           "         normal N, keeps the side N points to and caps the cut flat; where the cut severs pieces (a hand),\n"
+           "         keeps the largest. --size-mm: the longest side of the print in mm. With either, the file is in\n"
+           "         the printer's frame (base on z = 0 facing down, centred on x = y = 0); without, in the scan's.\n"
+           "         A print summary (size, volume, PLA), the overhang needing support and parts thinner than 0.8 mm\n"
+           "         at that size are reported.\n"
            "         --crop: keep only the voxels with X0 <= x <= X1, Y0 <= y <= Y1, Z0 <= z <= Z1 (voxel indices,\n"
            "         inclusive; see info for the dimensions), applied before the largest part is chosen.\n"
            "info     print dimensions, spacing, intensity mapping, histogram percentiles, suggested threshold.\n"
            "\n"
-           "Inputs: .mha .mhd .nrrd .nhdr .nii .nii.gz .hdr/.img .vol (GE Kretz) .raw (needs --raw-dims).\n"
+           "Inputs: .mha .mhd .nrrd .nhdr .nii .nii.gz .hdr/.img .vol (GE Kretz) .raw (needs --raw-dims),\n"
+           "        DICOM: a folder of slices, an enhanced multi-frame or Voluson 3D file (.dcm or DICM magic).\n"
            "Exit codes: 0 ok, 2 usage, 3 input error, 4 output error, 5 mesh check failed, 130 cancelled.\n";
 }
 
@@ -157,6 +195,35 @@ CliOptions parseCommandLine(const std::vector<std::string>& args)
             else if (v == "cpu") options.backend = SurfaceBackend::Cpu;
             else if (v == "gpu") options.backend = SurfaceBackend::Gpu;
             else throw UsageError("--backend: expected auto, cpu or gpu, got \"" + v + "\"");
+        } else if (arg == "--threads") {
+            options.threads = static_cast<int>(parseInteger(arg, cursor.value(arg), 1, 256));
+        } else if (arg == "--filter") {
+            const std::string& v = cursor.value(arg);
+            const auto filter = parseSpeckleFilter(v);
+            if (!filter)
+                throw UsageError("--filter: expected median3, median5 or gaussian:SIGMA (SIGMA in mm, 0 < SIGMA <= 10), "
+                                 "got \"" + v + "\"");
+            options.filter = *filter;
+        } else if (arg == "--frame") {
+            options.read.frame = parseInteger(arg, cursor.value(arg), 0, 65535);
+        } else if (arg == "--average-frames") {
+            options.read.average_frames = parseInteger(arg, cursor.value(arg), 1, 65535);
+        } else if (arg == "--max-triangles") {
+            options.pipeline.max_triangles = parseInteger(arg, cursor.value(arg), 0, 2'000'000'000);
+            if (options.pipeline.max_triangles > 0 && options.pipeline.max_triangles < 4)
+                throw UsageError("--max-triangles: a closed surface needs at least 4 triangles (0 = never decimate)");
+        } else if (arg == "--no-decimate") {
+            options.pipeline.max_triangles = 0;
+        } else if (arg == "--max-error-mm") {
+            options.pipeline.max_decimation_error = parseNumber(arg, cursor.value(arg));
+            if (options.pipeline.max_decimation_error < 0.001 || options.pipeline.max_decimation_error > 10.0)
+                throw UsageError("--max-error-mm: must be 0.001..10 mm");
+        } else if (arg == "--size-mm") {
+            const double size = parseNumber(arg, cursor.value(arg));
+            if (size < 1.0 || size > 2000.0) throw UsageError("--size-mm: must be 1..2000 mm");
+            options.pipeline.print_size_mm = size;
+        } else if (arg == "--cut-plane") {
+            options.pipeline.cut_plane = parseCutPlane(arg, cursor.value(arg));
         } else if (arg == "--crop") {
             options.pipeline.crop = parseCrop(arg, cursor.value(arg));
         } else if (arg == "-q" || arg == "--quiet") {
@@ -184,11 +251,19 @@ CliOptions parseCommandLine(const std::vector<std::string>& args)
     return options;
 }
 
+OutputFormat outputFormatFor(const std::filesystem::path& output)
+{
+    std::string ext = output.extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".3mf" ? OutputFormat::Threemf : OutputFormat::Stl;
+}
+
 std::filesystem::path defaultOutputPath(const std::filesystem::path& input)
 {
-    std::string name = input.filename().string();
+    // A DICOM folder given as "dir/" is named after dir.
+    std::string name = input.has_filename() ? input.filename().string() : input.parent_path().filename().string();
     for (const char* ext : {".nii.gz", ".img.gz", ".mha", ".mhd", ".nrrd", ".nhdr", ".nii", ".hdr", ".img", ".vol",
-                            ".raw"}) {
+                            ".raw", ".dcm"}) {
         const std::string e = ext;
         if (name.size() > e.size()) {
             std::string tail = name.substr(name.size() - e.size());
