@@ -197,10 +197,6 @@ void PrintPrepPanel::showPrintedSize()
                        .arg((*model)[1] * scale, 0, 'f', 1)
                        .arg((*model)[2] * scale, 0, 'f', 1)
                        .arg(scale * 100.0, 0, 'f', 0);
-    if (size.mode != PrintSize::Mode::ScanSize)
-        text += QStringLiteral("<br><span style='color:#a06000'>%1</span>")
-                    .arg(tr("The STL export still writes scan size (100 %); the chosen size reaches it with the "
-                            "print-frame step."));
     m_printed_size->setText(text);
 }
 

@@ -10,6 +10,16 @@ fp::PipelineOptions ScanDocument::pipelineOptions() const
 {
     fp::PipelineOptions options = m_options;
     options.threshold = m_threshold;
+    // The print size as the pipeline takes it: the longest side in mm (a percentage of the model's own longest
+    // side, from the print mask, once that is known).
+    if (m_print_size.mode == PrintSize::Mode::LongestSideMm) {
+        options.print_size_mm = m_print_size.value;
+    } else if (m_print_size.mode == PrintSize::Mode::Percent && m_volume) {
+        if (const auto mask = printMask()) {
+            if (const auto model = modelSizeMm(*mask, m_volume->spacing))
+                options.print_size_mm = printScale(m_print_size, *model) * std::max({(*model)[0], (*model)[1], (*model)[2]});
+        }
+    }
     return options;
 }
 

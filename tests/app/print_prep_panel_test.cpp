@@ -134,7 +134,7 @@ private slots:
         QCOMPARE(w.document()->printSize().value, 120.0);
         const double longest = *std::max_element(whole.begin(), whole.end());
         QVERIFY2(label->text().contains(text_for(whole, 120.0 / longest)), qPrintable(label->text()));
-        QVERIFY(label->text().contains(QLatin1String("still writes scan size")));
+        QCOMPARE(w.document()->pipelineOptions().print_size_mm, std::optional<double>(120.0));  // what the export gets
         if (const QString folder = qEnvironmentVariable("FETALPRINT_TEST_SCREENSHOTS"); !folder.isEmpty())
             w.screen()->grabWindow(0).copy(w.frameGeometry()).save(folder + QStringLiteral("/panel-print-size.png"));
 
@@ -151,6 +151,7 @@ private slots:
         emit mode->activated(mode->currentIndex());
         value->setValue(50.0);
         QVERIFY2(label->text().contains(text_for(cropped, 0.5)), qPrintable(label->text()));
+        QVERIFY(std::abs(*w.document()->pipelineOptions().print_size_mm - 0.5 * cropped_longest) < 1e-9);
     }
 
     void cutCountAndClear()
