@@ -49,6 +49,17 @@ if(FETALPRINT_BUILD_APP)
   add_subdirectory(src/app)  # after src/gl: exports use the compute-shader extractor when fetalprint_gl exists
 endif()
 
+# `cpack -G DEB` in the build folder makes a Debian package of what `cmake --install` installs.
+set(CPACK_PACKAGE_NAME fetalprint)
+set(CPACK_PACKAGE_VENDOR "FetalPrint")
+set(CPACK_PACKAGE_CONTACT "FetalPrint <fetalprint@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Turns fetal 3D ultrasound scans into printable STL models")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+include(CPack)
+
 if(FETALPRINT_FUZZ)
   add_subdirectory(fuzz)
 endif()

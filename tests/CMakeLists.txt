@@ -93,8 +93,9 @@ if(TARGET fetalprint_app_lib)
   # One ctest per QTest class; the executable runs every class when given none.
   find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
   set(FETALPRINT_APP_TEST_CLASSES
-    BackgroundTaskTest ExportControllerTest ExportNamingTest HistogramWidgetTest MainWindowOpenTest
-    MeshViewTest SliceGeometryTest SliceViewTest)
+    BackgroundTaskTest ExportControllerTest ExportNamingTest HistogramWidgetTest MainWindowKeyboardTest
+    MainWindowLayoutTest MainWindowOpenTest MainWindowStateTest MeshViewTest SliceGeometryTest SliceViewTest
+    TranslationsTest UserMessagesTest)
   add_executable(fetalprint_app_tests
     app/app_test_main.cpp
     app/app_test_support.cpp
@@ -102,19 +103,33 @@ if(TARGET fetalprint_app_lib)
     app/export_controller_test.cpp
     app/export_naming_test.cpp
     app/histogram_widget_test.cpp
+    app/main_window_keyboard_test.cpp
+    app/main_window_layout_test.cpp
     app/main_window_open_test.cpp
+    app/main_window_state_test.cpp
     app/mesh_view_test.cpp
     app/slice_geometry_test.cpp
     app/slice_view_test.cpp
+    app/translations_test.cpp
+    app/user_messages_test.cpp
   )
   set_target_properties(fetalprint_app_tests PROPERTIES AUTOMOC ON)
   target_link_libraries(fetalprint_app_tests PRIVATE fetalprint_app_lib fetalprint_phantom Qt6::Test fetalprint_warnings)
   target_compile_definitions(fetalprint_app_tests PRIVATE ${FETALPRINT_TEST_DEFS})
   foreach(test_class IN LISTS FETALPRINT_APP_TEST_CLASSES)
+    set(screen 1600x1000x24)
+    if(test_class STREQUAL MainWindowLayoutTest)
+      set(screen 2000x1200x24)  # room for the 1920×1080 window
+    endif()
     add_test(NAME app.${test_class}
-      COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:fetalprint_app_tests> ${test_class})
+      COMMAND xvfb-run -a -s "-screen 0 ${screen}" $<TARGET_FILE:fetalprint_app_tests> ${test_class})
     set_tests_properties(app.${test_class} PROPERTIES LABELS app TIMEOUT 600)
   endforeach()
+  # cmake --install into a temporary root and the CPack .deb, each started as `fetalprint --version`.
+  add_test(NAME e2e.Install
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test
+            -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/install_test.cmake)
+  set_tests_properties(e2e.Install PROPERTIES LABELS e2e TIMEOUT 600)
   # Exercise the compute-shader extractor in the app even though Xvfb's renderer is llvmpipe.
   set_tests_properties(app.ExportControllerTest PROPERTIES ENVIRONMENT FETALPRINT_EXTRACTOR=gpu)
 endif()

@@ -1,25 +1,30 @@
 # The Qt desktop application: the widgets, document and workers in fetalprint_app_lib (so tests link them),
 # and a thin executable. Layout in ui/, slice and preview shaders in shaders/, embedded as Qt resources.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets Concurrent)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets Concurrent LinguistTools)
 
 add_library(fetalprint_app_lib STATIC
   app_settings.cpp
   background_task.cpp
+  elided_label.cpp
   export_controller.cpp
   export_naming.cpp
   gl_support.cpp
+  help_dialogs.cpp
   histogram_widget.cpp
   main_window.cpp
   mesh_view.cpp
   placeholder_label.cpp
   print_mask_preview.cpp
   scan_document.cpp
+  scan_memory.cpp
   screenshot_tour.cpp
   slice_geometry.cpp
   slice_view.cpp
   stage_progress_widget.cpp
   surface_extractor_factory.cpp
+  translations.cpp
   user_dialogs.cpp
+  user_messages.cpp
   volume_textures.cpp
   ${PROJECT_SOURCE_DIR}/ui/main_window.ui
 )
@@ -30,7 +35,7 @@ set_target_properties(fetalprint_app_lib PROPERTIES
 target_include_directories(fetalprint_app_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fetalprint_app_lib
   PUBLIC fetalprint_core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent
-  PRIVATE fetalprint_warnings)
+  PRIVATE ZLIB::ZLIB fetalprint_warnings)
 if(TARGET fetalprint_gl)
   target_link_libraries(fetalprint_app_lib PRIVATE fetalprint_gl)
   target_compile_definitions(fetalprint_app_lib PRIVATE FETALPRINT_HAVE_GL_EXTRACTOR=1)
@@ -45,6 +50,35 @@ qt_add_resources(fetalprint_app_lib fetalprint_app_shaders
     ${PROJECT_SOURCE_DIR}/shaders/mesh.vert
     ${PROJECT_SOURCE_DIR}/shaders/mesh.frag)
 
+# The "How to make a print" page; its pictures are made by scripts/screenshot.sh (scripts/help_images.sh).
+qt_add_resources(fetalprint_app_lib fetalprint_app_help
+  PREFIX /help
+  BASE ${PROJECT_SOURCE_DIR}/ui/help
+  FILES
+    ${PROJECT_SOURCE_DIR}/ui/help/how_to_print.html
+    ${PROJECT_SOURCE_DIR}/ui/help/how_to_print_de.html
+    ${PROJECT_SOURCE_DIR}/ui/help/threshold.png
+    ${PROJECT_SOURCE_DIR}/ui/help/export.png)
+
+# German (and later other languages): scripts/update_translations.sh refreshes the .ts, lrelease builds the .qm.
+qt_add_lrelease(fetalprint_app_lib
+  TS_FILES ${PROJECT_SOURCE_DIR}/ui/translations/fetalprint_de.ts
+  QM_FILES_OUTPUT_VARIABLE fetalprint_qm_files)
+qt_add_resources(fetalprint_app_lib fetalprint_app_i18n
+  PREFIX /i18n
+  BASE ${CMAKE_CURRENT_BINARY_DIR}
+  FILES ${fetalprint_qm_files})
+
 add_executable(fetalprint main.cpp)
 target_link_libraries(fetalprint PRIVATE fetalprint_app_lib fetalprint_warnings)
 target_compile_definitions(fetalprint PRIVATE FETALPRINT_VERSION="${PROJECT_VERSION}")
+
+# Installation: the program, its desktop entry, icon and AppStream metadata in the usual places.
+include(GNUInstallDirs)
+install(TARGETS fetalprint RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/packaging/linux/org.fetalprint.FetalPrint.desktop
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES ${PROJECT_SOURCE_DIR}/packaging/linux/org.fetalprint.FetalPrint.svg
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+install(FILES ${PROJECT_SOURCE_DIR}/packaging/linux/org.fetalprint.FetalPrint.metainfo.xml
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)

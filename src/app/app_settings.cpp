@@ -20,6 +20,7 @@ AppSettings AppSettings::load()
     default: s.connectivity = fp::Connectivity::Six; break;
     }
     s.last_folder = q.value("files/last_folder").toString();
+    s.export_folder = q.value("files/export_folder").toString();
     s.recent_files = q.value("files/recent").toStringList();
     while (s.recent_files.size() > kMaxRecentFiles) s.recent_files.removeLast();
     return s;
@@ -32,6 +33,7 @@ void AppSettings::save() const
     q.setValue("pipeline/iterations", smoothing_iterations);
     q.setValue("pipeline/connectivity", static_cast<int>(connectivity));
     q.setValue("files/last_folder", last_folder);
+    q.setValue("files/export_folder", export_folder);
     q.setValue("files/recent", recent_files);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// What the application remembers between runs (QSettings): pipeline choices, the last folder, recent files.
+// What the application remembers between runs (QSettings): pipeline choices, the last folder, the export
+// folder, recent files.
 #include <QString>
 #include <QStringList>
 
@@ -15,6 +16,7 @@ struct AppSettings {
     int smoothing_iterations = fp::defaultSmoothing(fp::SmoothingMethod::Laplacian).iterations;
     fp::Connectivity connectivity = fp::Connectivity::Six;
     QString last_folder;
+    QString export_folder;     ///< chosen by the user, or when the program's folder is not writable; empty: none
     QStringList recent_files;  ///< most recent first, at most kMaxRecentFiles
 
     /// Reads the settings; values that are missing or out of range fall back to the thesis defaults.

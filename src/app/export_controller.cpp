@@ -148,7 +148,7 @@ ExportController::ExportController(ScanDocument* document, QObject* parent)
 
 QString ExportController::nextPath() const
 {
-    return uniqueExportPath(m_folder, exportBaseName(m_document->path()));
+    return uniqueExportPath(m_folder, exportFileBase(m_document->path()));
 }
 
 void ExportController::start(const QString& explicit_path)
@@ -175,7 +175,7 @@ void ExportController::start(const QString& explicit_path)
         job->built = true;
         // Named only now, just before writing, so a file that appeared meanwhile is not replaced.
         job->outcome.path = job->explicit_path.isEmpty()
-                                ? uniqueExportPath(job->folder, exportBaseName(job->volume_path))
+                                ? uniqueExportPath(job->folder, exportFileBase(job->volume_path))
                                 : job->explicit_path;
         try {
             writeTimed(progress, job->outcome.path, job->mesh, stlDescription(*job), job->outcome);

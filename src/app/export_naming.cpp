@@ -30,6 +30,11 @@ QString exportBaseName(const QString& volume_path)
     return name.isEmpty() ? QStringLiteral("fetalprint") : name;
 }
 
+QString exportFileBase(const QString& volume_path, const QDate& date)
+{
+    return exportBaseName(volume_path) + QLatin1Char('-') + date.toString(Qt::ISODate);
+}
+
 QString uniqueExportPath(const QString& folder, const QString& base_name)
 {
     const QDir dir(folder);

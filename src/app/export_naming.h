@@ -1,5 +1,7 @@
 #pragma once
-// Where an export goes and what it is called: next to the program, named after the volume, never overwriting.
+// Where an export goes and what it is called: next to the program, named after the volume and the date, never
+// overwriting.
+#include <QDate>
 #include <QString>
 
 namespace fp::app {
@@ -9,6 +11,9 @@ QString defaultExportFolder();
 
 /// The volume's file name without its volume extension(s): "scan.nii.gz" -> "scan", "a.b.mha" -> "a.b".
 QString exportBaseName(const QString& volume_path);
+
+/// The name an export gets before ".stl": the volume's base name and the date, "scan-2026-12-16".
+QString exportFileBase(const QString& volume_path, const QDate& date = QDate::currentDate());
 
 /// The first of folder/base.stl, folder/base-2.stl, folder/base-3.stl, ... that does not exist yet.
 QString uniqueExportPath(const QString& folder, const QString& base_name);

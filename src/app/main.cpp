@@ -2,24 +2,34 @@
 // the machine cannot provide it; then opens the main window, with the scan named on the command line if any.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QLocale>
 #include <QMessageBox>
 #include <QSurfaceFormat>
 
 #include <cstdio>
+#include <cstring>
 #include <optional>
 
 #include "app/gl_support.h"
 #include "app/main_window.h"
 #include "app/screenshot_tour.h"
+#include "app/translations.h"
 
 int main(int argc, char** argv)
 {
+    for (int i = 1; i < argc; ++i) {  // answered before any window system is needed (installed, headless, ssh)
+        if (std::strcmp(argv[i], "--version") == 0 || std::strcmp(argv[i], "-v") == 0) {
+            std::printf("FetalPrint %s\n", FETALPRINT_VERSION);
+            return 0;
+        }
+    }
     QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);  // one share group: the volume uploads once
     QSurfaceFormat::setDefaultFormat(fp::app::requestedSurfaceFormat());
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("FetalPrint"));
     QApplication::setApplicationName(QStringLiteral("FetalPrint"));
     QApplication::setApplicationVersion(QStringLiteral(FETALPRINT_VERSION));
+    fp::app::installTranslations(QLocale());
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Turns a fetal 3D ultrasound volume into a printable STL."));

@@ -1,20 +1,27 @@
 #include "app/main_window.h"
 
+#include <QApplication>
 #include <QCloseEvent>
-#include <QResizeEvent>
+#include <QDesktopServices>
 #include <QDir>
 #include <QDragEnterEvent>
 #include <QDropEvent>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
 #include <QMimeData>
 #include <QProgressBar>
+#include <QSettings>
 #include <QStatusBar>
+#include <QStyle>
+#include <QTimer>
+#include <QUrl>
 
+#include "app/elided_label.h"
 #include "app/export_controller.h"
 #include "app/export_naming.h"
+#include "app/help_dialogs.h"
 #include "app/print_mask_preview.h"
+#include "app/scan_memory.h"
 #include "app/user_dialogs.h"
 #include "app/volume_textures.h"
 #include "core/io/volume_reader.h"
@@ -38,7 +45,23 @@ QString swatch(const QString& colour, const QString& text)
     return QStringLiteral("<span style='background:%1'>&nbsp;&nbsp;&nbsp;&nbsp;</span>&nbsp;%2").arg(colour, text);
 }
 
+// Whether two exports with these options give the same print.
+bool samePrint(const fp::PipelineOptions& a, const fp::PipelineOptions& b)
+{
+    return a.threshold == b.threshold && a.connectivity == b.connectivity && a.fill_cavities == b.fill_cavities &&
+           a.smoothing.method == b.smoothing.method && a.smoothing.iterations == b.smoothing.iterations &&
+           a.smoothing.lambda == b.smoothing.lambda && a.smoothing.mu == b.smoothing.mu;
+}
+
+const QString kGeometryKey = QStringLiteral("window/geometry");
+constexpr int kRememberDelayMs = 500;
+
 }  // namespace
+
+struct MainWindow::LoadResult {
+    std::shared_ptr<const fp::Volume> volume;
+    QString key;
+};
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
@@ -52,12 +75,32 @@ MainWindow::MainWindow(QWidget* parent)
       m_settings(AppSettings::load())
 {
     m_ui->setupUi(this);
+    m_remember_timer = new QTimer(this);
+    m_remember_timer->setSingleShot(true);
+    m_remember_timer->setInterval(kRememberDelayMs);
+    connect(m_remember_timer, &QTimer::timeout, this, &MainWindow::rememberChoices);
+    if (qEnvironmentVariableIsEmpty("FETALPRINT_EXPORT_DIR") && !m_settings.export_folder.isEmpty())
+        m_exporter->setFolder(m_settings.export_folder);
     setUpViews();
     setUpSidePanel();
     setUpStatusBar();
     setUpMenus();
     onVolumeChanged();
     updateBusy();
+    restoreGeometry(QSettings().value(kGeometryKey).toByteArray());
+    // A visible keyboard focus on the GL views too: their frame is drawn in the highlight colour.
+    for (QFrame* frame : {m_ui->axialFrame, m_ui->coronalFrame, m_ui->sagittalFrame, m_ui->previewFrame})
+        frame->setStyleSheet(QStringLiteral("QFrame#%1[keyboardFocus=\"true\"] { border: 2px solid palette(highlight); }")
+                                 .arg(frame->objectName()));
+    connect(qApp, &QApplication::focusChanged, this, [this](QWidget*, QWidget* now) {
+        for (QFrame* frame : {m_ui->axialFrame, m_ui->coronalFrame, m_ui->sagittalFrame, m_ui->previewFrame}) {
+            const bool focused = now && frame->isAncestorOf(now) && !qobject_cast<QSlider*>(now);
+            if (frame->property("keyboardFocus").toBool() == focused) continue;
+            frame->setProperty("keyboardFocus", focused);
+            frame->style()->unpolish(frame);
+            frame->style()->polish(frame);
+        }
+    });
 }
 
 MainWindow::~MainWindow() = default;
@@ -85,7 +128,10 @@ void MainWindow::setUpViews()
         SliceView* view = sliceView(axis);
         view->setAxis(axis);
         view->setDocument(m_document, m_textures);
-        connect(view, &SliceView::hovered, this, &MainWindow::showVoxelInfo);
+        connect(view, &SliceView::hovered, this, [this](std::optional<Voxel> voxel) {
+            m_hovered = voxel;
+            showVoxelInfo(voxel);
+        });
         connect(slider, &QSlider::valueChanged, m_document, [this, a = axis](int v) { m_document->setSlice(a, v); });
     }
     m_ui->previewTitle->setText(viewTitle(kPreviewColour, tr("3D preview")));
@@ -109,6 +155,19 @@ void MainWindow::setUpSidePanel()
         m_ui->thresholdSlider->setValue(t);
         m_ui->thresholdSpin->setValue(t);
         m_ui->histogram->setThreshold(t);
+        m_nothing_to_print.clear();
+        refreshVoxelInfo();
+        updatePreviewStale();
+        updateBusy();
+        m_remember_timer->start();
+    });
+    connect(m_document, &ScanDocument::optionsChanged, this, [this] {
+        updatePreviewStale();
+        m_remember_timer->start();
+    });
+    connect(m_preview, &PrintMaskPreview::failed, this, [this](const QString& message) {
+        m_nothing_to_print = nothingToPrintReason(message);
+        updateBusy();
     });
     ui.legendLabel->setText(swatch(QStringLiteral("#3a6ff0"), tr("below the threshold (fluid)")) + QStringLiteral("<br>") +
                             swatch(QStringLiteral("#f0a040"), tr("will print (largest piece)")) + QStringLiteral("<br>") +
@@ -137,8 +196,9 @@ void MainWindow::setUpSidePanel()
     connect(m_exporter, &ExportController::failed, this, [this](const QString& message) {
         updateBusy();
         m_ui->stageProgress->reset();
-        showMessage(tr("Export failed: %1").arg(message));
-        m_dialogs->showError(this, tr("Export failed"), tr("No STL was written.\n\n%1").arg(message));
+        const UserMessage m = exportFailedMessage(message);
+        showMessage(m.text);
+        m_dialogs->showError(this, m);
         meshView()->setPlaceholderText(tr("Press Export to see the print here"));
         emit exportFailed(message);
     });
@@ -153,17 +213,20 @@ void MainWindow::setUpSidePanel()
 
 void MainWindow::setUpStatusBar()
 {
-    m_voxel_label = new QLabel(this);
+    m_voxel_label = new ElidedLabel(this);
     m_voxel_label->setObjectName(QStringLiteral("voxelLabel"));
-    m_message_label = new QLabel(this);
+    m_voxel_label->setAccessibleName(tr("Voxel read-out"));
+    m_message_label = new ElidedLabel(this);
     m_message_label->setObjectName(QStringLiteral("messageLabel"));
+    m_message_label->setAccessibleName(tr("Last message"));
+    m_message_label->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
     m_load_progress = new QProgressBar(this);
     m_load_progress->setRange(0, 1000);
     m_load_progress->setMaximumWidth(180);
     m_load_progress->setFormat(tr("Reading %p%"));
     m_load_progress->hide();
-    statusBar()->addWidget(m_voxel_label, 1);
-    statusBar()->addPermanentWidget(m_message_label);
+    statusBar()->addWidget(m_voxel_label, 3);
+    statusBar()->addPermanentWidget(m_message_label, 2);
     statusBar()->addPermanentWidget(m_load_progress);
     connect(m_preview, &PrintMaskPreview::statusChanged, m_ui->printSummaryLabel, &QLabel::setText);
     connect(m_load_task, &BackgroundTask::progressed, this,
@@ -173,19 +236,28 @@ void MainWindow::setUpStatusBar()
 void MainWindow::setUpMenus()
 {
     connect(m_ui->openAction, &QAction::triggered, this, &MainWindow::chooseFile);
+    connect(m_ui->openFolderAction, &QAction::triggered, this, &MainWindow::chooseScanFolder);
+    connect(m_ui->exportFolderAction, &QAction::triggered, this, &MainWindow::chooseExportFolder);
+    connect(m_ui->chooseFolderButton, &QPushButton::clicked, this, &MainWindow::chooseExportFolder);
+    connect(m_ui->openFolderButton, &QPushButton::clicked, this, [this] {
+        QDesktopServices::openUrl(QUrl::fromLocalFile(m_last_export_folder));
+    });
     connect(m_ui->quitAction, &QAction::triggered, this, &QWidget::close);
+    connect(m_ui->howToAction, &QAction::triggered, this, [this] { showHowToPrint(this); });
+    connect(m_ui->aboutAction, &QAction::triggered, this, [this] { showAbout(this); });
+    connect(m_ui->aboutQtAction, &QAction::triggered, qApp, &QApplication::aboutQt);
     updateRecentMenu();
 
     connect(m_load_task, &BackgroundTask::succeeded, this, [this] {
-        onVolumeRead(m_loading_path, std::exchange(*m_load_result, nullptr));
+        const std::shared_ptr<LoadResult> result = std::exchange(m_load_result, nullptr);
+        onVolumeRead(m_loading_path, result->volume, result->key);
     });
     connect(m_load_task, &BackgroundTask::failed, this, [this](const QString& message, bool) {
         const QString path = m_loading_path;
+        const UserMessage m = openFailedMessage(
+            path, message, m_document->hasVolume() ? QFileInfo(m_document->path()).fileName() : QString());
         showMessage(tr("Could not open %1").arg(QFileInfo(path).fileName()));
-        QString text = tr("%1 could not be opened.\n\n%2").arg(QDir::toNativeSeparators(path), message);
-        if (m_document->hasVolume())
-            text += tr("\n\n%1 stays open.").arg(QFileInfo(m_document->path()).fileName());
-        m_dialogs->showError(this, tr("Could not open scan"), text);
+        m_dialogs->showError(this, m);
         emit loadFailed(path, message);
     });
     connect(m_load_task, &BackgroundTask::ended, this, [this] {
@@ -195,27 +267,38 @@ void MainWindow::setUpMenus()
     });
 }
 
-void MainWindow::showMessage(const QString& text)
-{
-    m_message = text;
-    m_message_label->setToolTip(text);
-    // What the voxel read-out on the left leaves free; elided in the middle so the file name stays visible.
-    const int width = std::max(200, statusBar()->width() - m_voxel_label->sizeHint().width() - 60);
-    m_message_label->setText(m_message_label->fontMetrics().elidedText(text, Qt::ElideMiddle, width));
-}
-
-void MainWindow::resizeEvent(QResizeEvent* event)
-{
-    QMainWindow::resizeEvent(event);
-    showMessage(m_message);
-}
+void MainWindow::showMessage(const QString& text) { m_message_label->setFullText(text); }
 
 void MainWindow::chooseFile()
 {
     const QString filter = tr("Volumes (%1);;All files (*)").arg(QString::fromLatin1(fp::volumeFilePatterns()));
     const QString start = m_settings.last_folder.isEmpty() ? QDir::homePath() : m_settings.last_folder;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open scan"), start, filter);
+    const QString path = m_dialogs->askOpenFile(this, tr("Open scan"), start, filter);
     if (!path.isEmpty()) openFile(path);
+}
+
+void MainWindow::chooseScanFolder()
+{
+    const QString start = m_settings.last_folder.isEmpty() ? QDir::homePath() : m_settings.last_folder;
+    const QString folder = m_dialogs->askFolder(this, tr("Open a DICOM series folder"), start);
+    if (!folder.isEmpty()) openFile(folder);
+}
+
+void MainWindow::chooseExportFolder()
+{
+    const QString folder = m_dialogs->askFolder(this, tr("Choose the folder for STL files"), m_exporter->folder());
+    if (folder.isEmpty()) return;
+    m_settings.export_folder = folder;
+    m_settings.save();
+    m_exporter->setFolder(folder);
+    showExportFolder();
+}
+
+void MainWindow::showExportFolder()
+{
+    const QString folder = QDir::toNativeSeparators(m_exporter->folder());
+    m_ui->exportFolderLabel->setFullText(tr("Saves to %1").arg(folder));
+    m_ui->exportFolderLabel->setAccessibleName(tr("Export folder: %1").arg(folder));
 }
 
 void MainWindow::openFile(const QString& path)
@@ -226,21 +309,31 @@ void MainWindow::openFile(const QString& path)
         return;
     }
     m_loading_path = path;
-    m_load_result = std::make_shared<std::shared_ptr<const fp::Volume>>();
+    m_load_result = std::make_shared<LoadResult>();
     auto result = m_load_result;
     showMessage(tr("Opening %1…").arg(QFileInfo(path).fileName()));
     m_load_progress->setValue(0);
     m_load_progress->show();
     const std::string file = QFile::encodeName(path).toStdString();
     m_load_task->start([result, file](const fp::Progress& progress) {
-        *result = std::make_shared<const fp::Volume>(fp::readVolume(file, {}, progress));
+        result->volume = std::make_shared<const fp::Volume>(fp::readVolume(file, {}, progress));
+        result->key = scanContentKey(*result->volume);
     });
     updateBusy();
 }
 
-void MainWindow::onVolumeRead(const QString& path, std::shared_ptr<const fp::Volume> volume)
+void MainWindow::onVolumeRead(const QString& path, std::shared_ptr<const fp::Volume> volume, const QString& key)
 {
+    if (m_remember_timer->isActive()) {  // the previous scan's last choice
+        m_remember_timer->stop();
+        rememberChoices();
+    }
+    m_scan_key.clear();  // setVolume() resets the threshold: not a choice to remember
+    m_exported_with.reset();
     m_document->setVolume(path, std::move(volume));
+    m_scan_key = key;
+    applyRememberedChoices();
+    m_remember_timer->stop();
     m_settings.addRecentFile(QFileInfo(path).absoluteFilePath());
     m_settings.last_folder = QFileInfo(path).absolutePath();
     m_settings.save();
@@ -249,12 +342,54 @@ void MainWindow::onVolumeRead(const QString& path, std::shared_ptr<const fp::Vol
     emit volumeLoaded(path);
 }
 
+void MainWindow::applyRememberedChoices()
+{
+    const std::optional<ScanChoices> choices = recallScanChoices(m_scan_key);
+    if (!choices) return;
+    Ui::MainWindow& ui = *m_ui;
+    {
+        const QSignalBlocker block_method(ui.smoothingCombo), block_iterations(ui.iterationsSpin),
+            block_connectivity(ui.connectivityCombo);
+        ui.smoothingCombo->setCurrentIndex(ui.smoothingCombo->findData(static_cast<int>(choices->smoothing_method)));
+        ui.iterationsSpin->setValue(choices->smoothing_iterations);
+        ui.connectivityCombo->setCurrentIndex(ui.connectivityCombo->findData(static_cast<int>(choices->connectivity)));
+    }
+    saveSurfaceSettings();
+    m_document->setThreshold(choices->threshold);
+}
+
+void MainWindow::rememberChoices()
+{
+    if (m_scan_key.isEmpty() || !m_document->hasVolume()) return;
+    ScanChoices c;
+    c.threshold = m_document->threshold();
+    c.connectivity = m_document->connectivity();
+    c.smoothing_method = m_document->smoothing().method;
+    c.smoothing_iterations = m_document->smoothing().iterations;
+    rememberScanChoices(m_scan_key, c);
+}
+
+bool MainWindow::previewOutOfDate() const
+{
+    return m_exported_with && m_document->mesh() &&
+           (m_exported_with->volume_generation != m_document->volumeGeneration() ||
+            !samePrint(m_exported_with->options, m_document->pipelineOptions()));
+}
+
+void MainWindow::updatePreviewStale()
+{
+    const bool stale = previewOutOfDate();
+    m_ui->previewStaleLabel->setText(tr("Out of date — export again: the settings changed since this print was made."));
+    m_ui->previewStaleLabel->setVisible(stale);
+    m_ui->previewTitle->setText(viewTitle(kPreviewColour, stale ? tr("3D preview (out of date)") : tr("3D preview")));
+}
+
 void MainWindow::onVolumeChanged()
 {
     const auto volume = m_document->volume();
     if (!volume) {
         m_ui->histogram->clear();
-        m_voxel_label->setText(tr("Open a scan: File → Open, drop a file on this window, or name it on the command line."));
+        m_voxel_label->setFullText(tr("Open a scan: File → Open, drop a file on this window, or name it on the command line."));
         setWindowTitle(tr("FetalPrint"));
         return;
     }
@@ -270,6 +405,10 @@ void MainWindow::onVolumeChanged()
     }
     meshView()->setPlaceholderText(tr("Press Export to see the print here"));
     m_ui->previewTitle->setText(viewTitle(kPreviewColour, tr("3D preview")));
+    m_ui->previewTitle->setToolTip({});
+    m_ui->previewStaleLabel->hide();
+    m_ui->openFolderButton->hide();
+    m_nothing_to_print.clear();
     m_ui->resultLabel->clear();
     m_ui->stageProgress->reset();
     onCursorChanged();
@@ -295,6 +434,8 @@ void MainWindow::onCursorChanged()
     showVoxelInfo(std::nullopt);
 }
 
+void MainWindow::refreshVoxelInfo() { showVoxelInfo(m_hovered); }
+
 void MainWindow::showVoxelInfo(std::optional<Voxel> voxel)
 {
     const auto volume = m_document->volume();
@@ -311,7 +452,7 @@ void MainWindow::showVoxelInfo(std::optional<Voxel> voxel)
     if (!volume->mapping.identity())
         text += tr(" (file value %1)").arg(volume->mapping.toSource(value), 0, 'g', 6);
     text += value < m_document->threshold() ? tr(" < threshold") : tr(" ≥ threshold");
-    m_voxel_label->setText(text);
+    m_voxel_label->setFullText(text);
 }
 
 void MainWindow::onSmoothingMethodChosen()
@@ -360,40 +501,62 @@ void MainWindow::updateRecentMenu()
 void MainWindow::updateBusy()
 {
     const bool exporting = m_exporter->running();
-    const bool loading = m_load_task->running();
-    const bool can_export = m_document->hasVolume() && !exporting && !loading;
+    const QString blocked = exportBlockedReason();
+    const bool can_export = blocked.isEmpty();
     m_ui->exportButton->setEnabled(can_export);
     m_ui->exportAction->setEnabled(can_export);
+    m_ui->exportButton->setToolTip(can_export ? tr("Build the print and save it as an STL file (Ctrl+E)") : blocked);
+    m_ui->exportReasonLabel->setText(blocked);
+    m_ui->exportReasonLabel->setVisible(!blocked.isEmpty() && !exporting);
     m_ui->cancelButton->setEnabled(exporting);
     m_ui->openAction->setEnabled(!exporting);
+    m_ui->openFolderAction->setEnabled(!exporting);
+    m_ui->exportFolderAction->setEnabled(!exporting);
+    m_ui->chooseFolderButton->setEnabled(!exporting);
+    showExportFolder();
     m_ui->recentMenu->setEnabled(!exporting && !m_settings.recent_files.isEmpty());
     m_ui->surfaceGroup->setEnabled(!exporting);
     m_ui->exportButton->setText(exporting ? tr("Exporting…") : tr("Export STL"));
 }
 
+QString MainWindow::exportBlockedReason() const
+{
+    if (m_exporter->running()) return tr("An export is running.");
+    if (m_load_task->running()) return tr("Wait until the scan is open.");
+    if (!m_document->hasVolume()) return tr("Open a scan first (File → Open).");
+    if (!m_nothing_to_print.isEmpty()) return tr("Nothing would print: %1").arg(m_nothing_to_print);
+    return {};
+}
+
 void MainWindow::startExport()
 {
-    if (!m_document->hasVolume() || m_exporter->running() || m_load_task->running()) return;
+    if (!exportBlockedReason().isEmpty()) return;
     m_ui->stageProgress->reset();
     m_ui->resultLabel->clear();
+    m_ui->openFolderButton->hide();
     m_ui->progressGroup->setTitle(tr("Export progress"));
     const QString folder = m_exporter->folder();
-    if (!folderIsWritable(folder)) {
-        const QString suggested = QDir(m_settings.last_folder.isEmpty() ? QDir::homePath() : m_settings.last_folder)
-                                      .filePath(exportBaseName(m_document->path()) + QStringLiteral(".stl"));
+    const QString problem = folderProblem(folder);
+    const fp::PipelineOptions options = m_document->pipelineOptions();
+    if (!problem.isEmpty()) {
+        const QString start = m_settings.export_folder.isEmpty()
+                                  ? (m_settings.last_folder.isEmpty() ? QDir::homePath() : m_settings.last_folder)
+                                  : m_settings.export_folder;
         const QString path = m_dialogs->askSaveAs(
-            this,
-            tr("The STL cannot be saved next to the program: the folder %1 is not writable.")
-                .arg(QDir::toNativeSeparators(folder)),
-            suggested);
+            this, problem, QDir(start).filePath(exportFileBase(m_document->path()) + QStringLiteral(".stl")));
         if (path.isEmpty()) {
-            showMessage(tr("Export not started: no writable folder chosen."));
+            showMessage(tr("Export not started: no folder chosen."));
             return;
         }
+        // The folder chosen instead is where later exports go.
+        m_settings.export_folder = QFileInfo(path).absolutePath();
+        m_settings.save();
+        m_exporter->setFolder(m_settings.export_folder);
         m_exporter->start(path);
     } else {
         m_exporter->start();
     }
+    m_exported_with = ExportedWith{m_document->volumeGeneration(), options};
     showMessage(tr("Exporting…"));
     meshView()->setPlaceholderText(tr("Building the print…"));
     updateBusy();
@@ -403,8 +566,9 @@ void MainWindow::onWriteFailed(const QString& path, const QString& message)
 {
     const QString suggested = QDir(m_settings.last_folder.isEmpty() ? QDir::homePath() : m_settings.last_folder)
                                   .filePath(QFileInfo(path).fileName());
-    const QString chosen = m_dialogs->askSaveAs(
-        this, tr("The STL could not be written to %1.\n\n%2").arg(QDir::toNativeSeparators(path), message), suggested);
+    QString reason = folderProblem(QFileInfo(path).absolutePath());
+    if (reason.isEmpty()) reason = tr("The STL could not be saved as %1.").arg(QDir::toNativeSeparators(path));
+    const QString chosen = m_dialogs->askSaveAs(this, reason, suggested);
     if (chosen.isEmpty()) {
         updateBusy();
         m_ui->stageProgress->reset();
@@ -422,11 +586,16 @@ void MainWindow::onExportFinished(const ExportOutcome& outcome)
     updateBusy();
     m_ui->stageProgress->setFinished(outcome.timings);
     m_document->setMesh(outcome.mesh);
-    m_ui->previewTitle->setText(viewTitle(kPreviewColour, tr("3D preview — %1").arg(QFileInfo(outcome.path).fileName())));
-    m_ui->progressGroup->setTitle(tr("Export progress — surface by %1").arg(outcome.extractorName()));
-    m_ui->resultLabel->setText(outcome.panelText());
-    showMessage(outcome.statusLine());
-    m_dialogs->showResult(this, tr("STL saved"), outcome.describe());
+    updatePreviewStale();
+    m_ui->previewTitle->setToolTip(QDir::toNativeSeparators(outcome.path));
+    m_ui->progressGroup->setToolTip(tr("Surface made by %1").arg(outcome.extractorName()));
+    const QFileInfo file(outcome.path);
+    m_last_export_folder = file.absolutePath();
+    m_ui->resultLabel->setText(tr("Saved %1\nPrint size %2\nPassed the print check.").arg(file.fileName(), outcome.printSize()));
+    m_ui->resultLabel->setToolTip(QDir::toNativeSeparators(outcome.path));
+    m_ui->openFolderButton->show();
+    showMessage(tr("Saved %1 (%2); it passed the print check.").arg(file.fileName(), outcome.printSize()));
+    m_dialogs->showResult(this, exportSucceededMessage(outcome));
     emit exportFinished(outcome.path);
 }
 
@@ -446,9 +615,20 @@ void MainWindow::dropEvent(QDropEvent* event)
 
 void MainWindow::closeEvent(QCloseEvent* event)
 {
+    if (m_exporter->running() &&
+        !m_dialogs->confirm(this, tr("Quit during the export?"),
+                            tr("An export is running. If you quit now, no STL is saved."), tr("&Quit Anyway"))) {
+        event->ignore();
+        return;
+    }
     m_exporter->cancel();
     m_load_task->cancel();
+    if (m_remember_timer->isActive()) {
+        m_remember_timer->stop();
+        rememberChoices();
+    }
     m_settings.save();
+    QSettings().setValue(kGeometryKey, saveGeometry());
     QMainWindow::closeEvent(event);
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // The main window, the controller between the document and the widgets: the four-up views (ui/main_window.ui),
 // the threshold and surface settings, opening (menu, recent files, drag and drop, command line) with the read
-// off the GUI thread, and the export with its per-stage progress, Cancel and result.
+// off the GUI thread, and the export with its per-stage progress, Cancel and result. Keeps what it shows in step
+// with the document: the status bar, the 3D preview marked out of date, Export disabled with the reason; remembers
+// the choices per scan (by content) and the window geometry.
 #include <QMainWindow>
 
 #include <memory>
@@ -11,8 +13,8 @@
 #include "app/background_task.h"
 #include "app/scan_document.h"
 
-class QLabel;
 class QProgressBar;
+class QTimer;
 
 namespace Ui {
 class MainWindow;
@@ -20,6 +22,7 @@ class MainWindow;
 
 namespace fp::app {
 
+class ElidedLabel;
 class ExportController;
 struct ExportOutcome;
 class MeshView;
@@ -39,6 +42,12 @@ public:
     void openFile(const QString& path);
     /// Presses Export.
     void startExport();
+    /// Why Export is disabled ("Open a scan first", "Nothing would print: …"); empty when it is enabled.
+    QString exportBlockedReason() const;
+    /// True while the 3D preview shows an export made with other settings than the current ones.
+    bool previewOutOfDate() const;
+    /// The content key of the loaded scan (scan_memory.h); empty before one is loaded.
+    QString scanKey() const { return m_scan_key; }
     /// Replaces the dialogs (tests answer them without a modal loop).
     void setDialogs(std::unique_ptr<UserDialogs> dialogs);
 
@@ -61,7 +70,6 @@ protected:
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
     void closeEvent(QCloseEvent* event) override;
-    void resizeEvent(QResizeEvent* event) override;
 
 private:
     void setUpViews();
@@ -71,10 +79,17 @@ private:
     /// The status bar's message (right side; the left shows the voxel under the mouse).
     void showMessage(const QString& text);
     void chooseFile();
-    void onVolumeRead(const QString& path, std::shared_ptr<const fp::Volume> volume);
+    void chooseScanFolder();
+    void chooseExportFolder();
+    void showExportFolder();
+    void onVolumeRead(const QString& path, std::shared_ptr<const fp::Volume> volume, const QString& key);
+    void applyRememberedChoices();
+    void rememberChoices();
+    void updatePreviewStale();
     void onVolumeChanged();
     void onCursorChanged();
     void showVoxelInfo(std::optional<Voxel> voxel);
+    void refreshVoxelInfo();
     void onSmoothingMethodChosen();
     void saveSurfaceSettings();
     void updateRecentMenu();
@@ -88,15 +103,25 @@ private:
     PrintMaskPreview* m_preview;
     ExportController* m_exporter;
     BackgroundTask* m_load_task;
-    std::shared_ptr<std::shared_ptr<const fp::Volume>> m_load_result;
+    struct LoadResult;  // filled on the pool thread
+    std::shared_ptr<LoadResult> m_load_result;
     QString m_loading_path;
     QString m_queued_path;
     std::unique_ptr<UserDialogs> m_dialogs;
     AppSettings m_settings;
-    QLabel* m_voxel_label = nullptr;
-    QLabel* m_message_label = nullptr;
-    QString m_message;
+    ElidedLabel* m_voxel_label = nullptr;
+    ElidedLabel* m_message_label = nullptr;
     QProgressBar* m_load_progress = nullptr;
+    std::optional<Voxel> m_hovered;       // the voxel under the mouse, if any
+    QString m_scan_key;                   // scanContentKey() of the loaded scan
+    QTimer* m_remember_timer = nullptr;   // coalesces per-scan saves while the slider moves
+    QString m_nothing_to_print;           // the preview's plain reason, empty while something would print
+    QString m_last_export_folder;
+    struct ExportedWith {                 // what the mesh in the 3D preview was built from
+        quint64 volume_generation;
+        fp::PipelineOptions options;
+    };
+    std::optional<ExportedWith> m_exported_with;
 };
 
 }  // namespace fp::app

@@ -1,6 +1,7 @@
 #include "app/print_mask_preview.h"
 
 #include "app/scan_document.h"
+#include "app/user_messages.h"
 
 namespace fp::app {
 namespace {
@@ -34,7 +35,8 @@ PrintMaskPreview::PrintMaskPreview(ScanDocument* document, QObject* parent)
     connect(&m_settle, &QTimer::timeout, this, &PrintMaskPreview::startNow);
     connect(&m_task, &BackgroundTask::succeeded, this, &PrintMaskPreview::onSucceeded);
     connect(&m_task, &BackgroundTask::failed, this, [this](const QString& message, bool) {
-        emit statusChanged(tr("Nothing to print: %1").arg(message));
+        emit statusChanged(nothingToPrintReason(message));
+        emit failed(message);
     });
     connect(&m_task, &BackgroundTask::ended, this, &PrintMaskPreview::onEnded);
     connect(document, &ScanDocument::volumeChanged, this, &PrintMaskPreview::schedule);

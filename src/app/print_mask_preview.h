@@ -26,6 +26,8 @@ public:
 signals:
     /// A one-line, user-facing description of the preview's state ("Finding what will print…", the result).
     void statusChanged(const QString& text);
+    /// Nothing would print with the current inputs; message is the core's one-line reason.
+    void failed(const QString& message);
     /// busy() changed to false: the document has a mask (or the inputs give nothing to print).
     void idle();
 

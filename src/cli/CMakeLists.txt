@@ -9,3 +9,6 @@ if(FETALPRINT_BUILD_GL AND TARGET fetalprint_gpu_backend)
   target_link_libraries(fetalprint-cli PRIVATE fetalprint_gpu_backend)
   target_compile_definitions(fetalprint-cli PRIVATE FETALPRINT_HAVE_GL)
 endif()
+
+include(GNUInstallDirs)
+install(TARGETS fetalprint-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,10 +1,16 @@
 #include "app_test_support.h"
 
+#include <QAbstractScrollArea>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFontMetrics>
+#include <QLabel>
+#include <QLayout>
 #include <QSignalSpy>
 #include <QTest>
+#include <QTextDocument>
 
+#include <cmath>
 #include <map>
 
 #include "app/main_window.h"
@@ -24,20 +30,130 @@ int registerAppTest(const char* name, TestFactory factory)
     return 0;
 }
 
-void RecordingDialogs::showError(QWidget*, const QString& title, const QString& text)
+namespace {
+
+QString recorded(const QString& title, const QString& text, const QString& details)
 {
-    m_shared->errors << title + QStringLiteral(": ") + text;
+    return title + QStringLiteral(": ") + text + (details.isEmpty() ? QString() : QStringLiteral("\n\n") + details);
 }
 
-void RecordingDialogs::showResult(QWidget*, const QString& title, const QString& text)
+}  // namespace
+
+void RecordingDialogs::showError(QWidget*, const QString& title, const QString& text, const QString& details)
 {
-    m_shared->results << title + QStringLiteral(": ") + text;
+    m_shared->errors << recorded(title, text, details);
+    m_shared->error_texts << text;
 }
+
+void RecordingDialogs::showResult(QWidget*, const QString& title, const QString& text, const QString& details)
+{
+    m_shared->results << recorded(title, text, details);
+    m_shared->result_texts << text;
+}
+
+bool RecordingDialogs::confirm(QWidget*, const QString& title, const QString& text, const QString&)
+{
+    m_shared->confirmations << title + QStringLiteral(": ") + text;
+    return m_shared->confirm_answer;
+}
+
+QString RecordingDialogs::askFolder(QWidget*, const QString&, const QString&) { return m_shared->folder_answer; }
 
 QString RecordingDialogs::askSaveAs(QWidget*, const QString& reason, const QString&)
 {
     m_shared->save_as_reasons << reason;
     return m_shared->save_as_answer;
+}
+
+namespace {
+
+QString describe(const QWidget* w)
+{
+    const QString name = w->objectName().isEmpty() ? QString::fromLatin1(w->metaObject()->className()) : w->objectName();
+    const QWidget* parent = w->parentWidget();
+    return parent ? describe(parent) + QLatin1Char('/') + name : name;
+}
+
+// The room the label's text needs, measured with its font the way QLabel lays it out.
+QSize textNeeds(const QLabel* label, int width)
+{
+    QString text = label->text();
+    const bool rich = label->textFormat() == Qt::RichText ||
+                      (label->textFormat() == Qt::AutoText && Qt::mightBeRichText(text));
+    if (rich) {
+        QTextDocument doc;
+        doc.setDefaultFont(label->font());
+        doc.setDocumentMargin(0);
+        doc.setHtml(text);
+        if (label->wordWrap()) doc.setTextWidth(width);
+        return {static_cast<int>(std::ceil(label->wordWrap() ? doc.idealWidth() : doc.size().width())),
+                static_cast<int>(std::ceil(doc.size().height()))};
+    }
+    if (label->buddy()) text.remove(u'&');
+    const QFontMetrics fm(label->font());
+    if (label->wordWrap()) return fm.boundingRect(QRect(0, 0, width, 100000), Qt::TextWordWrap, text).size();
+    int widest = 0;
+    const QStringList lines = text.split(u'\n');
+    for (const QString& line : lines) widest = std::max(widest, fm.horizontalAdvance(line));
+    return {widest, static_cast<int>(lines.size()) * fm.lineSpacing()};
+}
+
+void checkLabel(const QLabel* label, QStringList& problems)
+{
+    if (label->text().isEmpty()) return;
+    const QRect room = label->contentsRect().adjusted(label->margin(), label->margin(), -label->margin(), -label->margin());
+    const QSize needs = textNeeds(label, room.width());
+    if (needs.width() > room.width() + 1 || needs.height() > room.height() + 1)
+        problems << QStringLiteral("%1: text needs %2×%3, has %4×%5: \"%6\"")
+                        .arg(describe(label)).arg(needs.width()).arg(needs.height())
+                        .arg(room.width()).arg(room.height()).arg(label->text().left(60));
+}
+
+bool inLayout(const QWidget* w)
+{
+    const QWidget* parent = w->parentWidget();
+    return parent && parent->layout() && parent->layout()->indexOf(const_cast<QWidget*>(w)) >= 0;
+}
+
+void checkTree(const QWidget* w, QStringList& problems)
+{
+    QList<const QWidget*> children;
+    for (const QObject* o : w->children()) {
+        const auto* child = qobject_cast<const QWidget*>(o);
+        if (child && child->isVisible() && !child->isWindow()) children << child;
+    }
+    const auto* scroll = qobject_cast<const QAbstractScrollArea*>(w->parentWidget());
+    const bool is_viewport = scroll && scroll->viewport() == w;
+    for (qsizetype i = 0; i < children.size(); ++i) {
+        const QWidget* c = children[i];
+        const QRect g = c->geometry();
+        // A scroll area's content may be taller than its viewport (it scrolls), never wider.
+        const bool cut = is_viewport ? g.left() < 0 || g.right() > w->rect().right()
+                                     : !w->rect().contains(g) && !g.isEmpty();
+        if (cut) problems << QStringLiteral("%1: cut by its parent (%2 in %3×%4)")
+                                 .arg(describe(c)).arg(QDebug::toString(g)).arg(w->width()).arg(w->height());
+        const QSize min = c->minimumSizeHint();
+        const QSizePolicy policy = c->sizePolicy();
+        if (inLayout(c) && min.isValid() &&
+            ((policy.horizontalPolicy() != QSizePolicy::Ignored && c->width() < min.width()) ||
+             (policy.verticalPolicy() != QSizePolicy::Ignored && c->height() < min.height())))
+            problems << QStringLiteral("%1: squeezed to %2×%3, below its minimum %4×%5")
+                            .arg(describe(c)).arg(c->width()).arg(c->height()).arg(min.width()).arg(min.height());
+        for (qsizetype j = i + 1; j < children.size(); ++j)
+            if (g.intersects(children[j]->geometry()))
+                problems << QStringLiteral("%1 overlaps %2").arg(describe(c), children[j]->objectName());
+        if (const auto* label = qobject_cast<const QLabel*>(c)) checkLabel(label, problems);
+        checkTree(c, problems);
+    }
+}
+
+}  // namespace
+
+QStringList layoutProblems(const QWidget& window)
+{
+    QStringList problems;
+    checkTree(&window, problems);
+    return problems;
 }
 
 QString samplePath() { return QStringLiteral(FETALPRINT_SOURCE_DIR "/data/sample-fetus.mha"); }

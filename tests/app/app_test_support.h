@@ -14,6 +14,8 @@
 #include "app/scan_document.h"
 #include "app/user_dialogs.h"
 
+class QWidget;
+
 namespace fp::app {
 class MainWindow;
 class SliceView;
@@ -29,23 +31,37 @@ int registerAppTest(const char* name, TestFactory factory);
     static const int fp_app_test_registered_##Class = \
         fp::app::test::registerAppTest(#Class, [] { return std::make_unique<Class>(); })
 
-/// Records every message and answers Save As with save_as_answer.
+/// Records every message (as "title: text", the details after a blank line) and answers Save As with
+/// save_as_answer, confirmations with confirm_answer and folder questions with folder_answer.
 class RecordingDialogs : public UserDialogs {
 public:
     struct Shared {
         QStringList errors;
         QStringList results;
+        QStringList error_texts;  ///< the one-line text alone, without title and details
+        QStringList result_texts;
         QStringList save_as_reasons;
         QString save_as_answer;
+        QStringList confirmations;
+        bool confirm_answer = false;
+        QString folder_answer;
+        QString open_answer;
     };
     explicit RecordingDialogs(std::shared_ptr<Shared> shared) : m_shared(std::move(shared)) {}
-    void showError(QWidget*, const QString& title, const QString& text) override;
-    void showResult(QWidget*, const QString& title, const QString& text) override;
+    void showError(QWidget*, const QString& title, const QString& text, const QString& details) override;
+    void showResult(QWidget*, const QString& title, const QString& text, const QString& details) override;
     QString askSaveAs(QWidget*, const QString& reason, const QString& suggested_path) override;
+    bool confirm(QWidget*, const QString& title, const QString& text, const QString& go_ahead) override;
+    QString askFolder(QWidget*, const QString& title, const QString& start) override;
+    QString askOpenFile(QWidget*, const QString&, const QString&, const QString&) override { return m_shared->open_answer; }
 
 private:
     std::shared_ptr<Shared> m_shared;
 };
+
+/// What is wrong with window's layout: visible siblings that overlap, widgets squeezed below their minimum or cut
+/// by their parent (a scroll area's content may only be taller), labels whose text does not fit (font metrics).
+QStringList layoutProblems(const QWidget& window);
 
 /// The bundled sample, data/sample-fetus.mha (128³).
 QString samplePath();

@@ -9,6 +9,7 @@
 #include <QTest>
 #include <QTimer>
 
+#include "app/app_settings.h"
 #include "app/export_controller.h"
 #include "app/export_naming.h"
 #include "app/main_window.h"
@@ -49,7 +50,8 @@ private slots:
         QSignalSpy finished(&w, &MainWindow::exportFinished);
         QTest::mouseClick(button, Qt::LeftButton);
         QVERIFY(finished.wait(60000));
-        const QString first = out.filePath(QStringLiteral("scan.stl"));
+        const QString base = exportFileBase(QStringLiteral("scan.mha"));  // scan-<today>
+        const QString first = out.filePath(base + QStringLiteral(".stl"));
         QCOMPARE(finished.takeFirst().at(0).toString(), first);
         const fp::MeshCheck check = checkFile(first);
         QVERIFY2(check.printable(), check.problems().c_str());
@@ -71,9 +73,9 @@ private slots:
 
         QTest::mouseClick(button, Qt::LeftButton);
         QVERIFY(finished.wait(60000));
-        QCOMPARE(finished.takeFirst().at(0).toString(), out.filePath(QStringLiteral("scan-2.stl")));
+        QCOMPARE(finished.takeFirst().at(0).toString(), out.filePath(base + QStringLiteral("-2.stl")));
         QCOMPARE(fileBytes(first), first_bytes);
-        QVERIFY(checkFile(out.filePath(QStringLiteral("scan-2.stl"))).printable());
+        QVERIFY(checkFile(out.filePath(base + QStringLiteral("-2.stl"))).printable());
         QCOMPARE(QDir(out.path()).entryList(QDir::Files | QDir::Hidden).size(), 2);  // no temporary left over
     }
 
@@ -170,15 +172,19 @@ private slots:
         w.startExport();
         QVERIFY(finished.wait(60000));
         QCOMPARE(t.dialogs->save_as_reasons.size(), 1);
-        QVERIFY2(t.dialogs->save_as_reasons.front().contains(QStringLiteral("not writable")),
+        QVERIFY2(t.dialogs->save_as_reasons.front().contains(QStringLiteral("does not exist")),
                  qPrintable(t.dialogs->save_as_reasons.front()));
         QVERIFY(checkFile(t.dialogs->save_as_answer).printable());
+        QCOMPARE(w.exporter()->folder(), chosen.path());  // later exports go to the folder chosen instead
 
+        w.exporter()->setFolder(scans.filePath(QStringLiteral("no-such-folder")));
         t.dialogs->save_as_answer.clear();  // declining Save As starts nothing
         QSignalSpy started(w.exporter(), &ExportController::progressed);
         w.startExport();
         QTest::qWait(200);
         QVERIFY(started.isEmpty() && !w.exporter()->running());
+        AppSettings defaults;  // forget the chosen folder for the other tests
+        defaults.save();
     }
 
     void failedWriteOffersSaveAsWithoutRecomputing()

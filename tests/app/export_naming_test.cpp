@@ -1,4 +1,4 @@
-// Export file names: from the volume's name, never an existing file.
+// Export file names: from the volume's name and the date, never an existing file.
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
@@ -19,6 +19,13 @@ private slots:
         QCOMPARE(exportBaseName(QStringLiteral("/a/Scan.NRRD")), QStringLiteral("Scan"));
         QCOMPARE(exportBaseName(QStringLiteral("/a/week.20.vol")), QStringLiteral("week.20"));
         QCOMPARE(exportBaseName(QStringLiteral("/a/noextension")), QStringLiteral("noextension"));
+    }
+
+    void fileBaseAddsTheDate()
+    {
+        QCOMPARE(exportFileBase(QStringLiteral("/a/scan.nii.gz"), QDate(2026, 3, 7)), QStringLiteral("scan-2026-03-07"));
+        QCOMPARE(exportFileBase(QStringLiteral("/a/week.20.vol"), QDate(2027, 12, 31)),
+                 QStringLiteral("week.20-2027-12-31"));
     }
 
     void uniquePathAddsASuffix()

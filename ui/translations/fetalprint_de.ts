@@ -1,0 +1,878 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="de_DE">
+  <context>
+    <name>MainWindow</name>
+    <message>
+      <source>FetalPrint</source>
+      <translation>FetalPrint</translation>
+    </message>
+    <message>
+      <source>Axial</source>
+      <translation>Axial</translation>
+    </message>
+    <message>
+      <source>Axial slice view</source>
+      <translation>Axiale Schichtansicht</translation>
+    </message>
+    <message>
+      <source>Click to move the crosshair; wheel or Page Up/Down to change the slice; + and - to zoom</source>
+      <translation>Klicken setzt das Fadenkreuz; Mausrad oder Bild auf/ab wechselt die Schicht; + und - zoomen</translation>
+    </message>
+    <message>
+      <source>Axial slice</source>
+      <translation>Axiale Schicht</translation>
+    </message>
+    <message>
+      <source>Move through the axial slices (or use the mouse wheel, Page Up/Down, arrow keys)</source>
+      <translation>Durch die axialen Schichten blättern (auch mit Mausrad, Bild auf/ab, Pfeiltasten)</translation>
+    </message>
+    <message>
+      <source>Sagittal</source>
+      <translation>Sagittal</translation>
+    </message>
+    <message>
+      <source>Sagittal slice view</source>
+      <translation>Sagittale Schichtansicht</translation>
+    </message>
+    <message>
+      <source>Sagittal slice</source>
+      <translation>Sagittale Schicht</translation>
+    </message>
+    <message>
+      <source>Move through the sagittal slices (or use the mouse wheel, Page Up/Down, arrow keys)</source>
+      <translation>Durch die sagittalen Schichten blättern (auch mit Mausrad, Bild auf/ab, Pfeiltasten)</translation>
+    </message>
+    <message>
+      <source>Coronal</source>
+      <translation>Koronal</translation>
+    </message>
+    <message>
+      <source>Coronal slice view</source>
+      <translation>Koronale Schichtansicht</translation>
+    </message>
+    <message>
+      <source>Coronal slice</source>
+      <translation>Koronale Schicht</translation>
+    </message>
+    <message>
+      <source>Move through the coronal slices (or use the mouse wheel, Page Up/Down, arrow keys)</source>
+      <translation>Durch die koronalen Schichten blättern (auch mit Mausrad, Bild auf/ab, Pfeiltasten)</translation>
+    </message>
+    <message>
+      <source>3D preview</source>
+      <translation>3D-Vorschau</translation>
+    </message>
+    <message>
+      <source>3D preview of the print</source>
+      <translation>3D-Vorschau des Drucks</translation>
+    </message>
+    <message>
+      <source>Drag with the mouse to turn the model, wheel to zoom</source>
+      <translation>Mit der Maus ziehen dreht das Modell, das Mausrad zoomt</translation>
+    </message>
+    <message>
+      <source>Settings and export</source>
+      <translation>Einstellungen und Export</translation>
+    </message>
+    <message>
+      <source>Threshold</source>
+      <translation>Schwellenwert</translation>
+    </message>
+    <message>
+      <source>Intensity histogram</source>
+      <translation>Helligkeitshistogramm</translation>
+    </message>
+    <message>
+      <source>How many voxels have each brightness; click to set the threshold there</source>
+      <translation>Wie viele Voxel jede Helligkeit haben; Klicken setzt dort den Schwellenwert</translation>
+    </message>
+    <message>
+      <source>Voxels darker than this are fluid (drawn blue); the rest is tissue</source>
+      <translation>Dunklere Voxel sind Flüssigkeit (blau), der Rest ist Gewebe</translation>
+    </message>
+    <message>
+      <source>Voxels darker than this are fluid; the rest is tissue</source>
+      <translation>Dunklere Voxel sind Flüssigkeit, der Rest ist Gewebe</translation>
+    </message>
+    <message>
+      <source>Threshold value</source>
+      <translation>Schwellenwert</translation>
+    </message>
+    <message>
+      <source>Automatic threshold</source>
+      <translation>Automatischer Schwellenwert</translation>
+    </message>
+    <message>
+      <source>&amp;Auto</source>
+      <translation>&amp;Automatisch</translation>
+    </message>
+    <message>
+      <source>Back to the suggested threshold (Otsu), marked ▲ under the histogram</source>
+      <translation>Zurück zum vorgeschlagenen Schwellenwert (Otsu), mit ▲ unter dem Histogramm markiert</translation>
+    </message>
+    <message>
+      <source>Back to the suggested threshold</source>
+      <translation>Zurück zum vorgeschlagenen Schwellenwert</translation>
+    </message>
+    <message>
+      <source>Move the threshold until the fluid around the face is blue and the skin is not.</source>
+      <translation>Den Schwellenwert verschieben, bis die Flüssigkeit um das Gesicht blau ist und die Haut nicht.</translation>
+    </message>
+    <message>
+      <source>Surface</source>
+      <translation>Oberfläche</translation>
+    </message>
+    <message>
+      <source>&amp;Smoothing</source>
+      <translation>&amp;Glättung</translation>
+    </message>
+    <message>
+      <source>Smoothing</source>
+      <translation>Glättung</translation>
+    </message>
+    <message>
+      <source>&amp;Iterations</source>
+      <translation>&amp;Durchgänge</translation>
+    </message>
+    <message>
+      <source>Smoothing iterations</source>
+      <translation>Glättungsdurchgänge</translation>
+    </message>
+    <message>
+      <source>&amp;Connectivity</source>
+      <translation>&amp;Nachbarschaft</translation>
+    </message>
+    <message>
+      <source>Which neighbouring voxels count as touching when the largest piece is chosen</source>
+      <translation>Welche Nachbarvoxel als berührend gelten, wenn das größte Stück gewählt wird</translation>
+    </message>
+    <message>
+      <source>Connectivity</source>
+      <translation>Nachbarschaft</translation>
+    </message>
+    <message>
+      <source>C&amp;hange…</source>
+      <translation>&amp;Ändern…</translation>
+    </message>
+    <message>
+      <source>Choose the folder the STL files are saved in</source>
+      <translation>Den Ordner wählen, in dem die STL-Dateien gespeichert werden</translation>
+    </message>
+    <message>
+      <source>Change the export folder</source>
+      <translation>Exportordner ändern</translation>
+    </message>
+    <message>
+      <source>Export STL</source>
+      <translation>STL exportieren</translation>
+    </message>
+    <message>
+      <source>Builds the print and saves it as an STL file</source>
+      <translation>Erstellt den Druck und speichert ihn als STL-Datei</translation>
+    </message>
+    <message>
+      <source>Export progress</source>
+      <translation>Exportfortschritt</translation>
+    </message>
+    <message>
+      <source>Cancel</source>
+      <translation>Abbrechen</translation>
+    </message>
+    <message>
+      <source>Stops the export; no file is written</source>
+      <translation>Hält den Export an; es wird keine Datei geschrieben</translation>
+    </message>
+    <message>
+      <source>Open the folder with the STL file</source>
+      <translation>Den Ordner mit der STL-Datei öffnen</translation>
+    </message>
+    <message>
+      <source>Open &amp;Folder</source>
+      <translation>Ordner ö&amp;ffnen</translation>
+    </message>
+    <message>
+      <source>Show the folder with the STL file</source>
+      <translation>Den Ordner mit der STL-Datei zeigen</translation>
+    </message>
+    <message>
+      <source>&amp;File</source>
+      <translation>&amp;Datei</translation>
+    </message>
+    <message>
+      <source>Open &amp;Recent</source>
+      <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+      <source>&amp;View</source>
+      <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+      <source>&amp;Help</source>
+      <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+      <source>&amp;Open Scan…</source>
+      <translation>Scan ö&amp;ffnen…</translation>
+    </message>
+    <message>
+      <source>Ctrl+O</source>
+      <translation>Ctrl+O</translation>
+    </message>
+    <message>
+      <source>Open DICOM &amp;Folder…</source>
+      <translation>DICOM-&amp;Ordner öffnen…</translation>
+    </message>
+    <message>
+      <source>Ctrl+Shift+O</source>
+      <translation>Ctrl+Shift+O</translation>
+    </message>
+    <message>
+      <source>Export F&amp;older…</source>
+      <translation>Export&amp;ordner…</translation>
+    </message>
+    <message>
+      <source>&amp;How to Make a Print</source>
+      <translation>&amp;So entsteht ein Druck</translation>
+    </message>
+    <message>
+      <source>F1</source>
+      <translation>F1</translation>
+    </message>
+    <message>
+      <source>&amp;About FetalPrint</source>
+      <translation>&amp;Über FetalPrint</translation>
+    </message>
+    <message>
+      <source>About &amp;Qt</source>
+      <translation>Über &amp;Qt</translation>
+    </message>
+    <message>
+      <source>&amp;Export STL</source>
+      <translation>STL &amp;exportieren</translation>
+    </message>
+    <message>
+      <source>Ctrl+E</source>
+      <translation>Ctrl+E</translation>
+    </message>
+    <message>
+      <source>&amp;Quit</source>
+      <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+      <source>Ctrl+Q</source>
+      <translation>Ctrl+Q</translation>
+    </message>
+    <message>
+      <source>&amp;Reset Zoom and Pan</source>
+      <translation>Zoom und Verschiebung &amp;zurücksetzen</translation>
+    </message>
+    <message>
+      <source>Ctrl+0</source>
+      <translation>Ctrl+0</translation>
+    </message>
+  </context>
+  <context>
+    <name>HelpDialogs</name>
+    <message>
+      <source>Qt (Core, GUI, Widgets, OpenGL, Concurrent)</source>
+      <translation>Qt (Core, GUI, Widgets, OpenGL, Concurrent)</translation>
+    </message>
+    <message>
+      <source>LGPL 3.0</source>
+      <translation>LGPL 3.0</translation>
+    </message>
+    <message>
+      <source>zlib</source>
+      <translation>zlib</translation>
+    </message>
+    <message>
+      <source>zlib license</source>
+      <translation>zlib-Lizenz</translation>
+    </message>
+    <message>
+      <source>OpenGL driver (Mesa or the graphics card's)</source>
+      <translation>OpenGL-Treiber (Mesa oder der der Grafikkarte)</translation>
+    </message>
+    <message>
+      <source>at run time</source>
+      <translation>zur Laufzeit</translation>
+    </message>
+    <message>
+      <source>MIT (Mesa)</source>
+      <translation>MIT (Mesa)</translation>
+    </message>
+    <message>
+      <source>GNU C++ library</source>
+      <translation>GNU-C++-Bibliothek</translation>
+    </message>
+    <message>
+      <source>GPL 3.0 with the runtime exception</source>
+      <translation>GPL 3.0 mit Laufzeit-Ausnahme</translation>
+    </message>
+    <message>
+      <source>&lt;h3&gt;FetalPrint %1&lt;/h3&gt;&lt;p&gt;Turns a fetal 3D ultrasound scan into a model for a 3D printer.&lt;/p&gt;&lt;p&gt;Libraries:&lt;/p&gt;&lt;table cellspacing='6'&gt;%2&lt;/table&gt;</source>
+      <translation>&lt;h3&gt;FetalPrint %1&lt;/h3&gt;&lt;p&gt;Macht aus einem fetalen 3D-Ultraschall ein Modell für den 3D-Drucker.&lt;/p&gt;&lt;p&gt;Bibliotheken:&lt;/p&gt;&lt;table cellspacing='6'&gt;%2&lt;/table&gt;</translation>
+    </message>
+    <message>
+      <source>How to make a print</source>
+      <translation>So entsteht ein Druck</translation>
+    </message>
+    <message>
+      <source>About FetalPrint</source>
+      <translation>Über FetalPrint</translation>
+    </message>
+  </context>
+  <context>
+    <name>fp::app::HistogramWidget</name>
+    <message>
+      <source>Intensity histogram (log scale). Click or drag to set the threshold.</source>
+      <translation>Helligkeitshistogramm (logarithmisch). Klicken oder ziehen, um den Schwellenwert zu setzen.</translation>
+    </message>
+    <message>
+      <source>no scan</source>
+      <translation>kein Scan</translation>
+    </message>
+  </context>
+  <context>
+    <name>fp::app::MainWindow</name>
+    <message>
+      <source>3D preview</source>
+      <translation>3D-Vorschau</translation>
+    </message>
+    <message>
+      <source>below the threshold (fluid)</source>
+      <translation>unter dem Schwellenwert (Flüssigkeit)</translation>
+    </message>
+    <message>
+      <source>will print (largest piece)</source>
+      <translation>wird gedruckt (größtes Stück)</translation>
+    </message>
+    <message>
+      <source>above the threshold, left out</source>
+      <translation>über dem Schwellenwert, weggelassen</translation>
+    </message>
+    <message>
+      <source>Laplacian</source>
+      <translation>Laplace</translation>
+    </message>
+    <message>
+      <source>Taubin</source>
+      <translation>Taubin</translation>
+    </message>
+    <message>
+      <source>None</source>
+      <translation>Keine</translation>
+    </message>
+    <message>
+      <source>6 (faces)</source>
+      <translation>6 (Flächen)</translation>
+    </message>
+    <message>
+      <source>18 (faces, edges)</source>
+      <translation>18 (Flächen, Kanten)</translation>
+    </message>
+    <message>
+      <source>26 (faces, edges, corners)</source>
+      <translation>26 (Flächen, Kanten, Ecken)</translation>
+    </message>
+    <message>
+      <source>Press Export to see the print here</source>
+      <translation>Auf „STL exportieren“ drücken, um den Druck hier zu sehen</translation>
+    </message>
+    <message>
+      <source>Export cancelled; no file was written.</source>
+      <translation>Export abgebrochen; es wurde keine Datei geschrieben.</translation>
+    </message>
+    <message>
+      <source>Voxel read-out</source>
+      <translation>Voxel-Anzeige</translation>
+    </message>
+    <message>
+      <source>Last message</source>
+      <translation>Letzte Meldung</translation>
+    </message>
+    <message>
+      <source>Reading %p%</source>
+      <translation>Lesen %p %</translation>
+    </message>
+    <message>
+      <source>Could not open %1</source>
+      <translation>%1 konnte nicht geöffnet werden</translation>
+    </message>
+    <message>
+      <source>Volumes (%1);;All files (*)</source>
+      <translation>Volumen (%1);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+      <source>Open scan</source>
+      <translation>Scan öffnen</translation>
+    </message>
+    <message>
+      <source>Open a DICOM series folder</source>
+      <translation>Einen DICOM-Serienordner öffnen</translation>
+    </message>
+    <message>
+      <source>Choose the folder for STL files</source>
+      <translation>Den Ordner für STL-Dateien wählen</translation>
+    </message>
+    <message>
+      <source>Saves to %1</source>
+      <translation>Speichert in %1</translation>
+    </message>
+    <message>
+      <source>Export folder: %1</source>
+      <translation>Exportordner: %1</translation>
+    </message>
+    <message>
+      <source>Opening %1…</source>
+      <translation>%1 wird geöffnet…</translation>
+    </message>
+    <message>
+      <source>Opened %1</source>
+      <translation>%1 geöffnet</translation>
+    </message>
+    <message>
+      <source>Out of date — export again: the settings changed since this print was made.</source>
+      <translation>Veraltet – erneut exportieren: Die Einstellungen haben sich seit diesem Druck geändert.</translation>
+    </message>
+    <message>
+      <source>3D preview (out of date)</source>
+      <translation>3D-Vorschau (veraltet)</translation>
+    </message>
+    <message>
+      <source>Open a scan: File → Open, drop a file on this window, or name it on the command line.</source>
+      <translation>Einen Scan öffnen: Datei → Scan öffnen, eine Datei auf dieses Fenster ziehen oder sie auf der Kommandozeile nennen.</translation>
+    </message>
+    <message>
+      <source>FetalPrint</source>
+      <translation>FetalPrint</translation>
+    </message>
+    <message>
+      <source>%1 — FetalPrint</source>
+      <translation>%1 – FetalPrint</translation>
+    </message>
+    <message>
+      <source>%1 · %2 = %3 (0–%4)</source>
+      <translation>%1 · %2 = %3 (0–%4)</translation>
+    </message>
+    <message>
+      <source>%1 (%2, %3, %4)  %5, %6, %7 mm  intensity %8</source>
+      <translation>%1 (%2, %3, %4)  %5, %6, %7 mm  Helligkeit %8</translation>
+    </message>
+    <message>
+      <source>Crosshair</source>
+      <translation>Fadenkreuz</translation>
+    </message>
+    <message>
+      <source>Mouse</source>
+      <translation>Maus</translation>
+    </message>
+    <message>
+      <source> (file value %1)</source>
+      <translation> (Dateiwert %1)</translation>
+    </message>
+    <message>
+      <source> &lt; threshold</source>
+      <translation> &lt; Schwellenwert</translation>
+    </message>
+    <message>
+      <source> ≥ threshold</source>
+      <translation> ≥ Schwellenwert</translation>
+    </message>
+    <message>
+      <source>Clear List</source>
+      <translation>Liste leeren</translation>
+    </message>
+    <message>
+      <source>Build the print and save it as an STL file (Ctrl+E)</source>
+      <translation>Den Druck erstellen und als STL-Datei speichern (Strg+E)</translation>
+    </message>
+    <message>
+      <source>Exporting…</source>
+      <translation>Exportiere…</translation>
+    </message>
+    <message>
+      <source>Export STL</source>
+      <translation>STL exportieren</translation>
+    </message>
+    <message>
+      <source>An export is running.</source>
+      <translation>Ein Export läuft.</translation>
+    </message>
+    <message>
+      <source>Wait until the scan is open.</source>
+      <translation>Warten, bis der Scan geöffnet ist.</translation>
+    </message>
+    <message>
+      <source>Open a scan first (File → Open).</source>
+      <translation>Zuerst einen Scan öffnen (Datei → Scan öffnen).</translation>
+    </message>
+    <message>
+      <source>Nothing would print: %1</source>
+      <translation>Es würde nichts gedruckt: %1</translation>
+    </message>
+    <message>
+      <source>Export progress</source>
+      <translation>Exportfortschritt</translation>
+    </message>
+    <message>
+      <source>Export not started: no folder chosen.</source>
+      <translation>Export nicht gestartet: kein Ordner gewählt.</translation>
+    </message>
+    <message>
+      <source>Building the print…</source>
+      <translation>Der Druck wird erstellt…</translation>
+    </message>
+    <message>
+      <source>The STL could not be saved as %1.</source>
+      <translation>Die STL-Datei konnte nicht als %1 gespeichert werden.</translation>
+    </message>
+    <message>
+      <source>Export not saved: %1</source>
+      <translation>Export nicht gespeichert: %1</translation>
+    </message>
+    <message>
+      <source>Surface made by %1</source>
+      <translation>Oberfläche erstellt mit %1</translation>
+    </message>
+    <message>
+      <source>Saved %1
+Print size %2
+Passed the print check.</source>
+      <translation>%1 gespeichert
+Druckgröße %2
+Druckprüfung bestanden.</translation>
+    </message>
+    <message>
+      <source>Saved %1 (%2); it passed the print check.</source>
+      <translation>%1 gespeichert (%2); Druckprüfung bestanden.</translation>
+    </message>
+    <message>
+      <source>Quit during the export?</source>
+      <translation>Während des Exports beenden?</translation>
+    </message>
+    <message>
+      <source>An export is running. If you quit now, no STL is saved.</source>
+      <translation>Ein Export läuft. Wenn Sie jetzt beenden, wird keine STL-Datei gespeichert.</translation>
+    </message>
+    <message>
+      <source>&amp;Quit Anyway</source>
+      <translation>Trotzdem &amp;beenden</translation>
+    </message>
+  </context>
+  <context>
+    <name>fp::app::MeshView</name>
+    <message>
+      <source>Press Export to see the print here</source>
+      <translation>Auf „STL exportieren“ drücken, um den Druck hier zu sehen</translation>
+    </message>
+  </context>
+  <context>
+    <name>fp::app::PrintMaskPreview</name>
+    <message>
+      <source>Finding what will print…</source>
+      <translation>Es wird ermittelt, was gedruckt wird…</translation>
+    </message>
+  </context>
+  <context>
+    <name>QObject</name>
+    <message>
+      <source>%1; total %2 s</source>
+      <translation>%1; gesamt %2 s</translation>
+    </message>
+    <message>
+      <source>GPU compute shaders</source>
+      <translation>GPU-Compute-Shader</translation>
+    </message>
+    <message>
+      <source>CPU reference</source>
+      <translation>CPU-Referenz</translation>
+    </message>
+    <message>
+      <source> — the GPU extractor failed: %1</source>
+      <translation> – die GPU-Extraktion ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+      <source>Saved %1
+
+%2 triangles; print size %3
+Mesh check: %4
+Surface extracted by: %5
+Stage times: %6</source>
+      <translation>%1 gespeichert
+
+%2 Dreiecke; Druckgröße %3
+Netzprüfung: %4
+Oberfläche erstellt mit: %5
+Zeiten der Schritte: %6</translation>
+    </message>
+    <message>
+      <source>Saved %1
+%2 triangles, %3
+%4</source>
+      <translation>%1 gespeichert
+%2 Dreiecke, %3
+%4</translation>
+    </message>
+    <message>
+      <source>Closed and printable (1 shell).</source>
+      <translation>Geschlossen und druckbar (1 Hülle).</translation>
+    </message>
+    <message>
+      <source>Saved %1 — %2 triangles — %3</source>
+      <translation>%1 gespeichert – %2 Dreiecke – %3</translation>
+    </message>
+    <message>
+      <source>%1 × %2 × %3 mm</source>
+      <translation>%1 × %2 × %3 mm</translation>
+    </message>
+    <message>
+      <source>FetalPrint needs OpenGL %1.%2 (core profile) to show the scan.</source>
+      <translation>FetalPrint braucht OpenGL %1.%2 (Core-Profil), um den Scan zu zeigen.</translation>
+    </message>
+    <message>
+      <source>
+
+This computer could not create an OpenGL context at all. Update the graphics driver, or run the command-line tool fetalprint-cli instead.</source>
+      <translation>
+
+Dieser Computer konnte überhaupt keinen OpenGL-Kontext erzeugen. Bitte den Grafiktreiber aktualisieren oder stattdessen das Kommandozeilenprogramm fetalprint-cli verwenden.</translation>
+    </message>
+    <message>
+      <source>unknown</source>
+      <translation>unbekannt</translation>
+    </message>
+    <message>
+      <source>
+
+This computer offers OpenGL %1.%2%3 (%4). Update the graphics driver, or run the command-line tool fetalprint-cli instead.</source>
+      <translation>
+
+Dieser Computer bietet OpenGL %1.%2%3 (%4). Bitte den Grafiktreiber aktualisieren oder stattdessen das Kommandozeilenprogramm fetalprint-cli verwenden.</translation>
+    </message>
+    <message>
+      <source> core</source>
+      <translation> Core</translation>
+    </message>
+    <message>
+      <source>Will print one piece of %1 cm³.</source>
+      <translation>Gedruckt wird ein Stück von %1 cm³.</translation>
+    </message>
+    <message>
+      <source>%1 other %2 above the threshold left out (%3 cm³).</source>
+      <translation>%1 weitere %2 über dem Schwellenwert weggelassen (%3 cm³).</translation>
+    </message>
+    <message>
+      <source>piece</source>
+      <translation>Stück</translation>
+    </message>
+    <message>
+      <source>pieces</source>
+      <translation>Stücke</translation>
+    </message>
+    <message>
+      <source>the CPU extractor was chosen ($FETALPRINT_EXTRACTOR=cpu)</source>
+      <translation>die CPU-Extraktion wurde gewählt ($FETALPRINT_EXTRACTOR=cpu)</translation>
+    </message>
+    <message>
+      <source>this platform cannot use OpenGL on a worker thread</source>
+      <translation>diese Plattform kann OpenGL nicht in einem Hintergrund-Thread nutzen</translation>
+    </message>
+    <message>
+      <source>no offscreen OpenGL surface</source>
+      <translation>keine OpenGL-Offscreen-Fläche</translation>
+    </message>
+    <message>
+      <source>this build has no GPU extractor</source>
+      <translation>diese Version hat keine GPU-Extraktion</translation>
+    </message>
+    <message>
+      <source>Choose where to save</source>
+      <translation>Speicherort wählen</translation>
+    </message>
+    <message>
+      <source>Save the STL somewhere else?</source>
+      <translation>Die STL-Datei woanders speichern?</translation>
+    </message>
+    <message>
+      <source>Save STL as</source>
+      <translation>STL speichern unter</translation>
+    </message>
+    <message>
+      <source>STL files (*.stl)</source>
+      <translation>STL-Dateien (*.stl)</translation>
+    </message>
+    <message>
+      <source>This volume (%1 × %2 × %3 voxels) is larger than this graphics card can show (%4 per side). It can still be exported.</source>
+      <translation>Dieses Volumen (%1 × %2 × %3 Voxel) ist größer, als diese Grafikkarte zeigen kann (%4 je Seite). Exportieren lässt es sich trotzdem.</translation>
+    </message>
+    <message>
+      <source>The graphics card has too little memory to show this volume. It can still be exported.</source>
+      <translation>Die Grafikkarte hat zu wenig Speicher, um dieses Volumen zu zeigen. Exportieren lässt es sich trotzdem.</translation>
+    </message>
+  </context>
+  <context>
+    <name>fp::app::SliceView</name>
+    <message>
+      <source>Axial</source>
+      <translation>Axial</translation>
+    </message>
+    <message>
+      <source>Coronal</source>
+      <translation>Koronal</translation>
+    </message>
+    <message>
+      <source>Sagittal</source>
+      <translation>Sagittal</translation>
+    </message>
+    <message>
+      <source>No scan loaded
+
+File → Open, or drop a scan file on this window</source>
+      <translation>Kein Scan geladen
+
+Datei → Scan öffnen oder eine Scandatei auf dieses Fenster ziehen</translation>
+    </message>
+  </context>
+  <context>
+    <name>fp::app::StageProgressWidget</name>
+    <message>
+      <source>Threshold</source>
+      <translation>Schwellenwert</translation>
+    </message>
+    <message>
+      <source>Keep largest piece</source>
+      <translation>Größtes Stück behalten</translation>
+    </message>
+    <message>
+      <source>Fill cavities</source>
+      <translation>Hohlräume füllen</translation>
+    </message>
+    <message>
+      <source>Surface</source>
+      <translation>Oberfläche</translation>
+    </message>
+    <message>
+      <source>Smoothing</source>
+      <translation>Glättung</translation>
+    </message>
+    <message>
+      <source>Mesh check</source>
+      <translation>Netzprüfung</translation>
+    </message>
+    <message>
+      <source>Write STL</source>
+      <translation>STL schreiben</translation>
+    </message>
+    <message>
+      <source>Verify STL</source>
+      <translation>STL prüfen</translation>
+    </message>
+    <message>
+      <source>Reading</source>
+      <translation>Lesen</translation>
+    </message>
+    <message>
+      <source>%1 s</source>
+      <translation>%1 s</translation>
+    </message>
+  </context>
+  <context>
+    <name>UserMessages</name>
+    <message>
+      <source>MetaImage (.mha), NRRD, NIfTI (.nii) or Voluson (.vol)</source>
+      <translation>MetaImage (.mha), NRRD, NIfTI (.nii) oder Voluson (.vol)</translation>
+    </message>
+    <message>
+      <source>Could not open the scan</source>
+      <translation>Der Scan konnte nicht geöffnet werden</translation>
+    </message>
+    <message>
+      <source>%1 was not found. Check that the file (or the USB stick it is on) is still there, then open it again.</source>
+      <translation>%1 wurde nicht gefunden. Prüfen Sie, ob die Datei (oder der USB-Stick, auf dem sie liegt) noch da ist, und öffnen Sie sie erneut.</translation>
+    </message>
+    <message>
+      <source>The folder %1 holds no scan FetalPrint can read. Open a DICOM series folder or a single scan file.</source>
+      <translation>Der Ordner %1 enthält keinen Scan, den FetalPrint lesen kann. Öffnen Sie einen DICOM-Serienordner oder eine einzelne Scandatei.</translation>
+    </message>
+    <message>
+      <source>%1 cannot be read: you have no permission to open it. Copy it to your own folder and open the copy.</source>
+      <translation>%1 kann nicht gelesen werden: Sie haben keine Berechtigung dafür. Kopieren Sie die Datei in Ihren eigenen Ordner und öffnen Sie die Kopie.</translation>
+    </message>
+    <message>
+      <source>%1 is empty. It was probably not copied completely: copy it from the ultrasound machine again.</source>
+      <translation>%1 ist leer. Sie wurde wohl nicht vollständig kopiert: Kopieren Sie sie erneut vom Ultraschallgerät.</translation>
+    </message>
+    <message>
+      <source>%1 is not a scan FetalPrint can read. Export the volume as %2 and open that file.</source>
+      <translation>%1 ist kein Scan, den FetalPrint lesen kann. Exportieren Sie das Volumen als %2 und öffnen Sie diese Datei.</translation>
+    </message>
+    <message>
+      <source>%1 is damaged or is not the kind of file its name says. Export the volume from the ultrasound machine again as %2.</source>
+      <translation>%1 ist beschädigt oder nicht die Art Datei, die der Name angibt. Exportieren Sie das Volumen erneut vom Ultraschallgerät als %2.</translation>
+    </message>
+    <message>
+      <source>%1 stays open.</source>
+      <translation>%1 bleibt geöffnet.</translation>
+    </message>
+    <message>
+      <source>File: %1
+%2</source>
+      <translation>Datei: %1
+%2</translation>
+    </message>
+    <message>
+      <source>Nothing is as bright as the threshold: lower it.</source>
+      <translation>Nichts ist so hell wie der Schwellenwert: Senken Sie ihn.</translation>
+    </message>
+    <message>
+      <source>The threshold is so low that the whole scan would print as one block: raise it.</source>
+      <translation>Der Schwellenwert ist so niedrig, dass der ganze Scan als ein Block gedruckt würde: Erhöhen Sie ihn.</translation>
+    </message>
+    <message>
+      <source>The scan holds no picture to print (every voxel is alike). Open another scan.</source>
+      <translation>Der Scan enthält kein druckbares Bild (alle Voxel sind gleich). Öffnen Sie einen anderen Scan.</translation>
+    </message>
+    <message>
+      <source>Nothing would print with these settings. Try another threshold.</source>
+      <translation>Mit diesen Einstellungen würde nichts gedruckt. Versuchen Sie einen anderen Schwellenwert.</translation>
+    </message>
+    <message>
+      <source>No STL was saved</source>
+      <translation>Keine STL-Datei gespeichert</translation>
+    </message>
+    <message>
+      <source>The print did not pass the print check, so it was not saved. Try another threshold or more smoothing, then export again.</source>
+      <translation>Der Druck hat die Druckprüfung nicht bestanden und wurde nicht gespeichert. Versuchen Sie einen anderen Schwellenwert oder mehr Glättung und exportieren Sie erneut.</translation>
+    </message>
+    <message>
+      <source>No STL was saved. %1</source>
+      <translation>Keine STL-Datei gespeichert. %1</translation>
+    </message>
+    <message>
+      <source>STL saved</source>
+      <translation>STL gespeichert</translation>
+    </message>
+    <message>
+      <source>%1 is saved in %2. Print size %3; it passed the print check, ready for the slicer.</source>
+      <translation>%1 ist in %2 gespeichert. Druckgröße %3; Druckprüfung bestanden, bereit für den Slicer.</translation>
+    </message>
+    <message>
+      <source>%1 is saved in %2, but it did not pass the print check.</source>
+      <translation>%1 ist in %2 gespeichert, hat die Druckprüfung aber nicht bestanden.</translation>
+    </message>
+    <message>
+      <source>The folder %1 does not exist (was a USB stick removed?).</source>
+      <translation>Der Ordner %1 existiert nicht (wurde ein USB-Stick entfernt?).</translation>
+    </message>
+    <message>
+      <source>%1 is a file, not a folder.</source>
+      <translation>%1 ist eine Datei, kein Ordner.</translation>
+    </message>
+    <message>
+      <source>You cannot save in the folder %1 (it is read-only).</source>
+      <translation>Im Ordner %1 kann nicht gespeichert werden (er ist schreibgeschützt).</translation>
+    </message>
+  </context>
+</TS>
