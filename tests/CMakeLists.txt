@@ -93,7 +93,7 @@ if(TARGET fetalprint_app_lib)
   # One ctest per QTest class; the executable runs every class when given none.
   find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
   set(FETALPRINT_APP_TEST_CLASSES
-    BackgroundTaskTest ExportControllerTest ExportNamingTest HistogramWidgetTest MainWindowKeyboardTest
+    BackgroundTaskTest ExportControllerTest ExportNamingTest HelpDialogsTest HistogramWidgetTest MainWindowKeyboardTest
     MainWindowLayoutTest MainWindowOpenTest MainWindowStateTest MeshViewTest SliceGeometryTest SliceViewTest
     TranslationsTest UserMessagesTest)
   add_executable(fetalprint_app_tests
@@ -102,6 +102,7 @@ if(TARGET fetalprint_app_lib)
     app/background_task_test.cpp
     app/export_controller_test.cpp
     app/export_naming_test.cpp
+    app/help_dialogs_test.cpp
     app/histogram_widget_test.cpp
     app/main_window_keyboard_test.cpp
     app/main_window_layout_test.cpp
@@ -115,7 +116,8 @@ if(TARGET fetalprint_app_lib)
   )
   set_target_properties(fetalprint_app_tests PROPERTIES AUTOMOC ON)
   target_link_libraries(fetalprint_app_tests PRIVATE fetalprint_app_lib fetalprint_phantom Qt6::Test fetalprint_warnings)
-  target_compile_definitions(fetalprint_app_tests PRIVATE ${FETALPRINT_TEST_DEFS})
+  target_compile_definitions(fetalprint_app_tests PRIVATE ${FETALPRINT_TEST_DEFS}
+    FETALPRINT_VERSION_FOR_TESTS="${PROJECT_VERSION}")
   foreach(test_class IN LISTS FETALPRINT_APP_TEST_CLASSES)
     set(screen 1600x1000x24)
     if(test_class STREQUAL MainWindowLayoutTest)

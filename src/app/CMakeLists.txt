@@ -1,6 +1,9 @@
 # The Qt desktop application: the widgets, document and workers in fetalprint_app_lib (so tests link them),
 # and a thin executable. Layout in ui/, slice and preview shaders in shaders/, embedded as Qt resources.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets Concurrent LinguistTools)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets Concurrent)
+# lrelease from Debian's qt6-l10n-tools (Qt's CMake wrapper qt_add_lrelease would need all of qt6-tools-dev).
+find_program(FETALPRINT_LRELEASE NAMES lrelease lrelease-qt6 HINTS ${QT6_INSTALL_PREFIX}/${QT6_INSTALL_LIBEXECS}
+             /usr/lib/qt6/bin REQUIRED)
 
 add_library(fetalprint_app_lib STATIC
   app_settings.cpp
@@ -61,9 +64,14 @@ qt_add_resources(fetalprint_app_lib fetalprint_app_help
     ${PROJECT_SOURCE_DIR}/ui/help/export.png)
 
 # German (and later other languages): scripts/update_translations.sh refreshes the .ts, lrelease builds the .qm.
-qt_add_lrelease(fetalprint_app_lib
-  TS_FILES ${PROJECT_SOURCE_DIR}/ui/translations/fetalprint_de.ts
-  QM_FILES_OUTPUT_VARIABLE fetalprint_qm_files)
+set(fetalprint_qm_files)
+foreach(language de)
+  set(ts ${PROJECT_SOURCE_DIR}/ui/translations/fetalprint_${language}.ts)
+  set(qm ${CMAKE_CURRENT_BINARY_DIR}/fetalprint_${language}.qm)
+  add_custom_command(OUTPUT ${qm} COMMAND ${FETALPRINT_LRELEASE} -silent ${ts} -qm ${qm} DEPENDS ${ts}
+                     COMMENT "lrelease fetalprint_${language}.ts")
+  list(APPEND fetalprint_qm_files ${qm})
+endforeach()
 qt_add_resources(fetalprint_app_lib fetalprint_app_i18n
   PREFIX /i18n
   BASE ${CMAKE_CURRENT_BINARY_DIR}

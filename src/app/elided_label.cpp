@@ -52,9 +52,17 @@ void ElidedLabel::resizeEvent(QResizeEvent* event)
     refresh();
 }
 
+void ElidedLabel::setElideMiddle(bool middle)
+{
+    m_middle = middle;
+    refresh();
+}
+
 void ElidedLabel::refresh()
 {
-    QLabel::setText(elideAtWord(fontMetrics(), m_full, contentsRect().width() - 2 * margin()));
+    const int width = contentsRect().width() - 2 * margin();
+    QLabel::setText(m_middle ? fontMetrics().elidedText(m_full, Qt::ElideMiddle, width)
+                             : elideAtWord(fontMetrics(), m_full, width));
 }
 
 }  // namespace fp::app

@@ -21,6 +21,8 @@ public:
     /// Sets the whole text; what is shown is elided to the label's width.
     void setFullText(const QString& text);
     QString fullText() const { return m_full; }
+    /// Elides in the middle instead of after a word (for paths, whose end matters).
+    void setElideMiddle(bool middle);
 
     QSize minimumSizeHint() const override;
     QSize sizeHint() const override;
@@ -32,6 +34,7 @@ private:
     void refresh();
 
     QString m_full;
+    bool m_middle = false;
 };
 
 }  // namespace fp::app

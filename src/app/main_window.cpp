@@ -10,6 +10,7 @@
 #include <QLabel>
 #include <QMimeData>
 #include <QProgressBar>
+#include <QScrollBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
@@ -187,6 +188,12 @@ void MainWindow::setUpSidePanel()
     connect(ui.iterationsSpin, &QSpinBox::valueChanged, this, &MainWindow::saveSurfaceSettings);
     connect(ui.connectivityCombo, &QComboBox::currentIndexChanged, this, &MainWindow::saveSurfaceSettings);
 
+    // As wide as its widest row needs (German labels are longer), so nothing in it is cut; it scrolls vertically.
+    const int needed = ui.sidePanel->minimumSizeHint().width() +
+                       ui.sidePanelScroll->verticalScrollBar()->sizeHint().width() + 2 * ui.sidePanelScroll->frameWidth();
+    ui.sidePanelScroll->setMinimumWidth(std::max(ui.sidePanelScroll->minimumWidth(), needed));
+    ui.sidePanelScroll->setMaximumWidth(std::max(ui.sidePanelScroll->maximumWidth(), needed));
+
     connect(ui.exportButton, &QPushButton::clicked, this, &MainWindow::startExport);
     connect(ui.exportAction, &QAction::triggered, this, &MainWindow::startExport);
     connect(ui.cancelButton, &QPushButton::clicked, m_exporter, &ExportController::cancel);
@@ -239,6 +246,7 @@ void MainWindow::setUpMenus()
     connect(m_ui->openFolderAction, &QAction::triggered, this, &MainWindow::chooseScanFolder);
     connect(m_ui->exportFolderAction, &QAction::triggered, this, &MainWindow::chooseExportFolder);
     connect(m_ui->chooseFolderButton, &QPushButton::clicked, this, &MainWindow::chooseExportFolder);
+    m_ui->exportFolderLabel->setElideMiddle(true);
     connect(m_ui->openFolderButton, &QPushButton::clicked, this, [this] {
         QDesktopServices::openUrl(QUrl::fromLocalFile(m_last_export_folder));
     });
@@ -556,7 +564,7 @@ void MainWindow::startExport()
     } else {
         m_exporter->start();
     }
-    m_exported_with = ExportedWith{m_document->volumeGeneration(), options};
+    m_exporting_with = ExportedWith{m_document->volumeGeneration(), options};
     showMessage(tr("Exporting…"));
     meshView()->setPlaceholderText(tr("Building the print…"));
     updateBusy();
@@ -585,6 +593,7 @@ void MainWindow::onExportFinished(const ExportOutcome& outcome)
 {
     updateBusy();
     m_ui->stageProgress->setFinished(outcome.timings);
+    m_exported_with = std::exchange(m_exporting_with, std::nullopt);
     m_document->setMesh(outcome.mesh);
     updatePreviewStale();
     m_ui->previewTitle->setToolTip(QDir::toNativeSeparators(outcome.path));

@@ -121,7 +121,8 @@ private:
         quint64 volume_generation;
         fp::PipelineOptions options;
     };
-    std::optional<ExportedWith> m_exported_with;
+    std::optional<ExportedWith> m_exported_with;   // of the mesh shown
+    std::optional<ExportedWith> m_exporting_with;  // of the export running
 };
 
 }  // namespace fp::app

@@ -36,6 +36,7 @@ int main(int argc, char** argv)
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("FetalPrintTests"));
     QApplication::setApplicationName(QStringLiteral("FetalPrintTests"));
+    QApplication::setApplicationVersion(QStringLiteral(FETALPRINT_VERSION_FOR_TESTS));
     QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, config.path());
 
     const QString gl_problem = fp::app::checkOpenGlSupport();

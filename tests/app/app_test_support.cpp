@@ -132,7 +132,11 @@ void checkTree(const QWidget* w, QStringList& problems)
                                      : !w->rect().contains(g) && !g.isEmpty();
         if (cut) problems << QStringLiteral("%1: cut by its parent (%2 in %3×%4)")
                                  .arg(describe(c)).arg(QDebug::toString(g)).arg(w->width()).arg(w->height());
-        const QSize min = c->minimumSizeHint();
+        // The minimum a layout honours: an explicit minimum size, else the hint, within the maximum size.
+        const QSize hint = c->minimumSizeHint();
+        const QSize min = QSize(c->minimumWidth() > 0 ? c->minimumWidth() : hint.width(),
+                                c->minimumHeight() > 0 ? c->minimumHeight() : hint.height())
+                              .boundedTo(c->maximumSize());
         const QSizePolicy policy = c->sizePolicy();
         if (inLayout(c) && min.isValid() &&
             ((policy.horizontalPolicy() != QSizePolicy::Ignored && c->width() < min.width()) ||

@@ -57,7 +57,10 @@ private slots:
             const bool control = qobject_cast<QAbstractButton*>(c) || qobject_cast<QAbstractSlider*>(c) ||
                                  qobject_cast<QAbstractSpinBox*>(c) || qobject_cast<QComboBox*>(c) ||
                                  qobject_cast<SliceView*>(c);
-            if (!control || c->objectName().startsWith(QLatin1String("qt_")) || !c->isVisibleTo(t.window.get())) continue;
+            // The window's own controls (named in ui/main_window.ui); Qt's scroll bars are named by Qt.
+            if (!control || c->objectName().isEmpty() || c->objectName().startsWith(QLatin1String("qt_")) ||
+                !c->isVisibleTo(t.window.get()))
+                continue;
             const auto* button = qobject_cast<QAbstractButton*>(c);
             if (c->accessibleName().isEmpty() && !(button && !button->text().isEmpty()))
                 unnamed << c->objectName();
@@ -72,7 +75,8 @@ private slots:
         w.activateWindow();
         QVERIFY(QTest::qWaitForWindowActive(&w));
         auto* frame = w.findChild<QFrame*>(QStringLiteral("axialFrame"));
-        QVERIFY(!frame->property("keyboardFocus").toBool());
+        w.findChild<QWidget*>(QStringLiteral("thresholdSlider"))->setFocus(Qt::TabFocusReason);
+        QTRY_VERIFY(!frame->property("keyboardFocus").toBool());
         w.sliceView(SliceAxis::Axial)->setFocus(Qt::TabFocusReason);
         QTRY_VERIFY(frame->property("keyboardFocus").toBool());
         w.sliceView(SliceAxis::Coronal)->setFocus(Qt::TabFocusReason);

@@ -24,14 +24,14 @@ private:
             w.resize(size);
             QTest::qWait(150);
             QCOMPARE(w.size(), size);
-            const QStringList problems = layoutProblems(w);
-            const QString where = QStringLiteral("%1 at %2×%3").arg(state).arg(size.width()).arg(size.height());
-            QVERIFY2(problems.isEmpty(), qPrintable(where + QStringLiteral(":\n") + problems.join(u'\n')));
             const QString shots = qEnvironmentVariable("FETALPRINT_LAYOUT_SHOTS");
             if (!shots.isEmpty()) {
                 QDir().mkpath(shots);
                 w.grab().save(QDir(shots).filePath(QStringLiteral("%1-%2x%3.png").arg(state).arg(size.width()).arg(size.height())));
             }
+            const QStringList problems = layoutProblems(w);
+            const QString where = QStringLiteral("%1 at %2×%3").arg(state).arg(size.width()).arg(size.height());
+            QVERIFY2(problems.isEmpty(), qPrintable(where + QStringLiteral(":\n") + problems.join(u'\n')));
         }
     }
 
@@ -52,11 +52,12 @@ private slots:
         QVERIFY(openAndWait(w, writeSmallPhantom(scans.path(), QStringLiteral("clinic-scan-with-a-long-name-week-24.mha"))));
         QVERIFY(waitForPrintMask(w));
         checkAtSizes(w, QStringLiteral("before"));
+        if (QTest::currentTestFailed()) return;
 
         w.exporter()->setFolder(out.path());
         QSignalSpy finished(&w, &MainWindow::exportFinished);
         w.startExport();
-        QVERIFY(finished.wait(60000));
+        QVERIFY2(finished.wait(60000), qPrintable(t.dialogs->errors.join(u'\n') + t.dialogs->save_as_reasons.join(u'\n')));
         QTest::qWait(200);
         checkAtSizes(w, QStringLiteral("after"));
         // The long "saved" line in the status bar is elided at a word, not cut.

@@ -22,9 +22,9 @@
 namespace fp::app::test {
 namespace {
 
-// Words that only English text has (case-sensitive; "Export", "Scan" and "STL" are German too).
+// Words that only English text has (case-sensitive; "Export", "Scan", "was" and "will" are German too).
 const QRegularExpression kEnglish(QStringLiteral(
-    "\\b(the|and|of|to|is|was|not|with|will|here|Open|Save|Quit|Cancel|File|Help|View|threshold|Threshold|print|"
+    "\\b(the|and|of|to|is|not|with|here|Open|Save|Quit|Cancel|File|Help|View|threshold|Threshold|print|"
     "Print|saved|Saved|Surface|Smoothing|below|above|piece|folder|Change|Reading|Finding)\\b"));
 
 QString plain(QString text)
