@@ -1,6 +1,7 @@
 // The messages the user reads: one plain line saying what happened and what to do, the technical detail
 // (file, field, value) only under Details; an empty file, a text file named .nii, a missing file, a missing
 // export folder (not "not writable"), and the success message with the print size and the print check.
+#include <QAction>
 #include <QDir>
 #include <QFile>
 #include <QSignalSpy>
@@ -86,6 +87,22 @@ private slots:
         const auto [text, details] = openError(dir.filePath(QStringLiteral("gone.nrrd")));
         expectPlain(text);
         QVERIFY2(text.contains(QStringLiteral("gone.nrrd was not found")), qPrintable(text));
+    }
+
+    void folderWithoutAScanSaysSo()  // File → Open DICOM Folder… (and a dropped folder) read the folder itself
+    {
+        TestWindow t;
+        MainWindow& w = *t.window;
+        QTemporaryDir dir;
+        QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("series")));
+        t.dialogs->folder_answer = dir.filePath(QStringLiteral("series"));
+        QSignalSpy failed(&w, &MainWindow::loadFailed);
+        w.findChild<QAction*>(QStringLiteral("openFolderAction"))->trigger();
+        QVERIFY(failed.wait(20000));
+        QCOMPARE(failed.front().at(0).toString(), t.dialogs->folder_answer);
+        expectPlain(t.dialogs->error_texts.front());
+        QVERIFY2(t.dialogs->error_texts.front().contains(QStringLiteral("The folder series")),
+                 qPrintable(t.dialogs->error_texts.front()));
     }
 
     void missingExportFolderIsNotCalledUnwritable()
