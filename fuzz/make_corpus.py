@@ -5,9 +5,11 @@ The first byte of a metaimage, nrrd or nifti seed picks the layout (see the targ
 put the data file after the separator SPLIT. Run from anywhere: python3 fuzz/make_corpus.py
 """
 import gzip
+import io
 import math
 import os
 import struct
+import zipfile
 import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -126,6 +128,25 @@ def kretz():
                  kretz_item(0xC000, 3, struct.pack("<H", 2)), kretz_item(0x0010, 0x0022, struct.pack("<d", 0.0006)),
                  kretz_item(0xD000, 1, ramp(24, 10))]
     write("kretz", "vol-cartesian", magic + b"".join(cartesian))
+    # Voluson 4D: D000,0001 holds frame 0, D600,0001 all three frames one after another.
+    frames = [ramp(24, 10 + 3 * f) for f in range(3)]
+    four_d = cartesian[:4] + [kretz_item(0xD000, 1, frames[0]), kretz_item(0xD600, 1, b"".join(frames))]
+    write("kretz", "vol-4d-cartesian", magic + b"".join(four_d))
+    return magic + b"".join(four_d)
+
+
+def zip_archives(four_d_vol):
+    def archive(members, method=zipfile.ZIP_DEFLATED):
+        out = io.BytesIO()
+        with zipfile.ZipFile(out, "w", method) as z:
+            for name, data in members:
+                info = zipfile.ZipInfo(name, date_time=(2020, 1, 1, 0, 0, 0))  # fixed: the corpus is reproducible
+                info.compress_type = method
+                z.writestr(info, data)
+        return out.getvalue()
+    write("zip", "4dv-deflated", archive([("readme.txt", b"exported"), ("scan.vol", four_d_vol)]))
+    write("zip", "3dv-stored", archive([("scan.vol", four_d_vol)], zipfile.ZIP_STORED))
+    write("zip", "dicom-inside", archive([("IM0001", b"\0" * 128 + b"DICM" + b"\0" * 16)]))
 
 
 def stl_file(triangles):
@@ -148,9 +169,66 @@ def stl():
     write("stl", "empty", stl_file([]))
 
 
+def dicom_element(group, element, vr, value):
+    """One explicit VR little endian element; value padded to even length."""
+    if len(value) % 2:
+        value += b"\0" if vr in (b"UI", b"OB") else b" "
+    if vr in (b"OB", b"OW", b"SQ", b"UN", b"UT"):
+        return struct.pack("<HH", group, element) + vr + b"\0\0" + struct.pack("<I", len(value)) + value
+    return struct.pack("<HH", group, element) + vr + struct.pack("<H", len(value)) + value
+
+
+def dicom_sequence(group, element, items):
+    """A defined-length sequence of defined-length items, each a bytes object of elements."""
+    body = b"".join(struct.pack("<HHI", 0xFFFE, 0xE000, len(item)) + item for item in items)
+    return dicom_element(group, element, b"SQ", body)
+
+
+def dicom_file(elements, transfer_syntax=b"1.2.840.10008.1.2.1"):
+    meta = dicom_element(0x0002, 0x0010, b"UI", transfer_syntax)
+    group_length = dicom_element(0x0002, 0x0000, b"UL", struct.pack("<I", len(meta)))
+    return b"\0" * 128 + b"DICM" + group_length + meta + b"".join(elements)
+
+
+def dicom():
+    rows, cols, frames = 3, 4, 2
+    image = [dicom_element(0x0028, 0x0002, b"US", struct.pack("<H", 1)),
+             dicom_element(0x0028, 0x0004, b"CS", b"MONOCHROME2"),
+             dicom_element(0x0028, 0x0008, b"IS", str(frames).encode()),
+             dicom_element(0x0028, 0x0010, b"US", struct.pack("<H", rows)),
+             dicom_element(0x0028, 0x0011, b"US", struct.pack("<H", cols)),
+             dicom_element(0x0028, 0x0100, b"US", struct.pack("<H", 16)),
+             dicom_element(0x0028, 0x0101, b"US", struct.pack("<H", 12)),
+             dicom_element(0x0028, 0x0103, b"US", struct.pack("<H", 0))]
+    shared = dicom_sequence(0x5200, 0x9229, [
+        dicom_sequence(0x0020, 0x9116, [dicom_element(0x0020, 0x0037, b"DS", b"1\\0\\0\\0\\1\\0")]) +
+        dicom_sequence(0x0028, 0x9110, [dicom_element(0x0028, 0x0030, b"DS", b"0.5\\0.5")]) +
+        dicom_sequence(0x0028, 0x9145, [dicom_element(0x0028, 0x1052, b"DS", b"-10") +
+                                        dicom_element(0x0028, 0x1053, b"DS", b"2")])])
+    per_frame = dicom_sequence(0x5200, 0x9230, [
+        dicom_sequence(0x0020, 0x9113, [dicom_element(0x0020, 0x0032, b"DS", b"0\\0\\%d" % (2 * f))]) +
+        dicom_sequence(0x0020, 0x9111, [dicom_element(0x0020, 0x9056, b"SH", b"1")]) for f in range(frames)])
+    head = [dicom_element(0x0008, 0x0016, b"UI", b"1.2.840.10008.5.1.4.1.1.4.1"),
+            dicom_element(0x0008, 0x0060, b"CS", b"MR")]
+    pixels = dicom_element(0x7FE0, 0x0010, b"OW", ramp(rows * cols * frames * 2, 5))
+    # Elements in tag order: 0008, 0028, 5200, 7FE0.
+    write("dicom", "enhanced-mr", dicom_file(head + image[:2] + image[2:] + [shared, per_frame, pixels]))
+    magic = b"KRETZFILE 1.0   "
+    cartesian = [kretz_item(0xC000, 1, struct.pack("<H", 4)), kretz_item(0xC000, 2, struct.pack("<H", 3)),
+                 kretz_item(0xC000, 3, struct.pack("<H", 2)), kretz_item(0x0010, 0x0022, struct.pack("<d", 0.0006)),
+                 kretz_item(0xD000, 1, ramp(24, 10))]
+    us = [dicom_element(0x0008, 0x0016, b"UI", b"1.2.840.10008.5.1.4.1.1.6.1"),
+          dicom_element(0x0008, 0x0060, b"CS", b"US")]
+    write("dicom", "voluson-kretz", dicom_file(us + [dicom_element(0x7FE1, 0x0011, b"LO", b"KRETZ_US"),
+                                                     dicom_element(0x7FE1, 0x1101, b"OB", magic + b"".join(cartesian))]))
+    write("dicom", "us-2d", dicom_file(us + image[:2] + image[3:] +
+                                       [dicom_element(0x7FE0, 0x0010, b"OW", ramp(rows * cols * 2, 3))]))
+
+
 if __name__ == "__main__":
     metaimage()
     nrrd()
     nifti()
-    kretz()
+    zip_archives(kretz())
+    dicom()
     stl()

@@ -3,21 +3,38 @@ set(FETALPRINT_TEST_DEFS
   FETALPRINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FETALPRINT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
-add_library(fetalprint_test_support STATIC support/test_support.cpp support/mask_shapes.cpp support/compression.cpp support/kretz_writer.cpp)
-target_link_libraries(fetalprint_test_support PUBLIC fetalprint_core PRIVATE GTest::gtest ZLIB::ZLIB)
+add_library(fetalprint_test_support STATIC support/test_support.cpp support/mask_shapes.cpp support/compression.cpp support/kretz_writer.cpp
+  support/zip_writer.cpp support/dicom_writer.cpp support/blobby_mask.cpp support/mesh_distance.cpp
+  support/mesh_shapes.cpp)
+target_link_libraries(fetalprint_test_support PUBLIC fetalprint_core PRIVATE GTest::gtest ZLIB::ZLIB PkgConfig::MINIZIP gdcmMSFF)
+target_include_directories(fetalprint_test_support SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
 target_include_directories(fetalprint_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fetalprint_test_support PRIVATE ${FETALPRINT_TEST_DEFS})
 
 add_executable(fetalprint_core_tests
   core/error_test.cpp
+  core/conversion_memory_test.cpp
+  core/huge_page_allocator_test.cpp
   core/segmentation/threshold_test.cpp
   core/segmentation/connected_components_test.cpp
+  core/segmentation/mask_runs_test.cpp
+  core/segmentation/speckle_filter_test.cpp
   core/mesh/tetrahedra_table_test.cpp
   core/mesh/marching_tetrahedra_test.cpp
   core/mesh/mesh_check_test.cpp
   core/mesh/smoothing_test.cpp
+  core/mesh/vertex_rings_test.cpp
+  core/mesh/decimation_test.cpp
+  core/mesh/polygon_triangulation_test.cpp
+  core/mesh/plane_cut_test.cpp
+  core/mesh/print_frame_test.cpp
+  core/mesh/thin_parts_test.cpp
+  core/mesh/print_summary_test.cpp
+  core/mesh/print_preparation_test.cpp
   core/io/stl_test.cpp
+  core/io/threemf_writer_test.cpp
   core/pipeline_test.cpp
+  core/stage_test.cpp
   core/io/atomic_file_test.cpp
   core/io/metaimage_writer_test.cpp
   core/io/kretz_reader_test.cpp
@@ -30,9 +47,13 @@ add_executable(fetalprint_core_tests
   core/io/nifti_reader_test.cpp
   core/io/raw_reader_test.cpp
   core/io/volume_reader_test.cpp
+  core/io/zip_archive_reader_test.cpp
+  core/io/dicom_reader_test.cpp
+  core/io/dicom_structure_test.cpp
+  core/io/slice_stack_test.cpp
   core/degenerate_inputs_test.cpp
 )
-target_link_libraries(fetalprint_core_tests PRIVATE fetalprint_core fetalprint_test_support GTest::gtest_main ZLIB::ZLIB fetalprint_warnings)
+target_link_libraries(fetalprint_core_tests PRIVATE fetalprint_core fetalprint_phantom fetalprint_test_support GTest::gtest_main ZLIB::ZLIB fetalprint_warnings)
 target_compile_definitions(fetalprint_core_tests PRIVATE ${FETALPRINT_TEST_DEFS})
 gtest_discover_tests(fetalprint_core_tests PROPERTIES LABELS core TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
@@ -40,7 +61,8 @@ add_executable(fetalprint_cli_tests cli/cli_options_test.cpp)
 target_link_libraries(fetalprint_cli_tests PRIVATE fetalprint_cli_options GTest::gtest_main fetalprint_warnings)
 gtest_discover_tests(fetalprint_cli_tests PROPERTIES LABELS core TIMEOUT 60 DISCOVERY_TIMEOUT 60)
 
-add_executable(fetalprint_e2e_tests e2e/cli_e2e_test.cpp e2e/phantom_e2e_test.cpp e2e/cancellation_test.cpp)
+add_executable(fetalprint_e2e_tests e2e/cli_e2e_test.cpp e2e/cli_print_e2e_test.cpp e2e/phantom_e2e_test.cpp
+  e2e/cancellation_test.cpp e2e/dicom_e2e_test.cpp)
 target_link_libraries(fetalprint_e2e_tests PRIVATE fetalprint_core fetalprint_phantom fetalprint_test_support GTest::gtest_main fetalprint_warnings)
 target_compile_definitions(fetalprint_e2e_tests PRIVATE ${FETALPRINT_TEST_DEFS} FETALPRINT_CLI_PATH="$<TARGET_FILE:fetalprint-cli>")
 if(FETALPRINT_SANITIZE)
@@ -65,7 +87,6 @@ if(TARGET fetalprint_gl)
   set(FETALPRINT_GL_TEST_SOURCES
     gl/gl_test_context.cpp
     gl/mesh_compare.cpp
-    gl/blobby_mask.cpp
     gl/gl_functions_test.cpp
     gl/gl_buffer_test.cpp
     gl/shader_program_test.cpp
@@ -73,6 +94,7 @@ if(TARGET fetalprint_gl)
     gl/osmesa_context_test.cpp
     gl/gpu_marching_tetrahedra_test.cpp
     gl/gpu_backend_test.cpp
+    gl/extractor_policy_test.cpp
   )
   if(TARGET fetalprint_egl)
     list(APPEND FETALPRINT_GL_TEST_SOURCES gl/egl_context_test.cpp)

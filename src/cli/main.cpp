@@ -2,15 +2,17 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "cli/cli_options.h"
+#include "core/conversion_memory.h"
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "core/pipeline.h"
+#include "core/segmentation/speckle_filter.h"
 #include "core/segmentation/threshold.h"
 #include "core/io/volume_reader.h"
 #ifdef FETALPRINT_HAVE_GL
@@ -54,6 +56,60 @@ private:
     int m_percent = -1;
 };
 
+// The base, frame, support, thin-part and summary lines of a convert run.
+void printPreparation(const fp::PrintReport& print)
+{
+    if (print.base) {
+        const fp::BaseReport& b = *print.base;
+        std::printf("base: flat cut through (%.2f, %.2f, %.2f) mm, normal (%.3f, %.3f, %.3f); %.1f mm2", b.plane.point[0],
+                    b.plane.point[1], b.plane.point[2], b.plane.normal[0], b.plane.normal[1], b.plane.normal[2],
+                    b.area_mm2);
+        std::printf(" at scan size, %lld loop%s", static_cast<long long>(b.loops), b.loops == 1 ? "" : "s");
+        if (b.holes > 0) std::printf(" (%lld hole%s)", static_cast<long long>(b.holes), b.holes == 1 ? "" : "s");
+        std::printf("\n");
+        if (b.shift_mm > 1e-3 || b.tilt_deg > 0.0)
+            std::printf("note: the plane was moved %.3f mm and tilted %.2f deg so the cap closes cleanly\n", b.shift_mm,
+                        b.tilt_deg);
+        if (b.dropped_pieces > 0)
+            std::printf("note: the cut severed %lld piece%s (%.2f cm3 at scan size); kept the largest so the print is one "
+                        "piece\n",
+                        static_cast<long long>(b.dropped_pieces), b.dropped_pieces == 1 ? "" : "s",
+                        b.dropped_volume_mm3 / 1000.0);
+    }
+    const fp::PrintFrame& f = print.frame;
+    if (f.printer_frame) {
+        std::printf("print frame: %.1f x %.1f x %.1f mm (scale %.1f %%), %s, centred on x = y = 0\n", f.size_mm[0],
+                    f.size_mm[1], f.size_mm[2], f.scale * 100.0,
+                    print.base ? "base on z = 0 facing down" : "lowest point on z = 0");
+        if (print.overhang.triangles > 0)
+            std::printf("support: %.1f mm2 of down-facing surface above the base is steeper than 45 deg (centred at "
+                        "%.1f, %.1f, %.1f mm)\n",
+                        print.overhang.area_mm2, print.overhang.centroid_mm[0], print.overhang.centroid_mm[1],
+                        print.overhang.centroid_mm[2]);
+        else
+            std::printf("support: none needed (no down-facing surface steeper than 45 deg above the base)\n");
+    }
+    constexpr size_t kShown = 10;
+    for (size_t i = 0; i < print.thin_parts.size() && i < kShown; ++i) {
+        const fp::ThinPart& p = print.thin_parts[i].part;
+        const auto& s = print.thin_parts[i].scan_centroid_mm;
+        std::printf("warning: thin part, %.2f mm thick (under 0.8 mm; thinnest %.2f), %.1f mm2 of surface, %.1f x %.1f x "
+                    "%.1f mm, at (%.1f, %.1f, %.1f) mm in the print, (%.1f, %.1f, %.1f) mm in the scan\n",
+                    p.median_thickness_mm, p.min_thickness_mm, p.area_mm2, p.size_mm[0], p.size_mm[1], p.size_mm[2], p.centroid_mm[0],
+                    p.centroid_mm[1], p.centroid_mm[2], s[0], s[1], s[2]);
+    }
+    if (print.thin_parts.size() > kShown)
+        std::printf("warning: %zu more thin parts\n", print.thin_parts.size() - kShown);
+    const fp::PrintSummary& s = print.summary;
+    const fp::FilamentModel model;
+    std::printf("print summary: %.1f x %.1f x %.1f mm, %.2f cm3; PLA %.1f g solid, %.1f g at %.0f %% infill (%d perimeters "
+                "of %.2f mm, %d top/bottom layers of %.1f mm), %.1f m of 1.75 mm filament; %lld triangles, %.1f MB STL\n",
+                s.size_mm[0], s.size_mm[1], s.size_mm[2], s.volume_cm3, s.filament_solid_g, s.filament_infill_g,
+                model.infill * 100.0, model.perimeters, model.line_width_mm, model.top_bottom_layers,
+                model.layer_height_mm, s.filament_length_m, static_cast<long long>(s.triangles),
+                static_cast<double>(s.stl_bytes) / 1e6);
+}
+
 void printMapping(const fp::Volume& volume)
 {
     const fp::IntensityMapping& m = volume.mapping;
@@ -68,6 +124,12 @@ void printMapping(const fp::Volume& volume)
                 m.source_type.c_str(), m.toSource(0), m.toSource(255), m.offset, m.scale);
 }
 
+// What the reader decided (DICOM series, spacing from positions, rescale, frames), one line each.
+void printReaderNotes(const fp::Volume& volume)
+{
+    for (const std::string& note : volume.notes) std::printf("reader: %s\n", note.c_str());
+}
+
 void printGeometry(const fp::Volume& volume)
 {
     std::printf("dimensions: %lld x %lld x %lld voxels\n", static_cast<long long>(volume.dims[0]),
@@ -79,10 +141,53 @@ void printGeometry(const fp::Volume& volume)
                 volume.mirrored() ? " (direction matrix mirrors space; normals are corrected)" : "");
 }
 
+// Bytes per sample of the file's type ("uint8", "int16 big endian", "float32", ...).
+int64_t sourceSampleBytes(const std::string& type)
+{
+    if (type.find("64") != std::string::npos) return 8;
+    if (type.find("32") != std::string::npos) return 4;
+    if (type.find("16") != std::string::npos) return 2;
+    return 1;
+}
+
+void printMemoryEstimate(const fp::Volume& volume)
+{
+    const fp::ConversionMemory m =
+        fp::estimateConversionMemory(volume.dims, sourceSampleBytes(volume.mapping.source_type));
+    auto mb = [](int64_t bytes) { return static_cast<double>(bytes) / 1e6; };
+    std::printf("memory to convert: about %.0f MB at the peak (volume %.0f MB, mask %.0f MB, segmentation %.0f MB; "
+                "for a mesh of ~%.2f M triangles: %.0f MB + %.0f MB for smoothing, check and write)\n",
+                mb(m.peakBytes()), mb(m.volume_bytes), mb(m.mask_bytes), mb(m.segmentation_bytes),
+                static_cast<double>(m.expected_triangles) / 1e6, mb(m.mesh_bytes), mb(m.mesh_stage_bytes));
+}
+
+// Files holding several volumes (Voluson 4D): which one this is and how to choose another.
+void printFrames(const fp::Volume& volume, bool list)
+{
+    const fp::FrameSelection& f = volume.frames;
+    if (f.count <= 1) return;
+    if (list) {
+        std::printf("frames: %lld volumes in the file (4D):", static_cast<long long>(f.count));
+        for (int64_t n = 0; n < f.count; ++n) std::printf(" %lld", static_cast<long long>(n));
+        std::printf("\n");
+    }
+    if (f.averaged > 1)
+        std::printf("note: frames %lld..%lld of %lld averaged (--average-frames %lld)\n", static_cast<long long>(f.first),
+                    static_cast<long long>(f.first + f.averaged - 1), static_cast<long long>(f.count),
+                    static_cast<long long>(f.averaged));
+    else
+        std::printf("note: using frame %lld of %lld (0..%lld; choose with --frame N, or average K consecutive frames "
+                    "with --average-frames K)\n",
+                    static_cast<long long>(f.first), static_cast<long long>(f.count),
+                    static_cast<long long>(f.count - 1));
+}
+
 int runInfo(const fp::cli::CliOptions& options, const fp::Progress& progress)
 {
     const fp::Volume volume = fp::readVolume(options.input, options.read, progress);
     std::printf("file: %s\n", options.input.c_str());
+    printFrames(volume, true);
+    printReaderNotes(volume);
     printGeometry(volume);
     printMapping(volume);
     const fp::Histogram histogram = fp::computeHistogram(volume);
@@ -94,16 +199,13 @@ int runInfo(const fp::cli::CliOptions& options, const fp::Progress& progress)
     std::printf("suggested threshold (Otsu, non-zero voxels): %d", t);
     if (!volume.mapping.identity()) std::printf(" (file value %.6g)", volume.mapping.toSource(t));
     std::printf("\n");
+    printMemoryEstimate(volume);
     return fp::cli::kExitOk;
 }
 
-struct ChosenExtractor {
-    fp::SurfaceExtractor extract;  // empty: the CPU reference
-    std::string name = "cpu";
-};
-
-// The surface extractor --backend asks for; prints one line saying which GPU, or why the CPU is used.
-ChosenExtractor chooseExtractor(fp::cli::SurfaceBackend backend, ProgressPrinter& printer)
+// The surface extractor --backend asks for (empty: the CPU reference); prints one line saying which GPU, or why
+// the CPU is used.
+fp::SurfaceExtractor chooseExtractor(fp::cli::SurfaceBackend backend, ProgressPrinter& printer)
 {
 #ifdef FETALPRINT_HAVE_GL
     if (backend == fp::cli::SurfaceBackend::Cpu) return {};
@@ -118,7 +220,7 @@ ChosenExtractor chooseExtractor(fp::cli::SurfaceBackend backend, ProgressPrinter
         return {};
     }
     std::printf("surface extraction: %s\n", gpu->name.c_str());
-    return {std::move(gpu->extract), std::move(gpu->name)};
+    return std::move(gpu->extract);
 #else
     (void)printer;
     if (backend == fp::cli::SurfaceBackend::Gpu)
@@ -127,18 +229,47 @@ ChosenExtractor chooseExtractor(fp::cli::SurfaceBackend backend, ProgressPrinter
 #endif
 }
 
+void printDecimation(const fp::cli::CliOptions& options, const fp::PrintMesh& result)
+{
+    const fp::DecimationReport& d = result.decimation;
+    const int64_t target = fp::decimationTarget(options.pipeline.max_triangles);
+    if (target == 0) {
+        std::printf("decimation: off (%lld triangles kept)\n", static_cast<long long>(result.mesh.triangles.size()));
+    } else if (d.input_triangles == 0) {
+        std::printf("decimation: not needed (%lld triangles, at most %lld %s)\n",
+                    static_cast<long long>(result.mesh.triangles.size()), static_cast<long long>(target),
+                    options.pipeline.max_triangles < 0 ? "for a 50 MB STL" : "asked");
+    } else {
+        std::printf("decimation: %lld -> %lld triangles (quadric edge collapse; error bound %.3g mm, estimate %.3g mm)\n",
+                    static_cast<long long>(d.input_triangles), static_cast<long long>(d.output_triangles),
+                    options.pipeline.max_decimation_error, d.error_estimate);
+        if (!d.reason.empty()) std::printf("note: decimation stopped above %lld triangles: %s\n",
+                                           static_cast<long long>(target), d.reason.c_str());
+    }
+}
+
 int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress, ProgressPrinter& printer)
 {
-    const auto start = std::chrono::steady_clock::now();
-    const fp::Volume volume = fp::readVolume(options.input, options.read, progress);
-    const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    fp::StageTimings timings;
+    fp::StageClock clock(timings);
+    fp::Volume volume = fp::readVolume(options.input, options.read, progress);
+    clock.finish(fp::Stage::Read);
     printer.finish();
+    printFrames(volume, false);
     if (!options.quiet) {
+        printReaderNotes(volume);
         printGeometry(volume);
         printMapping(volume);
     }
-    const ChosenExtractor extractor = chooseExtractor(options.backend, printer);
-    const fp::PrintMesh result = fp::buildPrintMesh(volume, options.pipeline, progress, extractor.extract, extractor.name);
+    if (options.filter.kind != fp::SpeckleFilterKind::None) {
+        volume = fp::applySpeckleFilter(volume, options.filter, progress);
+        clock.finish(fp::Stage::Filter);
+        printer.finish();
+        std::printf("filter: %s\n", fp::speckleFilterName(options.filter).c_str());
+    }
+    const fp::SurfaceExtractor extractor = chooseExtractor(options.backend, printer);
+    const fp::PrintMesh result = fp::buildPrintMesh(volume, options.pipeline, progress, extractor);
+    timings.insert(timings.end(), result.timings.begin(), result.timings.end());
     printer.finish();
     const fp::SegmentationResult& seg = result.segmentation;
     std::printf("threshold: %d%s", seg.threshold, seg.threshold_was_suggested ? " (suggested by Otsu; set with -t)" : "");
@@ -165,21 +296,29 @@ int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress,
         std::printf("; %lld vertices held back where smoothing would have collapsed thin parts",
                     static_cast<long long>(result.smoothing.vertices_restored));
     std::printf("\n");
+    printDecimation(options, result);
+    printPreparation(result.print);
     if (!result.check.printable())
         throw fp::MeshCheckError(options.input.string(), "mesh check", "the surface is not printable: " +
                                                                            result.check.problems());
     const std::filesystem::path output = options.output ? *options.output : fp::cli::defaultOutputPath(options.input);
-    const auto write_start = std::chrono::steady_clock::now();
-    const fp::MeshCheck file_check = fp::exportPrintableStl(
-        output, result.mesh, "from " + options.input.filename().string() + ", threshold " + std::to_string(seg.threshold),
-        progress);
-    const double write_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
+    const fp::ExportReport written =
+        fp::cli::outputFormatFor(output) == fp::cli::OutputFormat::Threemf
+            ? fp::exportPrintable3mf(output, result.mesh, output.stem().string(), progress)
+            : fp::exportPrintableStl(output, result.mesh,
+                                     "from " + options.input.filename().string() + ", threshold " +
+                                         std::to_string(seg.threshold),
+                                     progress);
+    const fp::MeshCheck& file_check = written.check;
+    timings.insert(timings.end(), written.timings.begin(), written.timings.end());
     printer.finish();
     std::printf("mesh: %lld triangles, %lld vertices; file check: %s\n", static_cast<long long>(file_check.triangle_count),
                 static_cast<long long>(file_check.vertex_count), file_check.summary().c_str());
-    std::printf("seconds: read %.2f", read_seconds);
-    for (const auto& t : result.timings) std::printf(", %s %.2f", t.stage.c_str(), t.seconds);
-    std::printf(", write+verify %.2f\n", write_seconds);
+    if (result.surface.extractor == "cpu" && !result.surface.renderer.empty())
+        std::printf("surface: CPU reference (%s)\n", result.surface.fallback_reason.empty()
+                                                        ? result.surface.skip_reason.c_str()
+                                                        : result.surface.fallback_reason.c_str());
+    std::printf("stages:\n%s", fp::stageTable(timings).c_str());
     std::error_code ec;
     const auto bytes = std::filesystem::file_size(output, ec);
     std::printf("wrote %s (%.1f MB)\n", std::filesystem::absolute(output).c_str(), static_cast<double>(bytes) / 1e6);
@@ -202,6 +341,7 @@ int main(int argc, char** argv)
         std::fputs(fp::cli::usageText(), args.empty() ? stderr : stdout);
         return args.empty() ? fp::cli::kExitUsage : fp::cli::kExitOk;
     }
+    fp::setThreadLimit(options.threads);
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
     ProgressPrinter printer(options.quiet);

@@ -2,32 +2,18 @@
 
 #include <algorithm>
 #include <cassert>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
 #include "core/error.h"
 #include "core/mesh/marching_tetrahedra.h"
 #include "core/io/stl.h"
+#include "core/io/threemf_writer.h"
 #include "core/segmentation/threshold.h"
 
 namespace fp {
 namespace {
 
-class StageTimer {
-public:
-    explicit StageTimer(std::vector<StageTiming>& timings) : m_timings(timings) {}
-    void finish(const char* stage)
-    {
-        const auto now = std::chrono::steady_clock::now();
-        m_timings.push_back({stage, std::chrono::duration<double>(now - m_start).count()});
-        m_start = now;
-    }
-
-private:
-    std::vector<StageTiming>& m_timings;
-    std::chrono::steady_clock::time_point m_start = std::chrono::steady_clock::now();
-};
 
 // A float32 STL cannot place vertices farther out than this (mm) with sub-voxel precision; 1 km is no scan.
 constexpr double kMaxCoordinateMm = 1e6;
@@ -138,15 +124,23 @@ std::pair<int, int> intensityRange(const Histogram& histogram)
 
 }  // namespace
 
-SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions& options, const Progress& progress)
+bool sameSegmentationInputs(const PipelineOptions& a, const PipelineOptions& b)
+{
+    return a.threshold == b.threshold && a.connectivity == b.connectivity && a.fill_cavities == b.fill_cavities;
+}
+
+namespace {
+
+// segmentPrintMask() on a volume whose shape has been checked.
+SegmentationResult segmentCheckedVolume(const Volume& volume, const PipelineOptions& options, const Progress& progress,
+                                        const Histogram* known_histogram)
 {
     SegmentationResult result;
-    StageTimer timer(result.timings);
-    checkShape(volume);
+    StageClock clock(result.timings);
     if ((volume.dims[0] + 2) * (volume.dims[1] + 2) * (volume.dims[2] + 2) > int64_t{UINT32_MAX})
         throw Error("", "volume", "more than 4 billion voxels; crop or downsample the volume first");
-    progress.report("threshold", 0.0);
-    const Histogram histogram = computeHistogram(volume);
+    progress.report(Stage::Threshold, 0.0);
+    const Histogram histogram = known_histogram != nullptr ? *known_histogram : computeHistogram(volume);
     const auto [darkest, brightest] = intensityRange(histogram);
     checkContrast(volume, darkest, brightest);
     if (options.threshold) {
@@ -162,68 +156,171 @@ SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions&
                     "no voxel is at or above the threshold " + std::to_string(result.threshold) +
                         "; choose a lower threshold (the brightest voxel is " + std::to_string(brightest) + ")");
     if (result.threshold <= darkest) refuseWholeVolume(result.threshold, darkest, histogram, false);
-    result.mask = thresholdVolume(volume, result.threshold, progress);
-    timer.finish("threshold");
-
-    result.components = keepLargestComponent(result.mask, options.connectivity, progress);
+    LargestComponentMask segmented = segmentLargestComponent(volume, result.threshold, options.connectivity,
+                                                             options.fill_cavities, progress);
+    result.mask = std::move(segmented.mask);
+    result.components = std::move(segmented.components);
+    result.surface_split_voxels = segmented.surface_split_voxels;
+    result.cavity_voxels_filled = segmented.cavity_voxels_filled;
     assert(result.components.kept_voxels > 0);  // the threshold is at most the brightest voxel
-    if (options.connectivity != Connectivity::Six) {
-        const ComponentReport split = keepLargestComponent(result.mask, Connectivity::Tetrahedral14, progress);
-        result.surface_split_voxels = split.discarded_voxels;
-        result.components.kept_voxels = split.kept_voxels;
-    }
-    timer.finish("components");
-
-    if (options.fill_cavities) result.cavity_voxels_filled = fillCavities(result.mask, progress);
+    clock.finish(Stage::Threshold);
+    // The fused call times its own phases; the histogram and checks before it count as threshold.
+    result.timings.back().seconds -= segmented.components_seconds + segmented.cavities_seconds;
+    result.timings.push_back({Stage::Components, segmented.components_seconds});
+    result.timings.push_back({Stage::Cavities, segmented.cavities_seconds});
     if (result.components.kept_voxels + result.cavity_voxels_filled == volume.voxelCount())
         refuseWholeVolume(result.threshold, darkest, histogram, true);
-    timer.finish("cavities");
+    return result;
+}
+
+}  // namespace
+
+SegmentationResult segmentPrintMask(const Volume& volume, const PipelineOptions& options, const Progress& progress,
+                                    const Histogram* histogram)
+{
+    checkShape(volume);
+    return segmentCheckedVolume(volume, options, progress, histogram);
+}
+
+namespace {
+
+// The reports of a segmentation without its voxels.
+SegmentationResult segmentationReports(const SegmentationResult& segmentation)
+{
+    SegmentationResult reports;
+    reports.threshold = segmentation.threshold;
+    reports.threshold_was_suggested = segmentation.threshold_was_suggested;
+    reports.components = segmentation.components;
+    reports.surface_split_voxels = segmentation.surface_split_voxels;
+    reports.cavity_voxels_filled = segmentation.cavity_voxels_filled;
+    reports.timings = segmentation.timings;
+    return reports;
+}
+
+// Stage surface: the mask's surface in millimetres, by the extractor (or the CPU reference).
+void extractSurface(const Volume& volume, const BinaryMask& mask, const Progress& progress,
+                    const SurfaceExtractor& extractor, PrintMesh& result)
+{
+    StageClock clock(result.timings);
+    result.surface = SurfaceReport{};
+    result.mesh = extractor ? extractor(mask, progress, result.surface) : extractMarchingTetrahedra(mask, progress);
+    transformToPhysical(result.mesh, volume);
+    clock.finish(Stage::Surface);
+}
+
+// The stages after the surface: smoothing, then the in-memory check.
+void finishPrintMesh(const PipelineOptions& options, const Progress& progress, PrintMesh& result)
+{
+    StageClock clock(result.timings);
+    result.smoothing = smoothMesh(result.mesh, options.smoothing, progress);
+    clock.finish(Stage::Smoothing);
+    PrintOptions print_options;
+    print_options.cut_plane = options.cut_plane;
+    print_options.size_mm = options.print_size_mm;
+    const std::optional<BaseReport> base = cutBase(result.mesh, print_options, progress);
+    if (base) clock.finish(Stage::Cut);
+    result.print = framePrint(result.mesh, print_options, base, progress);
+    if (result.print.frame.printer_frame) clock.finish(Stage::Frame);
+    const int64_t target = decimationTarget(options.max_triangles);
+    if (target > 0 && static_cast<int64_t>(result.mesh.triangles.size()) > target) {
+        const DecimationOptions decimation{target, options.max_decimation_error, DecimationMethod::Quadric};
+        result.mesh = decimateMesh(result.mesh, decimation, result.decimation, progress);
+        result.print.summary.triangles = static_cast<int64_t>(result.mesh.triangles.size());
+        result.print.summary.stl_bytes = stlFileBytes(result.print.summary.triangles);
+        clock.finish(Stage::Decimate);
+    }
+    progress.report(Stage::Check, 0.0);
+    result.check = checkMesh(result.mesh);
+    progress.report(Stage::Check, 1.0);
+    clock.finish(Stage::Check);
+}
+
+}  // namespace
+
+PrintMesh meshPrintMask(const Volume& volume, const SegmentationResult& segmentation, const PipelineOptions& options,
+                        const Progress& progress, const SurfaceExtractor& extractor)
+{
+    assert(segmentation.mask.dims == volume.dims);
+    PrintMesh result;
+    checkGeometry(volume);
+    result.segmentation = segmentationReports(segmentation);
+    extractSurface(volume, segmentation.mask, progress, extractor, result);
+    finishPrintMesh(options, progress, result);
     return result;
 }
 
 PrintMesh buildPrintMesh(const Volume& volume, const PipelineOptions& options, const Progress& progress,
-                         const SurfaceExtractor& extractor, const std::string& extractor_name)
+                         const SurfaceExtractor& extractor)
 {
-    PrintMesh result;
     checkShape(volume);
-    checkGeometry(volume);
-    result.segmentation = segmentPrintMask(volume, options, progress);
+    checkGeometry(volume);  // before segmenting: a bad spacing is refused at once
+    PrintMesh result;
+    result.segmentation = segmentCheckedVolume(volume, options, progress, nullptr);
     result.timings = result.segmentation.timings;
-    StageTimer timer(result.timings);
-    result.extractor = extractor ? extractor_name : "cpu";
-    result.mesh = extractor ? extractor(result.segmentation.mask, progress)
-                            : extractMarchingTetrahedra(result.segmentation.mask, progress);
-    transformToPhysical(result.mesh, volume);
-    timer.finish("surface");
-    result.smoothing = smoothMesh(result.mesh, options.smoothing, progress);
-    timer.finish("smoothing");
-    progress.report("check", 0.0);
-    result.check = checkMesh(result.mesh);
-    progress.report("check", 1.0);
-    timer.finish("check");
+    extractSurface(volume, result.segmentation.mask, progress, extractor, result);
+    result.segmentation.mask = {};  // released before smoothing: the peak is the mask or the mesh, not both
+    finishPrintMesh(options, progress, result);
     return result;
 }
 
-MeshCheck exportPrintableStl(const std::filesystem::path& path, const TriangleMesh& mesh,
-                             const std::string& description, const Progress& progress)
+ExportReport exportPrintableStl(const std::filesystem::path& path, const TriangleMesh& mesh,
+                                const std::string& description, const Progress& progress)
 {
     if (mesh.empty()) throw MeshCheckError(path.string(), "mesh check", "the mesh is empty; nothing to print");
+    ExportReport report;
+    StageClock clock(report.timings);
     AtomicFile file(path);
     writeStl(file, mesh, stlHeader(description), progress);
     file.finishWriting();
-    // Reports between the steps: on a large mesh each takes a good fraction of a second.
-    progress.report("verify", 0.0);
-    const TriangleMesh written = readStl(file.tempPath());
-    progress.report("verify", 0.25);
-    const TriangleMesh welded = weldByPosition(written);
-    progress.report("verify", 0.5);
-    const MeshCheck check = checkMesh(welded);
-    progress.report("verify", 1.0);
-    if (!check.printable())
+    // The file as written is checked as a slicer reads it: welded by float32 position. When its facets are the
+    // mesh's triangles vertex for vertex and no two mesh vertices share a position, that weld is the mesh
+    // itself, so the mesh is checked without a second copy; otherwise the file is read back and welded.
+    clock.finish(Stage::Write);
+    progress.report(Stage::Verify, 0.0);
+    std::vector<char> coincident;
+    const bool weld_is_the_mesh =
+        stlMatchesMesh(file.tempPath(), mesh, progress) && markCoincidentVertices(mesh.vertices, coincident) == 0;
+    coincident = {};
+    progress.report(Stage::Verify, 0.5);
+    report.check = weld_is_the_mesh ? checkMesh(mesh) : checkMesh(weldByPosition(readStl(file.tempPath())));
+    progress.report(Stage::Verify, 1.0);
+    if (!report.check.printable())
         throw MeshCheckError(path.string(), "mesh check", "refusing to write a mesh a slicer cannot print: " +
-                                                              check.problems());
+                                                              report.check.problems());
     file.commit();
-    return check;
+    clock.finish(Stage::Verify);
+    return report;
+}
+
+int64_t decimationTarget(int64_t max_triangles)
+{
+    if (max_triangles < 0) return stlTrianglesForBytes(kDefaultMaxStlBytes);
+    return max_triangles == 0 ? 0 : std::max<int64_t>(max_triangles, 4);
+}
+
+ExportReport exportPrintable3mf(const std::filesystem::path& path, const TriangleMesh& mesh, const std::string& name,
+                                const Progress& progress)
+{
+    if (mesh.empty()) throw MeshCheckError(path.string(), "mesh check", "the mesh is empty; nothing to print");
+    ExportReport report;
+    StageClock clock(report.timings);
+    AtomicFile file(path);
+    writeThreemf(file, mesh, name, progress);
+    file.finishWriting();
+    clock.finish(Stage::Write);
+    progress.report(Stage::Verify, 0.0);
+    const ThreemfModel written = readThreemf(file.tempPath());
+    progress.report(Stage::Verify, 0.5);
+    report.check = checkMesh(written.mesh);
+    progress.report(Stage::Verify, 1.0);
+    if (written.unit != "millimeter")
+        throw MeshCheckError(path.string(), "unit", "the written 3MF says unit \"" + written.unit + "\"");
+    if (!report.check.printable())
+        throw MeshCheckError(path.string(), "mesh check", "refusing to write a mesh a slicer cannot print: " +
+                                                              report.check.problems());
+    file.commit();
+    clock.finish(Stage::Verify);
+    return report;
 }
 
 }  // namespace fp

@@ -70,6 +70,11 @@ TEST(CliOptions, BadValuesAreUsageErrors)
              {"convert", "a.mha", "--frobnicate"},
              {"info", "a.mha", "-o", "x.stl"},
              {"render", "a.mha"},
+             {"convert", "a.vol", "--filter", "median7"},
+             {"convert", "a.vol", "--filter", "gaussian:0"},
+             {"convert", "a.vol", "--filter"},
+             {"convert", "a.vol", "--frame", "-1"},
+             {"convert", "a.vol", "--average-frames", "0"},
          })
         EXPECT_THROW(parseCommandLine(args), UsageError) << args.back();
 }
@@ -82,12 +87,95 @@ TEST(CliOptions, BackendDefaultsToAutoAndParsesEachChoice)
     EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--backend", "cuda"}), UsageError);
 }
 
+TEST(CliOptions, ThreadsDefaultsToEveryCoreAndIsBounded)
+{
+    EXPECT_EQ(parseCommandLine({"convert", "a.mha"}).threads, 0);
+    EXPECT_EQ(parseCommandLine({"convert", "a.mha", "--threads", "1"}).threads, 1);
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--threads", "0"}), UsageError);
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--threads", "two"}), UsageError);
+}
+
 TEST(CliOptions, DefaultOutputReplacesVolumeExtensions)
 {
     EXPECT_EQ(fp::cli::defaultOutputPath("/data/scan.nii.gz"), "scan.stl");
     EXPECT_EQ(fp::cli::defaultOutputPath("dir/Fetus.MHA"), "Fetus.stl");
     EXPECT_EQ(fp::cli::defaultOutputPath("x.vol"), "x.stl");
+    EXPECT_EQ(fp::cli::defaultOutputPath("scans/ct-head/"), "ct-head.stl");
+    EXPECT_EQ(fp::cli::defaultOutputPath("enhanced.DCM"), "enhanced.stl");
     EXPECT_EQ(fp::cli::defaultOutputPath("noext"), "noext.stl");
+}
+
+TEST(CliOptions, FilterIsOffByDefaultAndParsesEachChoice)
+{
+    EXPECT_EQ(parseCommandLine({"convert", "a.vol"}).filter.kind, fp::SpeckleFilterKind::None);
+    EXPECT_EQ(parseCommandLine({"convert", "a.vol", "--filter", "median3"}).filter.kind, fp::SpeckleFilterKind::Median3);
+    EXPECT_EQ(parseCommandLine({"convert", "a.vol", "--filter", "median5"}).filter.kind, fp::SpeckleFilterKind::Median5);
+    const auto gaussian = parseCommandLine({"convert", "a.vol", "--filter", "gaussian:0.8"}).filter;
+    EXPECT_EQ(gaussian.kind, fp::SpeckleFilterKind::Gaussian);
+    EXPECT_DOUBLE_EQ(gaussian.sigma_mm, 0.8);
+}
+
+TEST(CliOptions, FrameAndAveragedFramesGoToTheReader)
+{
+    const auto defaults = parseCommandLine({"convert", "a.vol"});
+    EXPECT_EQ(defaults.read.frame, 0);
+    EXPECT_EQ(defaults.read.average_frames, 1);
+    const auto options = parseCommandLine({"convert", "a.vol", "--frame", "7", "--average-frames", "3"});
+    EXPECT_EQ(options.read.frame, 7);
+    EXPECT_EQ(options.read.average_frames, 3);
+    EXPECT_EQ(parseCommandLine({"info", "a.vol", "--frame", "2"}).read.frame, 2);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliOptions, DecimationDefaultsToTheFiftyMegabyteStlAndCanBeSetOrTurnedOff)
+{
+    EXPECT_EQ(parseCommandLine({"convert", "a.mha"}).pipeline.max_triangles, -1);
+    EXPECT_EQ(fp::decimationTarget(-1), fp::stlTrianglesForBytes(50'000'000));
+    EXPECT_EQ(parseCommandLine({"convert", "a.mha", "--max-triangles", "200000"}).pipeline.max_triangles, 200000);
+    EXPECT_EQ(parseCommandLine({"convert", "a.mha", "--max-triangles", "0"}).pipeline.max_triangles, 0);
+    EXPECT_EQ(parseCommandLine({"convert", "a.mha", "--no-decimate"}).pipeline.max_triangles, 0);
+    EXPECT_EQ(fp::decimationTarget(0), 0);
+    EXPECT_DOUBLE_EQ(parseCommandLine({"convert", "a.mha", "--max-error-mm", "0.1"}).pipeline.max_decimation_error, 0.1);
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--max-triangles", "3"}), UsageError);
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--max-triangles", "-5"}), UsageError);
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--max-error-mm", "0"}), UsageError);
+}
+
+TEST(CliOptions, OutputFormatFollowsTheExtension)
+{
+    EXPECT_EQ(fp::cli::outputFormatFor("baby.3mf"), fp::cli::OutputFormat::Threemf);
+    EXPECT_EQ(fp::cli::outputFormatFor("dir.x/BABY.3MF"), fp::cli::OutputFormat::Threemf);
+    EXPECT_EQ(fp::cli::outputFormatFor("baby.stl"), fp::cli::OutputFormat::Stl);
+    EXPECT_EQ(fp::cli::outputFormatFor("baby"), fp::cli::OutputFormat::Stl);
+    EXPECT_EQ(fp::cli::outputFormatFor("baby.3mf.stl"), fp::cli::OutputFormat::Stl);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliOptions, PrintSizeAndCutPlane)
+{
+    const auto plain = parseCommandLine({"convert", "a.mha"});
+    EXPECT_FALSE(plain.pipeline.print_size_mm.has_value());
+    EXPECT_FALSE(plain.pipeline.cut_plane.has_value());
+    const auto options = parseCommandLine({"convert", "a.mha", "--size-mm", "80", "--cut-plane", "1,-2.5,3e1,0,0,-1"});
+    EXPECT_EQ(options.pipeline.print_size_mm, 80.0);
+    ASSERT_TRUE(options.pipeline.cut_plane.has_value());
+    EXPECT_EQ(options.pipeline.cut_plane->point, (std::array<double, 3>{1, -2.5, 30}));
+    EXPECT_EQ(options.pipeline.cut_plane->normal, (std::array<double, 3>{0, 0, -1}));
+}
+
+TEST(CliOptions, BadPrintSizeOrCutPlaneAreUsageErrors)
+{
+    for (const char* size : {"0", "-5", "abc", "1e9", "nan"})
+        EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--size-mm", size}), UsageError) << size;
+    for (const char* plane : {"1,2,3,0,0", "1,2,3,0,0,1,7", "1,2,3,0,0,0", "1,2,,0,0,1", "a,b,c,d,e,f", ""})
+        EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--cut-plane", plane}), UsageError) << plane;
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--cut-plane"}), UsageError);
 }
 
 }  // namespace
