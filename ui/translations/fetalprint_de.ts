@@ -578,10 +578,6 @@ Druckprüfung bestanden.</translation>
   <context>
     <name>QObject</name>
     <message>
-      <source>%1; total %2 s</source>
-      <translation>%1; gesamt %2 s</translation>
-    </message>
-    <message>
       <source>GPU compute shaders</source>
       <translation>GPU-Compute-Shader</translation>
     </message>
@@ -599,13 +595,15 @@ Druckprüfung bestanden.</translation>
 %2 triangles; print size %3
 Mesh check: %4
 Surface extracted by: %5
-Stage times: %6</source>
+Stage times:
+%6</source>
       <translation>%1 gespeichert
 
 %2 Dreiecke; Druckgröße %3
 Netzprüfung: %4
 Oberfläche erstellt mit: %5
-Zeiten der Schritte: %6</translation>
+Zeiten der Schritte:
+%6</translation>
     </message>
     <message>
       <source>Saved %1
@@ -738,6 +736,14 @@ Datei → Scan öffnen oder eine Scandatei auf dieses Fenster ziehen</translatio
   <context>
     <name>fp::app::StageProgressWidget</name>
     <message>
+      <source>Reading</source>
+      <translation>Lesen</translation>
+    </message>
+    <message>
+      <source>Speckle filter</source>
+      <translation>Sprenkelfilter</translation>
+    </message>
+    <message>
       <source>Threshold</source>
       <translation>Schwellenwert</translation>
     </message>
@@ -758,20 +764,36 @@ Datei → Scan öffnen oder eine Scandatei auf dieses Fenster ziehen</translatio
       <translation>Glättung</translation>
     </message>
     <message>
+      <source>Flat base</source>
+      <translation>Flache Standfläche</translation>
+    </message>
+    <message>
+      <source>Print size</source>
+      <translation>Druckgröße</translation>
+    </message>
+    <message>
+      <source>Reduce file size</source>
+      <translation>Datei verkleinern</translation>
+    </message>
+    <message>
       <source>Mesh check</source>
       <translation>Netzprüfung</translation>
     </message>
     <message>
-      <source>Write STL</source>
-      <translation>STL schreiben</translation>
+      <source>Write file</source>
+      <translation>Datei schreiben</translation>
     </message>
     <message>
-      <source>Verify STL</source>
-      <translation>STL prüfen</translation>
+      <source>Verify file</source>
+      <translation>Datei prüfen</translation>
     </message>
     <message>
-      <source>Reading</source>
-      <translation>Lesen</translation>
+      <source>—</source>
+      <translation>—</translation>
+    </message>
+    <message>
+      <source>Not needed in this export</source>
+      <translation>In diesem Export nicht nötig</translation>
     </message>
     <message>
       <source>%1 s</source>
