@@ -19,6 +19,8 @@ namespace fp {
 struct CutPlane {
     std::array<double, 3> point{0, 0, 0};
     std::array<double, 3> normal{0, 0, 1};  ///< any non-zero length
+
+    bool operator==(const CutPlane&) const = default;
 };
 
 struct PlaneCutResult {
