@@ -91,6 +91,7 @@ MainWindow::MainWindow(QWidget* parent)
     setUpStatusBar();
     setUpMenus();
     setUpPrintPreparation();
+    fitSidePanel();
     onVolumeChanged();
     updateBusy();
     restoreGeometry(QSettings().value(kGeometryKey).toByteArray());
@@ -193,12 +194,6 @@ void MainWindow::setUpSidePanel()
     connect(ui.iterationsSpin, &QSpinBox::valueChanged, this, &MainWindow::saveSurfaceSettings);
     connect(ui.connectivityCombo, &QComboBox::currentIndexChanged, this, &MainWindow::saveSurfaceSettings);
 
-    // As wide as its widest row needs (German labels are longer), so nothing in it is cut; it scrolls vertically.
-    const int needed = ui.sidePanel->minimumSizeHint().width() +
-                       ui.sidePanelScroll->verticalScrollBar()->sizeHint().width() + 2 * ui.sidePanelScroll->frameWidth();
-    ui.sidePanelScroll->setMinimumWidth(std::max(ui.sidePanelScroll->minimumWidth(), needed));
-    ui.sidePanelScroll->setMaximumWidth(std::max(ui.sidePanelScroll->maximumWidth(), needed));
-
     connect(ui.exportButton, &QPushButton::clicked, this, &MainWindow::startExport);
     connect(ui.exportAction, &QAction::triggered, this, &MainWindow::startExport);
     connect(ui.cancelButton, &QPushButton::clicked, m_exporter, &ExportController::cancel);
@@ -278,6 +273,17 @@ void MainWindow::setUpMenus()
         updateBusy();
         if (!m_queued_path.isEmpty()) openFile(std::exchange(m_queued_path, QString()));
     });
+}
+
+// The side panel is as wide as its widest row needs (German labels are longer), so nothing in it is cut; it
+// scrolls vertically. Called once every group is in it.
+void MainWindow::fitSidePanel()
+{
+    Ui::MainWindow& ui = *m_ui;
+    const int needed = ui.sidePanel->minimumSizeHint().width() +
+                       ui.sidePanelScroll->verticalScrollBar()->sizeHint().width() + 2 * ui.sidePanelScroll->frameWidth();
+    ui.sidePanelScroll->setMinimumWidth(std::max(ui.sidePanelScroll->minimumWidth(), needed));
+    ui.sidePanelScroll->setMaximumWidth(std::max(ui.sidePanelScroll->maximumWidth(), needed));
 }
 
 // The crop box and scissors: the panel under the surface settings, the views' overlay, Edit → Undo / Redo.

@@ -81,6 +81,7 @@ private:
     void setUpStatusBar();
     void setUpMenus();
     void setUpPrintPreparation();
+    void fitSidePanel();
     /// The status bar's message (right side; the left shows the voxel under the mouse).
     void showMessage(const QString& text);
     void chooseFile();

@@ -76,6 +76,8 @@ void PrintPrepPanel::buildCropRows()
         last = makeIndexSpin(this, QStringLiteral("cropLast") + letter.toUpper());
         first->setToolTip(tr("First %1 index kept").arg(letter));
         last->setToolTip(tr("Last %1 index kept").arg(letter));
+        first->setAccessibleName(tr("Crop box: first %1 slice kept").arg(letter));
+        last->setAccessibleName(tr("Crop box: last %1 slice kept").arg(letter));
         grid->addWidget(first, 1, a + 1);
         grid->addWidget(last, 2, a + 1);
         grid->setColumnStretch(a + 1, 1);
@@ -143,6 +145,8 @@ void PrintPrepPanel::buildSizeRows()
     m_size_value = new QDoubleSpinBox(this);
     m_size_value->setObjectName(QStringLiteral("printSizeValue"));
     m_size_value->setDecimals(0);
+    m_size_mode->setAccessibleName(tr("Print size: how it is chosen"));
+    m_size_value->setAccessibleName(tr("Print size: longest side in mm, or scale in percent"));
     m_size_value->setKeyboardTracking(false);
     auto* label = new QLabel(tr("<b>Print size</b>"), this);
     row->addWidget(label);

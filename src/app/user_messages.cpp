@@ -68,6 +68,8 @@ QString nothingToPrintReason(const QString& technical)
         return UserMessages::tr("The threshold is so low that the whole scan would print as one block: raise it.");
     if (technical.contains(QLatin1String("every voxel")) || technical.contains(QLatin1String("NaN")))
         return UserMessages::tr("The scan holds no picture to print (every voxel is alike). Open another scan.");
+    if (technical.contains(QLatin1String("crop box and scissors")))
+        return UserMessages::tr("Nothing to print is left inside the crop box and cuts: widen the box or undo a cut.");
     return UserMessages::tr("Nothing would print with these settings. Try another threshold.");
 }
 

@@ -89,7 +89,7 @@ private slots:
                 }
         QVERIFY(fluid);
         w.regionEditor()->setCrop(*fluid);
-        QTRY_VERIFY2_WITH_TIMEOUT(status->text().contains(QLatin1String("Nothing to print")), qPrintable(status->text()),
+        QTRY_VERIFY2_WITH_TIMEOUT(status->text().contains(QLatin1String("Nothing to print is left")), qPrintable(status->text()),
                                   20000);
         QVERIFY2(status->text().contains(QLatin1String("crop box")), qPrintable(status->text()));
     }

@@ -401,6 +401,18 @@
       <translation>%1 konnte nicht geöffnet werden</translation>
     </message>
     <message>
+      <source>&amp;Edit</source>
+      <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+      <source>&amp;Undo</source>
+      <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+      <source>&amp;Redo</source>
+      <translation>&amp;Wiederholen</translation>
+    </message>
+    <message>
       <source>Volumes (%1);;All files (*)</source>
       <translation>Volumen (%1);;Alle Dateien (*)</translation>
     </message>
@@ -576,6 +588,133 @@ Druckprüfung bestanden.</translation>
     </message>
   </context>
   <context>
+    <name>fp::app::PrintPrepPanel</name>
+    <message>
+      <source>Print preparation</source>
+      <translation>Druckvorbereitung</translation>
+    </message>
+    <message>
+      <source>The voxels kept, by index, inclusive; or drag the box's edges in a slice view</source>
+      <translation>Die behaltenen Voxel nach Index, einschließlich; oder die Kanten des Rahmens in einer Schnittansicht ziehen</translation>
+    </message>
+    <message>
+      <source>Whole scan</source>
+      <translation>Ganzer Scan</translation>
+    </message>
+    <message>
+      <source>Back to the whole scan (no crop)</source>
+      <translation>Zurück zum ganzen Scan (kein Zuschnitt)</translation>
+    </message>
+    <message>
+      <source>from</source>
+      <translation>von</translation>
+    </message>
+    <message>
+      <source>to</source>
+      <translation>bis</translation>
+    </message>
+    <message>
+      <source>First %1 index kept</source>
+      <translation>Erster behaltener %1-Index</translation>
+    </message>
+    <message>
+      <source>Last %1 index kept</source>
+      <translation>Letzter behaltener %1-Index</translation>
+    </message>
+    <message>
+      <source>Crop box: first %1 slice kept</source>
+      <translation>Zuschnitt: erste behaltene %1-Schicht</translation>
+    </message>
+    <message>
+      <source>Crop box: last %1 slice kept</source>
+      <translation>Zuschnitt: letzte behaltene %1-Schicht</translation>
+    </message>
+    <message>
+      <source>✂ Scissors</source>
+      <translation>✂ Schere</translation>
+    </message>
+    <message>
+      <source>Draw a closed outline in a slice view to cut through the whole scan along that view</source>
+      <translation>Eine geschlossene Umrisslinie in einer Schnittansicht zeichnen, um den ganzen Scan entlang dieser Ansicht zu schneiden</translation>
+    </message>
+    <message>
+      <source>cut inside</source>
+      <translation>innen wegschneiden</translation>
+    </message>
+    <message>
+      <source>keep inside</source>
+      <translation>innen behalten</translation>
+    </message>
+    <message>
+      <source>Click points in a slice view; double-click or Enter closes the outline, Backspace removes a point, Esc cancels. Undo: Ctrl+Z.</source>
+      <translation>Punkte in einer Schnittansicht klicken; Doppelklick oder Eingabe schließt die Umrisslinie, Rücktaste entfernt einen Punkt, Esc bricht ab. Rückgängig: Strg+Z.</translation>
+    </message>
+    <message>
+      <source>Clear cuts</source>
+      <translation>Schnitte löschen</translation>
+    </message>
+    <message>
+      <source>Scan size</source>
+      <translation>Scangröße</translation>
+    </message>
+    <message>
+      <source>Longest side</source>
+      <translation>Längste Seite</translation>
+    </message>
+    <message>
+      <source>Scale</source>
+      <translation>Maßstab</translation>
+    </message>
+    <message>
+      <source>Print size: how it is chosen</source>
+      <translation>Druckgröße: wie sie gewählt wird</translation>
+    </message>
+    <message>
+      <source>Print size: longest side in mm, or scale in percent</source>
+      <translation>Druckgröße: längste Seite in mm oder Maßstab in Prozent</translation>
+    </message>
+    <message>
+      <source>&lt;b&gt;Print size&lt;/b&gt;</source>
+      <translation>&lt;b&gt;Druckgröße&lt;/b&gt;</translation>
+    </message>
+    <message>
+      <source> mm</source>
+      <translation> mm</translation>
+    </message>
+    <message>
+      <source> %</source>
+      <translation> %</translation>
+    </message>
+    <message>
+      <source>Printed size: waiting for what will print…</source>
+      <translation>Druckgröße: warte darauf, was gedruckt wird…</translation>
+    </message>
+    <message>
+      <source>Prints at about %1 × %2 × %3 mm (%4 %)</source>
+      <translation>Wird etwa %1 × %2 × %3 mm groß gedruckt (%4 %)</translation>
+    </message>
+    <message>
+      <source>&lt;b&gt;Crop box&lt;/b&gt; %1 × %2 × %3 mm</source>
+      <translation>&lt;b&gt;Zuschnitt&lt;/b&gt; %1 × %2 × %3 mm</translation>
+    </message>
+    <message>
+      <source>&lt;b&gt;Crop box&lt;/b&gt; whole scan</source>
+      <translation>&lt;b&gt;Zuschnitt&lt;/b&gt; ganzer Scan</translation>
+    </message>
+    <message>
+      <source>No scissors cuts</source>
+      <translation>Keine Scherenschnitte</translation>
+    </message>
+    <message>
+      <source>1 scissors cut</source>
+      <translation>1 Scherenschnitt</translation>
+    </message>
+    <message>
+      <source>%1 scissors cuts</source>
+      <translation>%1 Scherenschnitte</translation>
+    </message>
+  </context>
+  <context>
     <name>QObject</name>
     <message>
       <source>GPU compute shaders</source>
@@ -670,6 +809,10 @@ Dieser Computer bietet OpenGL %1.%2%3 (%4). Bitte den Grafiktreiber aktualisiere
       <translation>Stücke</translation>
     </message>
     <message>
+      <source>The crop box and scissors cut away %1 cm³.</source>
+      <translation>Zuschnitt und Schere entfernen %1 cm³.</translation>
+    </message>
+    <message>
       <source>the CPU extractor was chosen ($FETALPRINT_EXTRACTOR=cpu)</source>
       <translation>die CPU-Extraktion wurde gewählt ($FETALPRINT_EXTRACTOR=cpu)</translation>
     </message>
@@ -711,7 +854,38 @@ Dieser Computer bietet OpenGL %1.%2%3 (%4). Bitte den Grafiktreiber aktualisiere
     </message>
   </context>
   <context>
+    <name>fp::app::RegionEditor</name>
+    <message>
+      <source>Crop box</source>
+      <translation>Zuschnitt</translation>
+    </message>
+    <message>
+      <source>Reset crop box</source>
+      <translation>Zuschnitt zurücksetzen</translation>
+    </message>
+    <message>
+      <source>Drag crop box</source>
+      <translation>Zuschnitt ziehen</translation>
+    </message>
+    <message>
+      <source>Scissors cut</source>
+      <translation>Scherenschnitt</translation>
+    </message>
+    <message>
+      <source>Scissors keep</source>
+      <translation>Schere behält</translation>
+    </message>
+    <message>
+      <source>Clear scissors cuts</source>
+      <translation>Scherenschnitte löschen</translation>
+    </message>
+  </context>
+  <context>
     <name>fp::app::SliceView</name>
+    <message>
+      <source>This slice is outside the crop box</source>
+      <translation>Diese Schicht liegt außerhalb des Zuschnitts</translation>
+    </message>
     <message>
       <source>Axial</source>
       <translation>Axial</translation>
@@ -855,6 +1029,10 @@ Datei → Scan öffnen oder eine Scandatei auf dieses Fenster ziehen</translatio
     <message>
       <source>The scan holds no picture to print (every voxel is alike). Open another scan.</source>
       <translation>Der Scan enthält kein druckbares Bild (alle Voxel sind gleich). Öffnen Sie einen anderen Scan.</translation>
+    </message>
+    <message>
+      <source>Nothing to print is left inside the crop box and cuts: widen the box or undo a cut.</source>
+      <translation>Im Zuschnitt und nach den Schnitten bleibt nichts zu drucken: den Rahmen vergrößern oder einen Schnitt rückgängig machen.</translation>
     </message>
     <message>
       <source>Nothing would print with these settings. Try another threshold.</source>
