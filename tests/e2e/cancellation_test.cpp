@@ -70,7 +70,11 @@ TEST(Cancellation, EveryStageStopsPromptlyAndLeavesNothingBehind)
             fp::readVolume(input / "phantom.mha", {}, progress);
         } else if (stage == "threshold" || stage == "components" || stage == "cavities") {
             fp::segmentPrintMask(phantom.volume, options, progress);
-        } else if (stage == "surface" || stage == "smoothing" || stage == "decimate" || stage == "check") {
+        } else if (stage == "decimate") {
+            fp::PipelineOptions decimating = options;  // whatever the phantom's size, decimation has work to do
+            decimating.max_triangles = static_cast<int64_t>(full.mesh.triangles.size() / 2);
+            fp::buildPrintMesh(phantom.volume, decimating, progress);
+        } else if (stage == "surface" || stage == "smoothing" || stage == "check") {
             fp::buildPrintMesh(phantom.volume, options, progress);
         } else {
             fp::exportPrintableStl(output / "fetus.stl", full.mesh, "cancel test", progress);

@@ -75,6 +75,7 @@ void expectSameBytes(const fp::TriangleMesh& a, const fp::TriangleMesh& b)
 {
     ASSERT_EQ(a.vertices.size(), b.vertices.size());
     ASSERT_EQ(a.triangles.size(), b.triangles.size());
+    if (a.vertices.empty()) return;  // memcmp must not see the null data() of an empty vector
     EXPECT_EQ(std::memcmp(a.vertices.data(), b.vertices.data(), a.vertices.size() * sizeof(a.vertices[0])), 0);
     EXPECT_TRUE(a.triangles == b.triangles);
 }
