@@ -50,12 +50,13 @@ def main():
     parser.add_argument("--threshold", type=int, default=60)
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--python", default="/usr/bin/python3")
+    parser.add_argument("--cli-args", default="", help="extra fetalprint-cli convert arguments, e.g. --no-decimate")
     args = parser.parse_args()
     here = pathlib.Path(__file__).resolve().parent
     results = {"fetalprint": [], "vtk": []}
     with tempfile.TemporaryDirectory() as tmp:
         fp_out, vtk_out = os.path.join(tmp, "fp.stl"), os.path.join(tmp, "vtk.stl")
-        fp_cmd = [args.cli, "convert", args.input, "-t", str(args.threshold), "-o", fp_out]
+        fp_cmd = [args.cli, "convert", args.input, "-t", str(args.threshold), "-o", fp_out] + args.cli_args.split()
         vtk_cmd = [args.python, str(here / "vtk_reference.py"), args.input, vtk_out,
                    "--threshold", str(args.threshold)]
         for i in range(args.runs):
@@ -79,7 +80,8 @@ def main():
     def median(name, key):
         return statistics.median(r[key] for r in results[name])
 
-    print(f"input: {args.input}, threshold {args.threshold}, {args.runs} runs alternating; "
+    print(f"input: {args.input}, threshold {args.threshold}, fetalprint-cli {args.cli_args or '(defaults)'}, "
+          f"{args.runs} runs alternating; "
           f"{os.cpu_count()} cores, load {os.getloadavg()[0]:.2f}")
     print("| | whole process (median) | peak RSS | triangles | file |")
     print("|---|---|---|---|---|")
