@@ -28,18 +28,10 @@ TriangleSums sumTriangles(const TriangleMesh& mesh, int64_t begin, int64_t end)
     TriangleSums sums;
     for (int64_t f = begin; f < end; ++f) {
         const auto& t = mesh.triangles[f];
-        const auto& p = mesh.vertices[t[0]];
-        const auto& q = mesh.vertices[t[1]];
-        const auto& r = mesh.vertices[t[2]];
-        const double u[3] = {double(q[0]) - p[0], double(q[1]) - p[1], double(q[2]) - p[2]};
-        const double w[3] = {double(r[0]) - p[0], double(r[1]) - p[1], double(r[2]) - p[2]};
-        const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-        const double twice_area = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-        sums.area += 0.5 * twice_area;
-        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || twice_area == 0.0) ++sums.degenerate;
-        sums.volume6 += double(p[0]) * (double(q[1]) * r[2] - double(q[2]) * r[1]) -
-                        double(p[1]) * (double(q[0]) * r[2] - double(q[2]) * r[0]) +
-                        double(p[2]) * (double(q[0]) * r[1] - double(q[1]) * r[0]);
+        const TriangleGeometry g = triangleGeometry(mesh, static_cast<size_t>(f));
+        sums.area += 0.5 * g.twice_area;
+        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || g.twice_area == 0.0) ++sums.degenerate;
+        sums.volume6 += g.volume6;
     }
     return sums;
 }

@@ -23,17 +23,11 @@ PrintSummary summarizePrint(const TriangleMesh& mesh, const FilamentModel& model
     const double wall = model.perimeters * model.line_width_mm;
     const double cap = model.top_bottom_layers * model.layer_height_mm;
     double volume6 = 0.0, area = 0.0, shell = 0.0;
-    for (const auto& t : mesh.triangles) {
-        const auto& p = mesh.vertices[t[0]];
-        const auto& q = mesh.vertices[t[1]];
-        const auto& r = mesh.vertices[t[2]];
-        const double u[3] = {double(q[0]) - p[0], double(q[1]) - p[1], double(q[2]) - p[2]};
-        const double w[3] = {double(r[0]) - p[0], double(r[1]) - p[1], double(r[2]) - p[2]};
-        const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-        const double twice = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-        volume6 += double(p[0]) * (double(q[1]) * r[2] - double(q[2]) * r[1]) -
-                   double(p[1]) * (double(q[0]) * r[2] - double(q[2]) * r[0]) +
-                   double(p[2]) * (double(q[0]) * r[1] - double(q[1]) * r[0]);
+    for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+        const TriangleGeometry g = triangleGeometry(mesh, f);
+        const auto& n = g.normal;
+        const double twice = g.twice_area;
+        volume6 += g.volume6;
         if (!(twice > 0.0)) continue;
         const double nz = std::abs(n[2]) / twice;
         area += 0.5 * twice;
