@@ -69,6 +69,9 @@ target_compile_definitions(fetalprint_e2e_tests PRIVATE ${FETALPRINT_TEST_DEFS} 
 if(FETALPRINT_SANITIZE)
   target_compile_definitions(fetalprint_e2e_tests PRIVATE FETALPRINT_SANITIZED_BUILD)  # smaller phantoms
 endif()
+if(FETALPRINT_BUILD_GL AND TARGET fetalprint_gpu_backend)
+  target_compile_definitions(fetalprint_e2e_tests PRIVATE FETALPRINT_CLI_HAS_GL)  # the CLI has --backend gpu
+endif()
 add_dependencies(fetalprint_e2e_tests fetalprint-cli)
 gtest_discover_tests(fetalprint_e2e_tests PROPERTIES LABELS e2e TIMEOUT 600 DISCOVERY_TIMEOUT 60)
 

@@ -268,7 +268,8 @@ int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress,
         std::printf("filter: %s\n", fp::speckleFilterName(options.filter).c_str());
     }
     const fp::SurfaceExtractor extractor = chooseExtractor(options.backend, printer);
-    const fp::PrintMesh result = fp::buildPrintMesh(volume, options.pipeline, progress, extractor);
+    // The voxels are freed once segmented (only geometry and mapping are printed from here on): peak memory.
+    const fp::PrintMesh result = fp::buildPrintMeshFreeingVoxels(volume, options.pipeline, progress, extractor);
     timings.insert(timings.end(), result.timings.begin(), result.timings.end());
     printer.finish();
     const fp::SegmentationResult& seg = result.segmentation;

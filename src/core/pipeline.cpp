@@ -275,18 +275,36 @@ PrintMesh meshPrintMask(const Volume& volume, const SegmentationResult& segmenta
     return result;
 }
 
-PrintMesh buildPrintMesh(const Volume& volume, const PipelineOptions& options, const Progress& progress,
-                         const SurfaceExtractor& extractor)
+namespace {
+
+// buildPrintMesh(); with release_voxels (the volume's own), those are freed as soon as the mask is made.
+PrintMesh buildPrintMeshFrom(const Volume& volume, std::vector<uint8_t>* release_voxels, const PipelineOptions& options,
+                             const Progress& progress, const SurfaceExtractor& extractor)
 {
     checkShape(volume);
     checkGeometry(volume);  // before segmenting: a bad spacing is refused at once
     PrintMesh result;
     result.segmentation = segmentCheckedVolume(volume, options, progress, nullptr);
     result.timings = result.segmentation.timings;
+    if (release_voxels != nullptr) std::vector<uint8_t>().swap(*release_voxels);  // only geometry is read from here on
     extractSurface(volume, result.segmentation.mask, progress, extractor, result);
     result.segmentation.mask = {};  // released before smoothing: the peak is the mask or the mesh, not both
     finishPrintMesh(options, progress, result);
     return result;
+}
+
+}  // namespace
+
+PrintMesh buildPrintMesh(const Volume& volume, const PipelineOptions& options, const Progress& progress,
+                         const SurfaceExtractor& extractor)
+{
+    return buildPrintMeshFrom(volume, nullptr, options, progress, extractor);
+}
+
+PrintMesh buildPrintMeshFreeingVoxels(Volume& volume, const PipelineOptions& options, const Progress& progress,
+                                      const SurfaceExtractor& extractor)
+{
+    return buildPrintMeshFrom(volume, &volume.voxels, options, progress, extractor);
 }
 
 ExportReport exportPrintableStl(const std::filesystem::path& path, const TriangleMesh& mesh,
@@ -306,7 +324,7 @@ ExportReport exportPrintableStl(const std::filesystem::path& path, const Triangl
     std::vector<char> coincident;
     const bool weld_is_the_mesh =
         stlMatchesMesh(file.tempPath(), mesh, progress) && markCoincidentVertices(mesh.vertices, coincident) == 0;
-    coincident = {};
+    coincident = std::vector<char>();  // freed before the check
     progress.report(Stage::Verify, 0.5);
     report.check = weld_is_the_mesh ? checkMesh(mesh) : checkMesh(weldByPosition(readStl(file.tempPath())));
     progress.report(Stage::Verify, 1.0);

@@ -105,6 +105,12 @@ PrintMesh meshPrintMask(const Volume& volume, const SegmentationResult& segmenta
 PrintMesh buildPrintMesh(const Volume& volume, const PipelineOptions& options, const Progress& progress = {},
                          const SurfaceExtractor& extractor = {});
 
+/// buildPrintMesh() for a caller that needs the voxels no more: they are freed as soon as the mask is made, so
+/// the volume, the mask and the mesh are never all held at once. Afterwards (returned or thrown) volume keeps
+/// its geometry, mapping and notes; its voxels are empty once segmentation has finished.
+PrintMesh buildPrintMeshFreeingVoxels(Volume& volume, const PipelineOptions& options, const Progress& progress = {},
+                                      const SurfaceExtractor& extractor = {});
+
 /// What an export wrote: the check of the file as a slicer reads it, and the write and verify timings.
 struct ExportReport {
     MeshCheck check;

@@ -59,8 +59,11 @@ target_link_libraries(fetalprint_gl PUBLIC fetalprint_core PRIVATE fetalprint_wa
 
 set(FETALPRINT_GPU_BACKEND_LIBS "")
 if(OSMESA_FOUND)
+  # Headers only: libOSMesa is opened with dlopen on first use (osmesa_context.cpp), so that binaries which never
+  # make an OSMesa context (the command line on the CPU) do not load it and libLLVM at start-up.
   add_library(fetalprint_osmesa STATIC osmesa_context.cpp)
-  target_link_libraries(fetalprint_osmesa PUBLIC fetalprint_gl PRIVATE PkgConfig::OSMESA fetalprint_warnings)
+  target_include_directories(fetalprint_osmesa PRIVATE ${OSMESA_INCLUDE_DIRS})
+  target_link_libraries(fetalprint_osmesa PUBLIC fetalprint_gl ${CMAKE_DL_LIBS} PRIVATE fetalprint_warnings)
   list(APPEND FETALPRINT_GPU_BACKEND_LIBS fetalprint_osmesa)
 endif()
 if(EGL_FOUND)

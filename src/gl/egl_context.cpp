@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
 #include <vector>
 
 #include "gl/gl_error.h"
@@ -33,7 +35,18 @@ struct Candidate {
     EGLDisplay display = EGL_NO_DISPLAY;
     std::string platform;
     bool software_device = false;
+    bool surfaceless = false;
 };
+
+// Mesa's surfaceless platform renders on a GPU only through a DRM render node; without one it can only offer
+// a software renderer, which is found out without loading the driver (and libLLVM with it).
+bool hasRenderNode()
+{
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator("/dev/dri", ec))
+        if (entry.path().filename().string().rfind("renderD", 0) == 0) return true;
+    return false;
+}
 
 std::vector<Candidate> candidateDisplays()
 {
@@ -65,6 +78,7 @@ std::vector<Candidate> candidateDisplays()
         Candidate c;
         c.display = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
         c.platform = "EGL surfaceless";
+        c.surfaceless = true;
         if (c.display != EGL_NO_DISPLAY) found.push_back(c);
     }
     return found;
@@ -129,6 +143,10 @@ std::unique_ptr<EglContext> EglContext::create(Renderer renderer, std::string* w
     for (const Candidate& c : candidates) {
         if (hardware_only && c.software_device) {
             note(c.platform, "software device");
+            continue;
+        }
+        if (hardware_only && c.surfaceless && !hasRenderNode()) {
+            note(c.platform, "no DRM render node in /dev/dri, so software only");
             continue;
         }
         EGLint major = 0;

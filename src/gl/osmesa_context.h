@@ -1,7 +1,8 @@
 #pragma once
 // A headless OpenGL core-profile context from Mesa's OSMesa (llvmpipe on the CPU), for the tests and the
-// command line on machines without a GPU. Lives in its own library (fetalprint_osmesa, links libOSMesa) so
-// fetalprint_gl itself never links a GL implementation; never link it into a binary that links libGL.
+// command line on machines without a GPU. Lives in its own library (fetalprint_osmesa) so fetalprint_gl itself
+// never links a GL implementation. libOSMesa is opened (dlopen) when the first context is made, not linked, so a
+// binary that never makes one does not pay for loading it and libLLVM; never use it in a process that uses libGL.
 #include <string>
 #include <vector>
 
@@ -14,7 +15,7 @@ namespace fp {
 class OsMesaContext {
 public:
     /// Creates an OSMesa core-profile context of GL 4.5, else 4.3, and makes it current on a small RGBA buffer.
-    /// Throws GlError when OSMesa cannot make a 4.3+ core context (too old a Mesa, or built without it).
+    /// Throws GlError when libOSMesa cannot be loaded or cannot make a 4.3+ core context (too old a Mesa).
     OsMesaContext();
     ~OsMesaContext();
     OsMesaContext(const OsMesaContext&) = delete;

@@ -170,6 +170,35 @@ TEST(Pipeline, MeshingAKeptSegmentationGivesTheSameMeshWithoutSegmentingAgain)
                                                 full.segmentation.cavity_voxels_filled);
 }
 
+// Issue 9 (peak memory): the command line's call frees the voxels once the mask exists, before the surface is
+// made, and gives the same mesh as the call that leaves the volume alone.
+TEST(Pipeline, FreeingTheVoxelsGivesTheSameMeshAndFreesThemBeforeTheSurface)
+{
+    fp::PipelineOptions options;
+    options.threshold = 100;
+    const fp::Volume kept = scene();
+    const fp::PrintMesh reference = fp::buildPrintMesh(kept, options);
+    fp::Volume volume = scene();
+    bool voxels_present_at_surface = true;
+    bool saw_surface = false;
+    const fp::Progress progress{[&](std::string_view stage, double) {
+        if (stage == fp::stageName(fp::Stage::Surface) && !saw_surface) {
+            saw_surface = true;
+            voxels_present_at_surface = !volume.voxels.empty();
+        }
+    }};
+    const fp::PrintMesh result = fp::buildPrintMeshFreeingVoxels(volume, options, progress);
+    ASSERT_TRUE(saw_surface);
+    EXPECT_FALSE(voxels_present_at_surface);
+    EXPECT_TRUE(volume.voxels.empty());
+    EXPECT_EQ(volume.voxels.capacity(), 0u);
+    EXPECT_EQ(volume.dims, kept.dims);
+    EXPECT_EQ(volume.spacing, kept.spacing);
+    EXPECT_EQ(result.mesh.vertices, reference.mesh.vertices);
+    EXPECT_EQ(result.mesh.triangles, reference.mesh.triangles);
+    EXPECT_EQ(result.segmentation.components.kept_voxels, reference.segmentation.components.kept_voxels);
+}
+
 // Issue 9: the same STL bytes for any thread count (every parallel stage owns fixed ranges, merges in order).
 TEST(Pipeline, SameStlBytesForOneTwoAndThreeThreads)
 {

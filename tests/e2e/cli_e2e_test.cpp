@@ -47,6 +47,20 @@ RunResult run(const std::string& arguments)
 
 std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
+// Output and exit code of a shell command line.
+RunResult runShell(const std::string& command_line)
+{
+    RunResult result;
+    std::FILE* pipe = ::popen((command_line + " 2>&1").c_str(), "r");
+    if (pipe == nullptr) return result;
+    std::array<char, 4096> buffer{};
+    size_t n = 0;
+    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+    const int status = ::pclose(pipe);
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return result;
+}
+
 std::filesystem::path sample() { return fp::test::sourceDir() / "data" / "sample-fetus.mha"; }
 
 TEST(CliEndToEnd, ConvertsTheBundledSampleToOneClosedShell)
@@ -96,6 +110,31 @@ TEST(CliEndToEnd, InfoPrintsGeometryAndSuggestedThreshold)
     EXPECT_NE(r.output.find("p50="), std::string::npos);
     EXPECT_NE(r.output.find("memory to convert: about "), std::string::npos);
 }
+
+// Issue 9: libOSMesa, and libLLVM under it, cost a process about 0.1 s and 50 MB just to load. The command line
+// opens it only when it makes an OSMesa context, so a conversion on the CPU never loads it.
+TEST(CliEndToEnd, StartsWithoutLoadingOsMesaOrLlvm)
+{
+    const RunResult r = runShell(std::string("LD_TRACE_LOADED_OBJECTS=1 '") + FETALPRINT_CLI_PATH + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    ASSERT_NE(r.output.find("libc.so"), std::string::npos) << "the dynamic loader listed nothing:\n" << r.output;
+    EXPECT_EQ(r.output.find("libOSMesa"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("libLLVM"), std::string::npos) << r.output;
+}
+
+#ifdef FETALPRINT_CLI_HAS_GL
+// ...and --backend gpu still finds it (OSMesa on a machine without a GPU, EGL on one with).
+TEST(CliEndToEnd, GpuBackendOpensItsContextOnDemand)
+{
+    fp::test::TempDir dir;
+    const auto output = dir / "gpu-backend.stl";
+    const RunResult r = run("convert " + quoted(sample()) + " --backend gpu -o " + quoted(output));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("surface extraction: gpu ("), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("using the CPU reference"), std::string::npos) << r.output;
+    EXPECT_TRUE(fp::checkMesh(fp::weldByPosition(fp::readStl(output))).printable());
+}
+#endif
 
 TEST(CliEndToEnd, ExitCodesDistinguishUsageInputAndOutputErrors)
 {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <system_error>
+
 #include "core/mesh/marching_tetrahedra.h"
 #include "gl/gpu_marching_tetrahedra.h"
 #include "mesh_compare.h"
@@ -21,6 +24,22 @@ TEST(EglContext, GivesACoreContextThatRunsTheExtractor)
     const fp::BinaryMask mask = fp::test::sphereMask(17, 6.0);
     fp::GpuMarchingTetrahedra gpu(gl);
     EXPECT_TRUE(fp::test::sameMesh(gpu.extract(mask), fp::extractMarchingTetrahedra(mask)));
+}
+
+// Issue 9: without a DRM render node, Mesa's surfaceless platform can only be software, so --backend auto says so
+// without initialising it (which loads the driver and libLLVM, about 0.1 s).
+TEST(EglContext, HardwareOnlySkipsSurfacelessWithoutARenderNode)
+{
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator("/dev/dri", ec))
+        if (entry.path().filename().string().rfind("renderD", 0) == 0)
+            GTEST_SKIP() << "this machine has a render node (" << entry.path() << "): surfaceless may be hardware";
+    std::string why_not;
+    auto context = fp::EglContext::create(fp::EglContext::Renderer::HardwareOnly, &why_not);
+    EXPECT_FALSE(context) << "a hardware context without a render node: " << context->description();
+    if (why_not.find("EGL surfaceless") != std::string::npos) {
+        EXPECT_NE(why_not.find("EGL surfaceless: no DRM render node"), std::string::npos) << why_not;
+    }
 }
 
 }  // namespace

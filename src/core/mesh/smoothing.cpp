@@ -116,7 +116,7 @@ public:
     {
         Vec3 sum{0, 0, 0};
         for (uint32_t v : m_mesh.triangles[f])
-            for (int a = 0; a < 3; ++a) sum[a] += m_vertex_normals[v][a] - n[a];
+            for (int a = 0; a < 3; ++a) sum[a] += double(m_vertex_normals[v][a]) - n[a];
         return sum;
     }
     int64_t triangleCount() const { return static_cast<int64_t>(m_mesh.triangles.size()); }
@@ -129,7 +129,7 @@ private:
             const Vec3 n = normal(m_rings.corners[k] / 3);
             for (int a = 0; a < 3; ++a) sum[a] += n[a];
         }
-        m_vertex_normals[v] = sum;
+        m_vertex_normals[v] = {static_cast<float>(sum[0]), static_cast<float>(sum[1]), static_cast<float>(sum[2])};
     }
     void incidentTriangles(const std::vector<uint32_t>& vertices, std::vector<uint32_t>& out) const
     {
@@ -141,7 +141,7 @@ private:
 
     const TriangleMesh& m_mesh;
     const VertexRings& m_rings;
-    LargeVector<Vec3> m_vertex_normals;
+    LargeVector<std::array<float, 3>> m_vertex_normals;  // summed in double, kept in float: the stage's peak memory
     std::vector<uint32_t> m_triangles;
     std::vector<uint32_t> m_vertices;
 };
@@ -197,13 +197,36 @@ std::vector<uint32_t> allUnsound(const TriangleMesh& mesh, const SurfaceState& s
 // Wherever smoothing collapsed or folded a triangle, or made two vertices coincide in float32, pulls the
 // vertices involved and their one-rings back toward the unsmoothed positions: the weight is halved for
 // kHalvingRounds rounds, then dropped. The unsmoothed mesh itself marks nothing, so this always ends.
-SmoothingReport makePrintSafe(TriangleMesh& mesh, const OriginalShape& original, const LargeVector<Float4>& smoothed,
-                              const VertexRings& rings, SurfaceState& state, const Progress& progress)
+// The smoothed positions of the vertices the safety pass has moved, saved when each is first moved; the others
+// are still in the mesh. Spares a full copy of the smoothed mesh beside the unsmoothed one.
+class SmoothedPositions {
+public:
+    explicit SmoothedPositions(size_t vertex_count) : m_slot(vertex_count, kNone) {}
+
+    /// v's smoothed position; current is v's position in the mesh, which is the smoothed one until v first moves.
+    std::array<float, 3> of(uint32_t v, const std::array<float, 3>& current)
+    {
+        if (m_slot[v] == kNone) {
+            m_slot[v] = static_cast<uint32_t>(m_saved.size());
+            m_saved.push_back(current);
+        }
+        return m_saved[m_slot[v]];
+    }
+
+private:
+    static constexpr uint32_t kNone = UINT32_MAX;
+    LargeVector<uint32_t> m_slot;
+    std::vector<std::array<float, 3>> m_saved;
+};
+
+SmoothingReport makePrintSafe(TriangleMesh& mesh, const OriginalShape& original, const VertexRings& rings,
+                              SurfaceState& state, const Progress& progress)
 {
     SmoothingReport report;
     const size_t vertex_count = mesh.vertices.size();
     std::vector<uint32_t> unsound_triangles = allUnsound(mesh, state, original);
     LargeVector<float> weight(vertex_count, 1.0f);  // below 1 once restored
+    SmoothedPositions smoothed(vertex_count);
     std::vector<char> coincident;
     std::vector<uint32_t> bad;
     std::vector<uint32_t> moved;
@@ -241,8 +264,8 @@ SmoothingReport makePrintSafe(TriangleMesh& mesh, const OriginalShape& original,
         for (uint32_t v : moved) {
             weight[v] = round < kHalvingRounds ? weight[v] * 0.5f : 0.0f;
             const auto& o = original.positions[v];
-            for (int a = 0; a < 3; ++a)
-                mesh.vertices[v][a] = static_cast<float>(o[a] + weight[v] * (double(smoothed[v][a]) - o[a]));
+            const std::array<float, 3> s = smoothed.of(v, mesh.vertices[v]);
+            for (int a = 0; a < 3; ++a) mesh.vertices[v][a] = static_cast<float>(o[a] + weight[v] * (double(s[a]) - o[a]));
         }
         // Every unsound triangle had its vertices moved, so the only candidates are those near moved vertices.
         unsound_triangles.clear();
@@ -288,8 +311,9 @@ SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, 
     assert(options.lambda > 0.0 && options.lambda <= 1.0);
     if (options.method == SmoothingMethod::None || options.iterations == 0 || mesh.vertices.empty()) return {};
     assert(options.method != SmoothingMethod::Taubin || options.mu < 0.0);
-    const VertexRings rings = buildVertexRings(mesh);
+    VertexRings rings = buildVertexRings(mesh);
     LargeVector<uint32_t> next = followingVertices(mesh, rings);
+    rings.corners = LargeVector<uint32_t>();  // the sweeps need only start and next; refilled for the safety pass
     LargeVector<Float4> a(mesh.vertices.size());
     for (size_t v = 0; v < a.size(); ++v) a[v] = Float4{mesh.vertices[v][0], mesh.vertices[v][1], mesh.vertices[v][2], 0};
     LargeVector<Float4> b(a.size());
@@ -301,16 +325,19 @@ SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, 
         if (options.method == SmoothingMethod::Taubin) umbrellaStep(rings, next, b, a, mu);
         else std::swap(a, b);
     }
-    b = {};
-    next = {};
+    // Freed, not just cleared (`b = {}` would keep the capacity): the safety pass below is the stage's peak.
+    b = LargeVector<Float4>();
+    next = LargeVector<uint32_t>();
+    fillRingCorners(mesh, rings);
     // The unsmoothed state first (mesh.vertices still hold the input), then the smoothed one.
     SurfaceState state(mesh, rings);
     state.computeAll();
     OriginalShape original{{mesh.vertices.begin(), mesh.vertices.end()}, foldedTriangles(state)};
     for (size_t v = 0; v < a.size(); ++v)
         for (int k = 0; k < 3; ++k) mesh.vertices[v][k] = a[v][k];
+    a = LargeVector<Float4>();
     state.computeAll();
-    return makePrintSafe(mesh, original, a, rings, state, progress);
+    return makePrintSafe(mesh, original, rings, state, progress);
 }
 
 }  // namespace fp

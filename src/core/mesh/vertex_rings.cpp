@@ -26,6 +26,16 @@ VertexRings buildVertexRings(const TriangleMesh& mesh)
             if (index[c] - lo < span) ++count[index[c]];
     }, 1 << 16);
     for (int64_t v = 0; v < vertex_count; ++v) rings.start[v + 1] += rings.start[v];
+    fillRingCorners(mesh, rings);
+    return rings;
+}
+
+void fillRingCorners(const TriangleMesh& mesh, VertexRings& rings)
+{
+    const auto vertex_count = static_cast<int64_t>(mesh.vertices.size());
+    const auto corner_count = static_cast<uint32_t>(mesh.triangles.size() * 3);
+    assert(rings.start.size() == static_cast<size_t>(vertex_count) + 1 && rings.start.back() == corner_count);
+    const uint32_t* index = mesh.triangles.empty() ? nullptr : mesh.triangles.front().data();
     rings.corners.resize(corner_count);
     parallelFor(vertex_count, [&](int64_t begin, int64_t end) {
         const auto lo = static_cast<uint32_t>(begin);
@@ -34,7 +44,6 @@ VertexRings buildVertexRings(const TriangleMesh& mesh)
         for (uint32_t c = 0; c < corner_count; ++c)
             if (index[c] - lo < span) rings.corners[fill[index[c] - lo]++] = c;
     }, 1 << 16);
-    return rings;
 }
 
 }  // namespace fp

@@ -17,4 +17,8 @@ struct VertexRings {
 /// on the thread count. Preconditions: every index < mesh.vertices.size(); 3 * triangle count < 2^32.
 VertexRings buildVertexRings(const TriangleMesh& mesh);
 
+/// Fills rings.corners again from rings.start, for a caller that freed the corners while it did not need them
+/// (smoothing's sweeps); the result equals buildVertexRings()'s. Precondition: start was built for this mesh.
+void fillRingCorners(const TriangleMesh& mesh, VertexRings& rings);
+
 }  // namespace fp

@@ -47,6 +47,22 @@ TEST(VertexRings, LargeRandomMeshMatchesTheReference)
     EXPECT_EQ(list(rings.corners), list(reference.corners));
 }
 
+// Smoothing frees the corners during its sweeps and fills them again from start.
+TEST(VertexRings, RefilledCornersEqualTheFirstBuild)
+{
+    fp::TriangleMesh mesh;
+    mesh.vertices.resize(200000);
+    std::mt19937 random(11);
+    std::uniform_int_distribution<uint32_t> index(0, 199999);
+    for (int f = 0; f < 250000; ++f) mesh.triangles.push_back({index(random), index(random), index(random)});
+    fp::VertexRings rings = fp::buildVertexRings(mesh);
+    const std::vector<uint32_t> first = list(rings.corners);
+    rings.corners = fp::LargeVector<uint32_t>();
+    fp::fillRingCorners(mesh, rings);
+    EXPECT_EQ(list(rings.corners), first);
+    EXPECT_EQ(list(rings.corners), list(referenceRings(mesh).corners));
+}
+
 TEST(VertexRings, EmptyMeshHasEmptyRings)
 {
     fp::TriangleMesh mesh;
