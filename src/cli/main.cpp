@@ -315,7 +315,7 @@ int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress,
             : fp::exportPrintableStl(output, result.mesh,
                                      "from " + options.input.filename().string() + ", threshold " +
                                          std::to_string(seg.threshold),
-                                     progress);
+                                     progress, &result.check);
     const fp::MeshCheck& file_check = written.check;
     timings.insert(timings.end(), written.timings.begin(), written.timings.end());
     printer.finish();

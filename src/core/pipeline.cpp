@@ -308,7 +308,7 @@ PrintMesh buildPrintMeshFreeingVoxels(Volume& volume, const PipelineOptions& opt
 }
 
 ExportReport exportPrintableStl(const std::filesystem::path& path, const TriangleMesh& mesh,
-                                const std::string& description, const Progress& progress)
+                                const std::string& description, const Progress& progress, const MeshCheck* mesh_check)
 {
     if (mesh.empty()) throw MeshCheckError(path.string(), "mesh check", "the mesh is empty; nothing to print");
     ExportReport report;
@@ -326,7 +326,9 @@ ExportReport exportPrintableStl(const std::filesystem::path& path, const Triangl
         stlMatchesMesh(file.tempPath(), mesh, progress) && markCoincidentVertices(mesh.vertices, coincident) == 0;
     coincident = std::vector<char>();  // freed before the check
     progress.report(Stage::Verify, 0.5);
-    report.check = weld_is_the_mesh ? checkMesh(mesh) : checkMesh(weldByPosition(readStl(file.tempPath())));
+    if (!weld_is_the_mesh) report.check = checkMesh(weldByPosition(readStl(file.tempPath())));
+    else if (mesh_check != nullptr && mesh_check->mesh_fingerprint == meshFingerprint(mesh)) report.check = *mesh_check;
+    else report.check = checkMesh(mesh);
     progress.report(Stage::Verify, 1.0);
     if (!report.check.printable())
         throw MeshCheckError(path.string(), "mesh check", "refusing to write a mesh a slicer cannot print: " +

@@ -119,9 +119,13 @@ struct ExportReport {
 
 /// Writes the STL atomically, then reads the temporary file back, welds it by exact float32 position as a
 /// slicer does, and checks it; only a printable file is renamed into place (stages write, verify).
+/// mesh_check, when given, is checkMesh(mesh) from an earlier stage: where the file proves to hold exactly the
+/// mesh (facets equal bit for bit, no two vertices at one position) and the check's fingerprint is still the
+/// mesh's, it is the file's check and is not computed again.
 /// Throws MeshCheckError (nothing written, existing file untouched), OutputError, CancelledError.
 ExportReport exportPrintableStl(const std::filesystem::path& path, const TriangleMesh& mesh,
-                                const std::string& description, const Progress& progress = {});
+                                const std::string& description, const Progress& progress = {},
+                                const MeshCheck* mesh_check = nullptr);
 
 /// Writes a 3MF (one object called name, millimetres) atomically, then reads the temporary file back and
 /// checks the mesh it holds; only a printable file with the right unit is renamed into place. Returns the check

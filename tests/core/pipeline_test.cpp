@@ -447,6 +447,24 @@ TEST(Pipeline, ExportReportsTheCheckOfTheFileAsASlicerWeldsIt)
     EXPECT_EQ(check.area_mm2, slicer.area_mm2);
 }
 
+// Issue 9: the check stage's result is the file's check when the file holds exactly that mesh; a check whose
+// fingerprint is not the mesh's (a stale one) is never reused. The area is marked to tell which was returned.
+TEST(Pipeline, ExportReusesTheCheckOfTheSameMeshOnly)
+{
+    fp::BinaryMask voxel({2, 2, 2});
+    voxel.data[0] = 1;
+    const fp::TriangleMesh mesh = fp::extractMarchingTetrahedra(voxel);
+    const fp::MeshCheck real = fp::checkMesh(mesh);
+    ASSERT_TRUE(real.printable());
+    fp::test::TempDir dir;
+    fp::MeshCheck marked = real;
+    marked.area_mm2 = 12345.0;
+    EXPECT_EQ(fp::exportPrintableStl(dir / "a.stl", mesh, "", {}, &marked).check.area_mm2, 12345.0);
+    marked.mesh_fingerprint ^= 1;  // a check of some other mesh
+    EXPECT_EQ(fp::exportPrintableStl(dir / "b.stl", mesh, "", {}, &marked).check.area_mm2, real.area_mm2);
+    EXPECT_EQ(fp::test::readFile(dir / "a.stl"), fp::test::readFile(dir / "b.stl"));
+}
+
 TEST(Pipeline, ExportWeldsTheFileWhenAnUnusedVertexSharesAPosition)
 {
     // The shortcut (the file's weld is the mesh itself) does not apply; the file is welded and checked, and is fine.

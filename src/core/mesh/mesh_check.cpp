@@ -257,10 +257,56 @@ std::string MeshCheck::summary() const
     return text;
 }
 
+namespace {
+
+// A hash of n bytes read as 8-byte words (the tail zero-padded), in order.
+uint64_t hashBytes(const unsigned char* bytes, size_t n, uint64_t seed)
+{
+    uint64_t h = seed ^ (n * 0x9E3779B97F4A7C15ull);
+    size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        uint64_t word = 0;
+        std::memcpy(&word, bytes + i, 8);
+        h = (h ^ word) * 0xBF58476D1CE4E5B9ull;
+        h ^= h >> 31;
+    }
+    uint64_t tail = 0;
+    std::memcpy(&tail, bytes + i, n - i);
+    h = (h ^ tail) * 0x94D049BB133111EBull;
+    return h ^ (h >> 29);
+}
+
+// hashBytes() over fixed blocks on all cores, the block hashes combined in order: the same for any thread count.
+uint64_t hashArray(const void* data, size_t n, uint64_t seed)
+{
+    constexpr size_t kBlock = size_t{1} << 20;
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    const size_t blocks = (n + kBlock - 1) / kBlock;
+    std::vector<uint64_t> hashes(blocks);
+    parallelFor(static_cast<int64_t>(blocks), [&](int64_t begin, int64_t end) {
+        for (int64_t b = begin; b < end; ++b) {
+            const size_t first = static_cast<size_t>(b) * kBlock;
+            hashes[static_cast<size_t>(b)] = hashBytes(bytes + first, std::min(kBlock, n - first), seed + static_cast<uint64_t>(b));
+        }
+    }, 1);
+    return hashBytes(reinterpret_cast<const unsigned char*>(hashes.data()), hashes.size() * sizeof(uint64_t), seed ^ n);
+}
+
+}  // namespace
+
+uint64_t meshFingerprint(const TriangleMesh& mesh)
+{
+    static_assert(sizeof(mesh.vertices[0]) == 12 && sizeof(mesh.triangles[0]) == 12, "packed coordinates and indices");
+    const uint64_t vertices = hashArray(mesh.vertices.data(), mesh.vertices.size() * 12, 1);
+    const uint64_t triangles = hashArray(mesh.triangles.data(), mesh.triangles.size() * 12, 2);
+    return hashBytes(reinterpret_cast<const unsigned char*>(&vertices), 8, triangles);
+}
+
 MeshCheck checkMesh(const TriangleMesh& mesh)
 {
     MeshCheck check;
     check.triangle_count = static_cast<int64_t>(mesh.triangles.size());
+    check.mesh_fingerprint = meshFingerprint(mesh);
     if (mesh.triangles.empty()) return check;
 
     constexpr int64_t kBlock = 1 << 15;

@@ -23,6 +23,7 @@ struct MeshCheck {
     double area_mm2 = 0.0;
     std::array<float, 3> min{0, 0, 0};  ///< bounding box
     std::array<float, 3> max{0, 0, 0};
+    uint64_t mesh_fingerprint = 0;      ///< meshFingerprint() of the mesh checked: tells whether the check still applies
 
     bool watertight() const { return boundary_edges == 0 && triangle_count > 0; }
     bool manifold() const { return nonmanifold_edges == 0 && nonmanifold_vertices == 0; }
@@ -39,6 +40,10 @@ struct MeshCheck {
 /// printable. The result is the same for any thread count (area and volume are summed in fixed blocks of
 /// triangles, in order). Precondition: every index < mesh.vertices.size(); 3 * triangle count < 2^32.
 MeshCheck checkMesh(const TriangleMesh& mesh);
+
+/// A 64-bit hash of the mesh's vertex coordinates (bits) and triangle indices, in order, on all cores (~2 ms
+/// for 1 M triangles): equal for meshes that are equal, and the same for any thread count.
+uint64_t meshFingerprint(const TriangleMesh& mesh);
 
 /// Sets marked[v] to 1 for every vertex whose float32 position equals another vertex's bit for bit (with -0
 /// read as +0, as the STL writer writes it), else 0; returns how many are marked. Runs on all cores; the

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <numeric>
 #include <random>
@@ -284,6 +285,31 @@ TEST(MeshCheck, MarksCoincidentVerticesInALargeSet)
     std::vector<char> marked;
     EXPECT_EQ(fp::markCoincidentVertices(positions, marked), 4);
     EXPECT_TRUE(marked[123456] && marked[7] && marked[200000] && marked[200001]);
+}
+
+// The fingerprint that lets the export reuse a check: equal meshes agree for any thread count, and a change
+// of one coordinate bit or one index changes it.
+TEST(MeshCheck, FingerprintFollowsEveryBitOfTheMesh)
+{
+    const fp::TriangleMesh mesh = fp::extractMarchingTetrahedra(fp::test::sphereMask(90, 40.0));
+    const uint64_t all = fp::meshFingerprint(mesh);
+    fp::setThreadLimit(1);
+    const uint64_t one = fp::meshFingerprint(mesh);
+    fp::setThreadLimit(0);
+    EXPECT_EQ(one, all);
+    EXPECT_EQ(fp::checkMesh(mesh).mesh_fingerprint, all);
+    fp::TriangleMesh changed = mesh;
+    uint32_t bits = 0;
+    std::memcpy(&bits, &changed.vertices[mesh.vertices.size() / 2][1], 4);
+    bits ^= 1;
+    std::memcpy(&changed.vertices[mesh.vertices.size() / 2][1], &bits, 4);
+    EXPECT_NE(fp::meshFingerprint(changed), all);
+    changed = mesh;
+    std::swap(changed.triangles.back()[0], changed.triangles.back()[1]);
+    EXPECT_NE(fp::meshFingerprint(changed), all);
+    changed = mesh;
+    changed.vertices.pop_back();
+    EXPECT_NE(fp::meshFingerprint(changed), all);
 }
 
 }  // namespace
