@@ -26,40 +26,13 @@
 
 namespace {
 
-struct RunResult {
-    int exit_code = -1;
-    std::string output;  // stdout and stderr together
-};
+using RunResult = fp::test::CommandResult;
+using fp::test::runCommand;
 
-RunResult run(const std::string& arguments)
-{
-    const std::string command = std::string(FETALPRINT_CLI_PATH) + " " + arguments + " 2>&1";
-    RunResult result;
-    std::FILE* pipe = ::popen(command.c_str(), "r");
-    if (pipe == nullptr) return result;
-    std::array<char, 4096> buffer{};
-    size_t n = 0;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-    const int status = ::pclose(pipe);
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return result;
-}
+// The command-line program with these arguments.
+RunResult run(const std::string& arguments) { return runCommand(std::string(FETALPRINT_CLI_PATH) + " " + arguments); }
 
-std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
-
-// Output and exit code of a shell command line.
-RunResult runShell(const std::string& command_line)
-{
-    RunResult result;
-    std::FILE* pipe = ::popen((command_line + " 2>&1").c_str(), "r");
-    if (pipe == nullptr) return result;
-    std::array<char, 4096> buffer{};
-    size_t n = 0;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-    const int status = ::pclose(pipe);
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return result;
-}
+std::string quoted(const std::filesystem::path& path) { return fp::test::shellQuoted(path); }
 
 std::filesystem::path sample() { return fp::test::sourceDir() / "data" / "sample-fetus.mha"; }
 
@@ -115,7 +88,7 @@ TEST(CliEndToEnd, InfoPrintsGeometryAndSuggestedThreshold)
 // opens it only when it makes an OSMesa context, so a conversion on the CPU never loads it.
 TEST(CliEndToEnd, StartsWithoutLoadingOsMesaOrLlvm)
 {
-    const RunResult r = runShell(std::string("LD_TRACE_LOADED_OBJECTS=1 '") + FETALPRINT_CLI_PATH + "'");
+    const RunResult r = runCommand("LD_TRACE_LOADED_OBJECTS=1 " + quoted(FETALPRINT_CLI_PATH));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     ASSERT_NE(r.output.find("libc.so"), std::string::npos) << "the dynamic loader listed nothing:\n" << r.output;
     EXPECT_EQ(r.output.find("libOSMesa"), std::string::npos) << r.output;

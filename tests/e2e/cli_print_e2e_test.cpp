@@ -17,25 +17,11 @@
 
 namespace {
 
-struct RunResult {
-    int exit_code = -1;
-    std::string output;  // stdout and stderr together
-};
+using RunResult = fp::test::CommandResult;
 
-RunResult shell(const std::string& command)
-{
-    RunResult result;
-    std::FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-    if (pipe == nullptr) return result;
-    std::array<char, 4096> buffer{};
-    size_t n = 0;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-    const int status = ::pclose(pipe);
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return result;
-}
+RunResult shell(const std::string& command) { return fp::test::runCommand(command); }
 
-std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+std::string quoted(const std::filesystem::path& path) { return fp::test::shellQuoted(path); }
 
 std::filesystem::path sample() { return fp::test::sourceDir() / "data" / "sample-fetus.mha"; }
 

@@ -1,5 +1,8 @@
 #include "support/test_support.h"
 
+#include <sys/wait.h>
+
+#include <array>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -52,5 +55,20 @@ std::filesystem::path sharedDataDir()
 }
 
 std::filesystem::path sourceDir() { return FETALPRINT_SOURCE_DIR; }
+
+CommandResult runCommand(const std::string& command_line)
+{
+    CommandResult result;
+    std::FILE* pipe = ::popen((command_line + " 2>&1").c_str(), "r");
+    if (pipe == nullptr) return result;
+    std::array<char, 4096> buffer{};
+    size_t n = 0;
+    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+    const int status = ::pclose(pipe);
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return result;
+}
+
+std::string shellQuoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
 }  // namespace fp::test

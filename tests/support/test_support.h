@@ -35,6 +35,16 @@ std::filesystem::path sharedDataDir();
 /// The project's source folder (for data/).
 std::filesystem::path sourceDir();
 
+/// What a command line printed (stdout and stderr together) and its exit code (-1: killed or not run).
+struct CommandResult {
+    int exit_code = -1;
+    std::string output;
+};
+/// Runs a command line through /bin/sh, stderr merged into stdout, and waits for it.
+CommandResult runCommand(const std::string& command_line);
+/// path in single quotes for a shell command line (paths here hold no quote).
+std::string shellQuoted(const std::filesystem::path& path);
+
 /// The field of the fp::InputError that f() throws, "<no error>" when it returns, "<other exception>" otherwise.
 template <class F>
 std::string inputErrorField(F&& f)

@@ -13,22 +13,11 @@
 
 namespace {
 
-struct ToolRun {
-    int exit_code = -1;
-    std::string output;  // stdout and stderr together
-};
+using ToolRun = fp::test::CommandResult;
 
 ToolRun runTool(const std::string& arguments)
 {
-    const std::string command = std::string(FETALPRINT_PHANTOM_TOOL_PATH) + " " + arguments + " 2>&1";
-    ToolRun run;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (pipe == nullptr) return run;
-    char buffer[512];
-    while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) run.output += buffer;
-    const int status = ::pclose(pipe);
-    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return run;
+    return fp::test::runCommand(std::string(FETALPRINT_PHANTOM_TOOL_PATH) + " " + arguments);
 }
 
 TEST(PhantomTool, WritesVolumeAndTruthAndSaysSo)
