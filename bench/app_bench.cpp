@@ -1,0 +1,114 @@
+// The app's latencies that issue 9 budgets, on the 300³ phantom with no window (the CPU extractor):
+//  - the "will print" preview, from a threshold change to the mask installed in the document (the 40 ms settle
+//    included; the budget is 150 ms after it);
+//  - an export that meshes the preview's mask (no second segmentation), to the file written and verified, with
+//    the app's options (Laplacian 40; a surface whose STL would pass 50 MB is decimated to fit).
+#include <benchmark/benchmark.h>
+
+#include <QCoreApplication>
+#include <QEventLoop>
+#include <QTemporaryDir>
+#include <QTimer>
+
+#include <memory>
+
+#include "app/export_controller.h"
+#include "app/print_mask_preview.h"
+#include "app/scan_document.h"
+#include "phantom/fetal_phantom.h"
+
+namespace {
+
+struct App {
+    fp::app::ScanDocument document;
+    fp::app::PrintMaskPreview preview{&document};
+    fp::app::ExportController exporter{&document};
+    QTemporaryDir folder;
+    int threshold = 0;
+
+    App()
+    {
+        const fp::Phantom phantom = fp::makeFetalPhantom({300, 1});
+        threshold = phantom.suggested_threshold;
+        document.setVolume(QStringLiteral("phantom-300.mha"), std::make_shared<const fp::Volume>(phantom.volume));
+        document.setThreshold(threshold);
+        waitForPreview();
+        exporter.setFolder(folder.path());
+    }
+
+    // Runs the event loop until the preview is idle with a mask for the document's current inputs.
+    void waitForPreview()
+    {
+        QEventLoop loop;
+        QObject::connect(&preview, &fp::app::PrintMaskPreview::idle, &loop, &QEventLoop::quit);
+        if (preview.busy()) loop.exec();
+    }
+};
+
+App& app()
+{
+    static App instance;
+    return instance;
+}
+
+void BM_AppPreviewAfterThresholdChange(benchmark::State& state)
+{
+    App& a = app();
+    int step = 0;
+    int64_t kept = 0;
+    for (auto _ : state) {
+        a.document.setThreshold(a.threshold + (++step % 2));  // alternate between two thresholds
+        a.waitForPreview();
+        const auto segmentation = a.document.printSegmentationFor(a.document.pipelineOptions());
+        if (!segmentation) {
+            state.SkipWithError("no preview mask");
+            break;
+        }
+        kept = segmentation->components.kept_voxels;
+    }
+    state.counters["kept_voxels"] = static_cast<double>(kept);
+    a.document.setThreshold(a.threshold);
+    a.waitForPreview();
+    state.counters["settle_ms"] = fp::app::PrintMaskPreview::kSettleMs;
+}
+
+void BM_AppExportReusingThePreview(benchmark::State& state)
+{
+    App& a = app();
+    int64_t triangles = 0;
+    bool reused = true;
+    for (auto _ : state) {
+        QEventLoop loop;
+        const auto finished = QObject::connect(&a.exporter, &fp::app::ExportController::finished, &loop,
+                                               [&](const fp::app::ExportOutcome& outcome) {
+                                                   triangles = outcome.check.triangle_count;
+                                                   reused = reused && outcome.reused_preview_mask;
+                                                   loop.quit();
+                                               });
+        const auto failed = QObject::connect(&a.exporter, &fp::app::ExportController::failed, &loop, [&] {
+            state.SkipWithError("the export failed");
+            loop.quit();
+        });
+        a.exporter.start(a.folder.filePath(QStringLiteral("export.stl")));
+        loop.exec();
+        QObject::disconnect(finished);
+        QObject::disconnect(failed);
+    }
+    if (!reused) state.SkipWithError("the export segmented again instead of meshing the preview's mask");
+    state.counters["triangles"] = static_cast<double>(triangles);
+}
+
+}  // namespace
+
+BENCHMARK(BM_AppPreviewAfterThresholdChange)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_AppExportReusingThePreview)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+int main(int argc, char** argv)
+{
+    qputenv("FETALPRINT_EXTRACTOR", "cpu");
+    QCoreApplication application(argc, argv);
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
