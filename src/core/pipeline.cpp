@@ -256,7 +256,7 @@ void finishPrintMesh(const PipelineOptions& options, const Progress& progress, P
         clock.finish(Stage::Decimate);
     }
     progress.report(Stage::Check, 0.0);
-    result.check = checkMesh(result.mesh);
+    result.check = checkMesh(result.mesh, progress);
     progress.report(Stage::Check, 1.0);
     clock.finish(Stage::Check);
 }
@@ -326,9 +326,9 @@ ExportReport exportPrintableStl(const std::filesystem::path& path, const Triangl
         stlMatchesMesh(file.tempPath(), mesh, progress) && markCoincidentVertices(mesh.vertices, coincident) == 0;
     coincident = std::vector<char>();  // freed before the check
     progress.report(Stage::Verify, 0.5);
-    if (!weld_is_the_mesh) report.check = checkMesh(weldByPosition(readStl(file.tempPath())));
+    if (!weld_is_the_mesh) report.check = checkMesh(weldByPosition(readStl(file.tempPath())), progress);
     else if (mesh_check != nullptr && mesh_check->mesh_fingerprint == meshFingerprint(mesh)) report.check = *mesh_check;
-    else report.check = checkMesh(mesh);
+    else report.check = checkMesh(mesh, progress);
     progress.report(Stage::Verify, 1.0);
     if (!report.check.printable())
         throw MeshCheckError(path.string(), "mesh check", "refusing to write a mesh a slicer cannot print: " +
@@ -357,7 +357,7 @@ ExportReport exportPrintable3mf(const std::filesystem::path& path, const Triangl
     progress.report(Stage::Verify, 0.0);
     const ThreemfModel written = readThreemf(file.tempPath());
     progress.report(Stage::Verify, 0.5);
-    report.check = checkMesh(written.mesh);
+    report.check = checkMesh(written.mesh, progress);
     progress.report(Stage::Verify, 1.0);
     if (written.unit != "millimeter")
         throw MeshCheckError(path.string(), "unit", "the written 3MF says unit \"" + written.unit + "\"");

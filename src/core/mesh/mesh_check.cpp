@@ -302,8 +302,11 @@ uint64_t meshFingerprint(const TriangleMesh& mesh)
     return hashBytes(reinterpret_cast<const unsigned char*>(&vertices), 8, triangles);
 }
 
-MeshCheck checkMesh(const TriangleMesh& mesh)
+MeshCheck checkMesh(const TriangleMesh& mesh, const Progress& progress)
 {
+    const auto stopIfCancelled = [&progress] {
+        if (progress.cancelled()) throw CancelledError{};
+    };
     MeshCheck check;
     check.triangle_count = static_cast<int64_t>(mesh.triangles.size());
     check.mesh_fingerprint = meshFingerprint(mesh);
@@ -323,8 +326,10 @@ MeshCheck checkMesh(const TriangleMesh& mesh)
         check.degenerate_triangles += sums.degenerate;
     }
     check.volume_mm3 = volume6 / 6.0;
+    stopIfCancelled();
 
     const VertexRings rings = buildVertexRings(mesh);
+    stopIfCancelled();
     VertexCounts counts;
     std::mutex merge;
     parallelFor(static_cast<int64_t>(mesh.vertices.size()), [&](int64_t begin, int64_t end) {
@@ -342,6 +347,7 @@ MeshCheck checkMesh(const TriangleMesh& mesh)
     check.nonmanifold_vertices = counts.nonmanifold_vertices;
     check.min = counts.min;
     check.max = counts.max;
+    stopIfCancelled();
     check.shell_count = countShells(mesh, rings);
     check.euler_characteristic = check.vertex_count - check.edge_count + check.triangle_count;
     return check;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/mesh/triangle_mesh.h"
+#include "core/progress.h"
 
 namespace fp {
 
@@ -39,7 +40,9 @@ struct MeshCheck {
 /// Checks topology (by vertex index) and geometry of the mesh on all cores. Never throws; an empty mesh is not
 /// printable. The result is the same for any thread count (area and volume are summed in fixed blocks of
 /// triangles, in order). Precondition: every index < mesh.vertices.size(); 3 * triangle count < 2^32.
-MeshCheck checkMesh(const TriangleMesh& mesh);
+/// Reports no progress (it runs inside the check and verify stages) but throws CancelledError between its
+/// phases, each a few tens of ms for a million triangles, once progress is cancelled.
+MeshCheck checkMesh(const TriangleMesh& mesh, const Progress& progress = {});
 
 /// A 64-bit hash of the mesh's vertex coordinates (bits) and triangle indices, in order, on all cores (~2 ms
 /// for 1 M triangles): equal for meshes that are equal, and the same for any thread count.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -310,6 +311,17 @@ TEST(MeshCheck, FingerprintFollowsEveryBitOfTheMesh)
     changed = mesh;
     changed.vertices.pop_back();
     EXPECT_NE(fp::meshFingerprint(changed), all);
+}
+
+// The check honours cancellation (the 100 ms rule at every stage): a cancelled run stops with CancelledError.
+TEST(MeshCheck, StopsWhenCancelled)
+{
+    const fp::TriangleMesh mesh = fp::extractMarchingTetrahedra(fp::test::sphereMask(40, 15.0));
+    std::atomic<bool> cancel{true};
+    const fp::Progress progress{{}, &cancel};
+    EXPECT_THROW(fp::checkMesh(mesh, progress), fp::CancelledError);
+    cancel = false;
+    EXPECT_TRUE(fp::checkMesh(mesh, progress).printable());
 }
 
 }  // namespace
