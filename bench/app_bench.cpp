@@ -51,9 +51,11 @@ App& app()
     return instance;
 }
 
+// range(0) = 1: with a crop box (the segmentation then thresholds, cuts and labels in separate passes).
 void BM_AppPreviewAfterThresholdChange(benchmark::State& state)
 {
     App& a = app();
+    if (state.range(0) != 0) a.document.setCrop(fp::CropBox{{20, 20, 20}, {279, 279, 279}});
     int step = 0;
     int64_t kept = 0;
     for (auto _ : state) {
@@ -67,6 +69,7 @@ void BM_AppPreviewAfterThresholdChange(benchmark::State& state)
         kept = segmentation->components.kept_voxels;
     }
     state.counters["kept_voxels"] = static_cast<double>(kept);
+    a.document.setCrop(std::nullopt);
     a.document.setThreshold(a.threshold);
     a.waitForPreview();
     state.counters["settle_ms"] = fp::app::PrintMaskPreview::kSettleMs;
@@ -100,7 +103,7 @@ void BM_AppExportReusingThePreview(benchmark::State& state)
 
 }  // namespace
 
-BENCHMARK(BM_AppPreviewAfterThresholdChange)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_AppPreviewAfterThresholdChange)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_AppExportReusingThePreview)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 int main(int argc, char** argv)
