@@ -207,7 +207,7 @@ void BM_StlWrite(benchmark::State& state)
     }
 }
 
-// The fsync of a freshly written file of the STL's size (what AtomicFile::finishWriting adds), alone.
+// The fsync of a freshly written file of the STL's size (AtomicFile::sync(), overlapped with the verify), alone.
 void BM_FsyncOfTheStl(benchmark::State& state)
 {
     const auto& mesh = smoothedSurface(state.range(0));

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <future>
 
 #include "core/error.h"
 #include "core/mesh/marching_tetrahedra.h"
@@ -317,6 +318,9 @@ ExportReport exportPrintableStl(const std::filesystem::path& path, const Triangl
     writeStl(file, mesh, stlHeader(description), progress);
     file.finishWriting();
     clock.finish(Stage::Write);
+    // The fsync (waiting on the disk, ~50 ms for 60 MB here) runs while the file is verified from the page
+    // cache; the file is renamed into place only after both. The future joins on every path out of here.
+    std::future<void> synced = std::async(std::launch::async, [&file] { file.sync(); });
     // The file as written is checked as a slicer reads it: welded by float32 position. When its facets are the
     // mesh's triangles vertex for vertex and no two mesh vertices share a position, that weld is the mesh
     // itself, so the mesh is checked without a second copy; otherwise the file is read back and welded.
@@ -333,6 +337,7 @@ ExportReport exportPrintableStl(const std::filesystem::path& path, const Triangl
     if (!report.check.printable())
         throw MeshCheckError(path.string(), "mesh check", "refusing to write a mesh a slicer cannot print: " +
                                                               report.check.problems());
+    synced.get();  // rethrows the fsync's OutputError
     file.commit();
     clock.finish(Stage::Verify);
     return report;
@@ -354,6 +359,7 @@ ExportReport exportPrintable3mf(const std::filesystem::path& path, const Triangl
     writeThreemf(file, mesh, name, progress);
     file.finishWriting();
     clock.finish(Stage::Write);
+    std::future<void> synced = std::async(std::launch::async, [&file] { file.sync(); });  // as for the STL
     progress.report(Stage::Verify, 0.0);
     const ThreemfModel written = readThreemf(file.tempPath());
     progress.report(Stage::Verify, 0.5);
@@ -364,6 +370,7 @@ ExportReport exportPrintable3mf(const std::filesystem::path& path, const Triangl
     if (!report.check.printable())
         throw MeshCheckError(path.string(), "mesh check", "refusing to write a mesh a slicer cannot print: " +
                                                               report.check.problems());
+    synced.get();
     file.commit();
     clock.finish(Stage::Verify);
     return report;

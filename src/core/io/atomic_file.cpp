@@ -75,7 +75,6 @@ void AtomicFile::finishWriting()
     m_stream = nullptr;
     int error_number = 0;
     if (std::fflush(stream) != 0) error_number = errno;
-    else if (::fsync(::fileno(stream)) != 0 && errno != EINVAL) error_number = errno;
     // The descriptor stays open (m_fd) so an unnamed file can still be read back and linked into place.
     const int fd = ::dup(::fileno(stream));
     if (std::fclose(stream) != 0 && error_number == 0) error_number = errno;
@@ -85,9 +84,17 @@ void AtomicFile::finishWriting()
     if (m_unnamed) m_temp = "/proc/self/fd/" + std::to_string(m_fd);
 }
 
-void AtomicFile::commit()
+void AtomicFile::sync()
 {
     finishWriting();
+    if (m_synced) return;
+    if (::fsync(m_fd) != 0 && errno != EINVAL) fail("write failed", errno);
+    m_synced = true;
+}
+
+void AtomicFile::commit()
+{
+    sync();
     std::filesystem::path named = m_temp;
     if (m_unnamed) {
         // Give the unnamed file a unique temporary name, then rename it over the target atomically.

@@ -22,9 +22,15 @@ public:
 
     /// Writes bytes; throws OutputError (e.g. disk full) naming the target.
     void write(const void* data, size_t size);
-    /// Flushes, syncs and closes the temporary file; throws OutputError on any failure (disk full shows here).
+    /// Flushes and closes the temporary file's stream, keeping it readable at tempPath(); throws OutputError on
+    /// any failure (a full disk shows here or in sync()).
     void finishWriting();
-    /// Renames the finished temporary file over the target (finishWriting() first if needed). Throws OutputError.
+    /// Makes the finished file durable (fsync; finishWriting() first if needed); throws OutputError. May run on
+    /// another thread while this one reads tempPath() (the export verifies the file during the fsync), but not
+    /// alongside any other member call.
+    void sync();
+    /// Renames the finished, synced temporary file over the target (finishWriting() and sync() first if needed).
+    /// Throws OutputError.
     void commit();
 
 private:
@@ -35,6 +41,7 @@ private:
     std::FILE* m_stream = nullptr;
     int m_fd = -1;
     bool m_unnamed = false;  ///< O_TMPFILE: no name until commit, so a killed process leaves nothing behind
+    bool m_synced = false;
     bool m_committed = false;
 };
 

@@ -9,6 +9,7 @@
 
 #include <csignal>
 #include <filesystem>
+#include <thread>
 #include <vector>
 
 #include "core/error.h"
@@ -42,6 +43,26 @@ TEST(AtomicFile, CommitReplacesTheTargetInOneStep)
         file.commit();
     }
     EXPECT_EQ(contents(dir / "a.stl"), "new");
+    EXPECT_EQ(entryCount(dir.path()), 1);
+}
+
+// The export's order: the fsync runs on another thread while this one reads the temporary back; the rename
+// comes after both.
+TEST(AtomicFile, SyncOnAnotherThreadWhileTheTemporaryIsReadBack)
+{
+    fp::test::TempDir dir;
+    {
+        fp::AtomicFile file(dir / "a.stl");
+        const std::string bytes(1 << 20, 'x');
+        file.write(bytes.data(), bytes.size());
+        file.finishWriting();
+        std::thread sync([&file] { file.sync(); });
+        EXPECT_EQ(contents(file.tempPath()), bytes);
+        sync.join();
+        EXPECT_EQ(entryCount(dir.path()), 0);  // nothing visible before the commit
+        file.commit();
+    }
+    EXPECT_EQ(contents(dir / "a.stl").size(), size_t{1} << 20);
     EXPECT_EQ(entryCount(dir.path()), 1);
 }
 
