@@ -27,7 +27,10 @@ AtomicFile::AtomicFile(std::filesystem::path target) : m_target(std::move(target
         m_unnamed = true;
         m_temp = "/proc/self/fd/" + std::to_string(fd);
     } else {
-        std::string pattern = (folder / ("." + m_target.filename().string() + ".tmp-XXXXXX")).string();
+        std::string name = ".";  // appended, not "." + string: GCC 12 -O3 warns falsely (-Wrestrict) on that
+        name += m_target.filename().string();
+        name += ".tmp-XXXXXX";
+        std::string pattern = (folder / name).string();
         fd = ::mkstemp(pattern.data());
         if (fd < 0) {
             const int error_number = errno;
@@ -101,8 +104,10 @@ void AtomicFile::commit()
         std::filesystem::path folder = m_target.parent_path();
         if (folder.empty()) folder = ".";
         for (int attempt = 0;; ++attempt) {
-            named = folder / ("." + m_target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                              std::to_string(attempt));
+            std::string name = ".";  // appended, as above
+            name += m_target.filename().string();
+            name += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(attempt);
+            named = folder / name;
             if (::linkat(AT_FDCWD, m_temp.c_str(), AT_FDCWD, named.c_str(), AT_SYMLINK_FOLLOW) == 0) break;
             if (errno != EEXIST || attempt > 100) fail("cannot name the finished file", errno);
         }

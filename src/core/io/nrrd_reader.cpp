@@ -106,7 +106,10 @@ SampleType parseType(const Field& field, const std::string& file)
     };
     const std::string lower = toLowerAscii(field.value);
     std::string spelled;
-    for (const auto word : splitWords(lower)) spelled += (spelled.empty() ? "" : " ") + std::string(word);
+    for (const auto word : splitWords(lower)) {
+        if (!spelled.empty()) spelled += ' ';
+        spelled += word;
+    }
     const auto it = kTypes.find(spelled);
     if (it != kTypes.end()) return it->second;
     const bool wide = spelled.find("long") != std::string::npos || spelled.find("64") != std::string::npos;
