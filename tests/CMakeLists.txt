@@ -118,7 +118,8 @@ if(TARGET fetalprint_app_lib)
   set(FETALPRINT_APP_TEST_CLASSES
     BackgroundTaskTest ExportControllerTest ExportNamingTest HelpDialogsTest HistogramWidgetTest MainWindowKeyboardTest
     MainWindowLayoutTest MainWindowOpenTest MainWindowStateTest MeshViewTest PrintPrepPanelTest PrintSizeTest
-    RegionEditorTest SliceGeometryTest SliceRegionToolTest SliceViewTest TranslationsTest UserMessagesTest)
+    RegionEditorTest ScanPanelTest SliceGeometryTest SliceRegionToolTest SliceViewTest TranslationsTest UserMessagesTest
+    VoxelSourceTest)
   add_executable(fetalprint_app_tests
     app/app_test_main.cpp
     app/app_test_support.cpp
@@ -135,14 +136,17 @@ if(TARGET fetalprint_app_lib)
     app/print_prep_panel_test.cpp
     app/print_size_test.cpp
     app/region_editor_test.cpp
+    app/scan_panel_test.cpp
     app/slice_geometry_test.cpp
     app/slice_region_tool_test.cpp
     app/slice_view_test.cpp
     app/translations_test.cpp
     app/user_messages_test.cpp
+    app/voxel_source_test.cpp
   )
   set_target_properties(fetalprint_app_tests PROPERTIES AUTOMOC ON)
-  target_link_libraries(fetalprint_app_tests PRIVATE fetalprint_app_lib fetalprint_phantom Qt6::Test fetalprint_warnings)
+  target_link_libraries(fetalprint_app_tests PRIVATE fetalprint_app_lib fetalprint_phantom fetalprint_test_support Qt6::Test
+    fetalprint_warnings)
   target_compile_definitions(fetalprint_app_tests PRIVATE ${FETALPRINT_TEST_DEFS}
     FETALPRINT_VERSION_FOR_TESTS="${PROJECT_VERSION}")
   foreach(test_class IN LISTS FETALPRINT_APP_TEST_CLASSES)

@@ -23,6 +23,7 @@ add_library(fetalprint_app_lib STATIC
   region_editor.cpp
   scan_document.cpp
   scan_memory.cpp
+  scan_panel.cpp
   screenshot_tour.cpp
   slice_geometry.cpp
   slice_region_tool.cpp
@@ -33,6 +34,7 @@ add_library(fetalprint_app_lib STATIC
   user_dialogs.cpp
   user_messages.cpp
   volume_textures.cpp
+  voxel_source.cpp
   ${PROJECT_SOURCE_DIR}/ui/main_window.ui
 )
 set_target_properties(fetalprint_app_lib PROPERTIES

@@ -25,9 +25,11 @@
 #include "app/print_mask_preview.h"
 #include "app/print_prep_panel.h"
 #include "app/region_editor.h"
+#include "app/scan_panel.h"
 #include "app/scan_memory.h"
 #include "app/user_dialogs.h"
 #include "app/volume_textures.h"
+#include "app/voxel_source.h"
 #include "core/io/volume_reader.h"
 #include "ui_main_window.h"
 
@@ -91,6 +93,7 @@ MainWindow::MainWindow(QWidget* parent)
     setUpStatusBar();
     setUpMenus();
     setUpPrintPreparation();
+    setUpScanPanel();
     fitSidePanel();
     onVolumeChanged();
     updateBusy();
@@ -309,6 +312,28 @@ void MainWindow::setUpPrintPreparation()
     menuBar()->insertMenu(m_ui->viewMenu->menuAction(), edit);
 }
 
+// The 4D frame and the speckle filter: the panel above the threshold; the views follow the voxels it installs.
+void MainWindow::setUpScanPanel()
+{
+    m_voxel_source = new VoxelSource(m_document, this);
+    m_scan_panel = new ScanPanel(m_voxel_source, this);
+    QWidget* anchor = m_ui->thresholdGroup;
+    if (auto* box = qobject_cast<QBoxLayout*>(anchor->parentWidget()->layout()))
+        box->insertWidget(box->indexOf(anchor), m_scan_panel);
+    connect(m_document, &ScanDocument::voxelsChanged, this, [this] {
+        m_ui->histogram->setHistogram(m_document->histogram(), m_document->suggestedThreshold());
+        m_ui->histogram->setThreshold(m_document->threshold());
+        m_nothing_to_print.clear();
+        refreshVoxelInfo();
+        updatePreviewStale();
+        m_remember_timer->start();
+    });
+    connect(m_voxel_source, &VoxelSource::busyChanged, this, &MainWindow::updateBusy);
+    connect(m_voxel_source, &VoxelSource::failed, this, [this](const QString& message) {
+        showMessage(tr("The scan could not be filtered or read again: %1").arg(message));
+    });
+}
+
 void MainWindow::showMessage(const QString& text) { m_message_label->setFullText(text); }
 
 void MainWindow::chooseFile()
@@ -398,6 +423,7 @@ void MainWindow::applyRememberedChoices()
     }
     saveSurfaceSettings();
     m_document->setThreshold(choices->threshold);
+    m_voxel_source->setFilter(choices->speckle_filter);
 }
 
 void MainWindow::rememberChoices()
@@ -408,6 +434,7 @@ void MainWindow::rememberChoices()
     c.connectivity = m_document->connectivity();
     c.smoothing_method = m_document->smoothing().method;
     c.smoothing_iterations = m_document->smoothing().iterations;
+    c.speckle_filter = m_document->speckleFilter();
     rememberScanChoices(m_scan_key, c);
 }
 
@@ -565,6 +592,7 @@ QString MainWindow::exportBlockedReason() const
 {
     if (m_exporter->running()) return tr("An export is running.");
     if (m_load_task->running()) return tr("Wait until the scan is open.");
+    if (m_voxel_source->busy()) return tr("Wait until the scan is filtered.");
     if (!m_document->hasVolume()) return tr("Open a scan first (File → Open).");
     if (!m_nothing_to_print.isEmpty()) return tr("Nothing would print: %1").arg(m_nothing_to_print);
     return {};

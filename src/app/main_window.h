@@ -29,9 +29,11 @@ class MeshView;
 class PrintMaskPreview;
 class PrintPrepPanel;
 class RegionEditor;
+class ScanPanel;
 class SliceView;
 class UserDialogs;
 class VolumeTextures;
+class VoxelSource;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -60,6 +62,8 @@ public:
     PrintMaskPreview* printMaskPreview() const { return m_preview; }
     RegionEditor* regionEditor() const { return m_region_editor; }
     PrintPrepPanel* printPrepPanel() const { return m_prep_panel; }
+    VoxelSource* voxelSource() const { return m_voxel_source; }
+    ScanPanel* scanPanel() const { return m_scan_panel; }
     const VolumeTextures& textures() const { return *m_textures; }
     bool loading() const { return m_load_task->running(); }
 
@@ -81,6 +85,7 @@ private:
     void setUpStatusBar();
     void setUpMenus();
     void setUpPrintPreparation();
+    void setUpScanPanel();
     void fitSidePanel();
     /// The status bar's message (right side; the left shows the voxel under the mouse).
     void showMessage(const QString& text);
@@ -120,6 +125,8 @@ private:
     QProgressBar* m_load_progress = nullptr;
     RegionEditor* m_region_editor = nullptr;
     PrintPrepPanel* m_prep_panel = nullptr;
+    VoxelSource* m_voxel_source = nullptr;  // the 4D frame and speckle filter of the shown voxels
+    ScanPanel* m_scan_panel = nullptr;
     std::optional<Voxel> m_hovered;       // the voxel under the mouse, if any
     QString m_scan_key;                   // scanContentKey() of the loaded scan
     QTimer* m_remember_timer = nullptr;   // coalesces per-scan saves while the slider moves

@@ -43,6 +43,7 @@ PrintMaskPreview::PrintMaskPreview(ScanDocument* document, QObject* parent)
     });
     connect(&m_task, &BackgroundTask::ended, this, &PrintMaskPreview::onEnded);
     connect(document, &ScanDocument::volumeChanged, this, &PrintMaskPreview::schedule);
+    connect(document, &ScanDocument::voxelsChanged, this, &PrintMaskPreview::schedule);
     connect(document, &ScanDocument::thresholdChanged, this, &PrintMaskPreview::schedule);
     connect(document, &ScanDocument::regionChanged, this, &PrintMaskPreview::schedule);
     connect(document, &ScanDocument::optionsChanged, this, [this] {

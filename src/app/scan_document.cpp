@@ -37,6 +37,7 @@ void ScanDocument::setVolume(const QString& path, std::shared_ptr<const fp::Volu
     m_histogram = fp::computeHistogram(*m_volume);
     m_suggested_threshold = fp::suggestThreshold(m_histogram);
     m_threshold = m_suggested_threshold;
+    m_speckle_filter = {};
     for (int a = 0; a < 3; ++a) m_cursor[a] = static_cast<int>(m_volume->dims[a] / 2);
     m_options.crop.reset();
     m_options.scissors.clear();
@@ -49,6 +50,19 @@ void ScanDocument::setVolume(const QString& path, std::shared_ptr<const fp::Volu
     emit regionChanged();
     emit printMaskChanged();
     emit meshChanged();
+}
+
+void ScanDocument::setVoxels(std::shared_ptr<const fp::Volume> voxels, const fp::SpeckleFilter& filter)
+{
+    Q_ASSERT(m_volume && voxels && voxels->dims == m_volume->dims);
+    m_volume = std::move(voxels);
+    ++m_volume_generation;
+    m_speckle_filter = filter;
+    m_histogram = fp::computeHistogram(*m_volume);
+    m_suggested_threshold = fp::suggestThreshold(m_histogram);
+    dropPrintMask();
+    emit voxelsChanged();
+    emit printMaskChanged();
 }
 
 void ScanDocument::setThreshold(int threshold)

@@ -13,6 +13,7 @@
 #include "app/print_size.h"
 #include "core/binary_mask.h"
 #include "core/pipeline.h"
+#include "core/segmentation/speckle_filter.h"
 #include "core/segmentation/threshold.h"
 #include "core/mesh/triangle_mesh.h"
 #include "core/volume.h"
@@ -54,6 +55,9 @@ public:
     const fp::Histogram& histogram() const { return m_histogram; }
     int suggestedThreshold() const { return m_suggested_threshold; }
 
+    /// The speckle filter the shown voxels were made with (None: as read); set by setVoxels().
+    const fp::SpeckleFilter& speckleFilter() const { return m_speckle_filter; }
+
     int threshold() const { return m_threshold; }
     fp::Connectivity connectivity() const { return m_options.connectivity; }
     fp::SmoothingOptions smoothing() const { return m_options.smoothing; }
@@ -91,6 +95,11 @@ public slots:
     /// Replaces the volume: resets the threshold to the suggested one, the cursor to the centre, drops mask and mesh.
     /// Precondition: volume is non-null with every dimension > 0.
     void setVolume(const QString& path, std::shared_ptr<const fp::Volume> volume);
+    /// Replaces the voxels of the open scan with others on the same grid (another 4D frame, a speckle filter):
+    /// keeps the path, threshold, cursor, crop and cuts; recomputes the histogram; drops the print mask; keeps the
+    /// mesh (an export made before is then out of date). Precondition: a volume is loaded and voxels is non-null
+    /// with its dims.
+    void setVoxels(std::shared_ptr<const fp::Volume> voxels, const fp::SpeckleFilter& filter);
     /// Clamped to 0..255.
     void setThreshold(int threshold);
     void setConnectivity(fp::Connectivity connectivity);
@@ -110,6 +119,8 @@ public slots:
 
 signals:
     void volumeChanged();
+    /// setVoxels() replaced the voxels (volumeGeneration() increased); volumeChanged() is not emitted for it.
+    void voxelsChanged();
     void thresholdChanged(int threshold);
     /// Connectivity or smoothing changed.
     void optionsChanged();
@@ -130,6 +141,7 @@ private:
     fp::Histogram m_histogram{};
     int m_suggested_threshold = 128;
     int m_threshold = 128;
+    fp::SpeckleFilter m_speckle_filter;
     fp::PipelineOptions m_options;
     Voxel m_cursor{0, 0, 0};
     quint64 m_region_generation = 0;

@@ -43,6 +43,8 @@ std::optional<ScanChoices> recallScanChoices(const QString& key)
     const int iterations = q.value(QStringLiteral("iterations"), -1).toInt();
     c.smoothing_iterations = iterations >= 0 && iterations <= 1000 ? iterations
                                                                    : fp::defaultSmoothing(c.smoothing_method).iterations;
+    if (const auto filter = fp::parseSpeckleFilter(q.value(QStringLiteral("filter")).toString().toStdString()))
+        c.speckle_filter = *filter;
     return c;
 }
 
@@ -60,6 +62,7 @@ void rememberScanChoices(const QString& key, const ScanChoices& choices)
     q.setValue(QStringLiteral("connectivity"), static_cast<int>(choices.connectivity));
     q.setValue(QStringLiteral("smoothing"), QString::fromLatin1(fp::smoothingMethodName(choices.smoothing_method)));
     q.setValue(QStringLiteral("iterations"), choices.smoothing_iterations);
+    q.setValue(QStringLiteral("filter"), QString::fromStdString(fp::speckleFilterName(choices.speckle_filter)));
 }
 
 }  // namespace fp::app

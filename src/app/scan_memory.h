@@ -1,5 +1,5 @@
 #pragma once
-// The choices made for each scan (threshold, connectivity, smoothing), remembered in QSettings under a key
+// The choices made for each scan (threshold, connectivity, smoothing, speckle filter), remembered in QSettings under a key
 // from the scan's content, so the same scan reopened from another path or a copy gets them back.
 #include <QString>
 
@@ -7,6 +7,7 @@
 
 #include "core/segmentation/connected_components.h"
 #include "core/mesh/smoothing.h"
+#include "core/segmentation/speckle_filter.h"
 #include "core/volume.h"
 
 namespace fp::app {
@@ -16,6 +17,7 @@ struct ScanChoices {
     fp::Connectivity connectivity = fp::Connectivity::Six;
     fp::SmoothingMethod smoothing_method = fp::SmoothingMethod::Laplacian;
     int smoothing_iterations = 40;
+    fp::SpeckleFilter speckle_filter;  ///< None unless one was chosen
 };
 
 /// A hex SHA-256 of the voxels, their dimensions and spacing. Slow for big volumes: call it off the GUI thread.
