@@ -77,10 +77,10 @@ void ScanPanel::buildFrameRows()
     m_average->setToolTip(tr("Averages this many consecutive volumes: less speckle, but blurred where the baby "
                              "moved between them"));
     m_average->setAccessibleName(tr("Volumes averaged"));
-    grid->addWidget(makeBuddyLabel(tr("&Volume"), m_frame, m_frame_rows), 0, 0);
+    grid->addWidget(makeBuddyLabel(tr("Vol&ume"), m_frame, m_frame_rows), 0, 0);
     grid->addWidget(m_frame, 0, 1);
     grid->addWidget(m_frame_count, 0, 2);
-    grid->addWidget(makeBuddyLabel(tr("A&verage"), m_average, m_frame_rows), 1, 0);
+    grid->addWidget(makeBuddyLabel(tr("Avera&ge"), m_average, m_frame_rows), 1, 0);
     grid->addWidget(m_average, 1, 1, 1, 2);
     grid->setColumnStretch(2, 1);
     static_cast<QVBoxLayout*>(layout())->addWidget(m_frame_rows);
@@ -114,9 +114,9 @@ void ScanPanel::buildFilterRow()
     m_sigma->setSuffix(tr(" mm"));
     m_sigma->setToolTip(tr("How far the Gaussian blurs, in millimetres"));
     m_sigma->setAccessibleName(tr("Gaussian filter width σ in millimetres"));
-    grid->addWidget(makeBuddyLabel(tr("Speckle &filter"), m_filter, this), 0, 0);
+    grid->addWidget(makeBuddyLabel(tr("Speckle fil&ter"), m_filter, this), 0, 0);
     grid->addWidget(m_filter, 0, 1);
-    grid->addWidget(m_sigma, 0, 2);
+    grid->addWidget(m_sigma, 1, 1);  // under the kind, so the panel is no wider with it
     grid->setColumnStretch(1, 1);
     static_cast<QVBoxLayout*>(layout())->addLayout(grid);
     connect(m_filter, &QComboBox::currentIndexChanged, this, &ScanPanel::onFilterChosen);

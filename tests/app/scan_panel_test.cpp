@@ -12,6 +12,7 @@
 
 #include "app/main_window.h"
 #include "app/scan_panel.h"
+#include "app/translations.h"
 #include "app/voxel_source.h"
 #include "app_test_support.h"
 #include "core/io/volume_reader.h"
@@ -109,6 +110,34 @@ private slots:
         QVERIFY(openAndWait(w, samplePath()));  // one volume: no frame control
         QVERIFY(!panel.frameRows()->isVisible());
         QVERIFY(!panel.notesLabel()->isVisible());
+    }
+
+    // The frame rows and the σ box (the panel at its fullest) fit a small laptop's window, in English and German.
+    void theFullPanelFitsInEnglishAndGerman()
+    {
+        for (const QLocale& locale : {QLocale(QLocale::English), QLocale(QLocale::German, QLocale::Germany)}) {
+            QLocale::setDefault(locale);
+            QVERIFY(installTranslations(locale) || locale.language() == QLocale::English);
+            TestWindow t;
+            MainWindow& w = *t.window;
+            QTemporaryDir dir;
+            QVERIFY(openAndWait(w, writeFourD(dir.path())));
+            ScanPanel& panel = *w.scanPanel();
+            panel.filterCombo()->setCurrentIndex(panel.filterCombo()->findData(static_cast<int>(fp::SpeckleFilterKind::Gaussian)));
+            QVERIFY(waitUntilIdle(*w.voxelSource()));
+            QVERIFY(panel.sigmaSpin()->isVisible() && panel.frameRows()->isVisible());
+            for (const QSize size : {QSize(1024, 700), QSize(1366, 768)}) {
+                w.resize(size);
+                QTest::qWait(150);
+                const QString where = QStringLiteral("%1 at %2×%3").arg(locale.name()).arg(size.width()).arg(size.height());
+                if (const QString folder = qEnvironmentVariable("FETALPRINT_TEST_SCREENSHOTS"); !folder.isEmpty())
+                    w.grab().save(folder + QStringLiteral("/scan-panel-%1-%2.png").arg(locale.name()).arg(size.width()));
+                const QStringList problems = layoutProblems(w);
+                QVERIFY2(problems.isEmpty(), qPrintable(where + QStringLiteral(":\n") + problems.join(u'\n')));
+            }
+        }
+        QLocale::setDefault(QLocale(QLocale::English));
+        installTranslations(QLocale(QLocale::English));
     }
 
     void aDicomFoldersReaderNotesAreShown()

@@ -413,6 +413,10 @@
       <translation>&amp;Wiederholen</translation>
     </message>
     <message>
+      <source>The scan could not be filtered or read again: %1</source>
+      <translation>Der Scan konnte nicht gefiltert oder neu gelesen werden: %1</translation>
+    </message>
+    <message>
       <source>Volumes (%1);;All files (*)</source>
       <translation>Volumen (%1);;Alle Dateien (*)</translation>
     </message>
@@ -515,6 +519,10 @@
     <message>
       <source>Wait until the scan is open.</source>
       <translation>Warten, bis der Scan geöffnet ist.</translation>
+    </message>
+    <message>
+      <source>Wait until the scan is filtered.</source>
+      <translation>Warten Sie, bis der Scan gefiltert ist.</translation>
     </message>
     <message>
       <source>Open a scan first (File → Open).</source>
@@ -881,6 +889,125 @@ Dieser Computer bietet OpenGL %1.%2%3 (%4). Bitte den Grafiktreiber aktualisiere
     </message>
   </context>
   <context>
+    <name>fp::app::ScanPanel</name>
+    <message>
+      <source>Scan</source>
+      <translation>Scan</translation>
+    </message>
+    <message>
+      <source>Filtering %p%</source>
+      <translation>Filtern %p%</translation>
+    </message>
+    <message>
+      <source>Reading %p%</source>
+      <translation>Lesen %p%</translation>
+    </message>
+    <message>
+      <source>This file holds a 4D scan: several volumes, one after another in time. Choose the one where the face is clearest.</source>
+      <translation>Diese Datei enthält einen 4D-Scan: mehrere Volumen, zeitlich nacheinander. Wählen Sie das, in dem das Gesicht am klarsten ist.</translation>
+    </message>
+    <message>
+      <source>Volume shown of the 4D scan</source>
+      <translation>Angezeigtes Volumen des 4D-Scans</translation>
+    </message>
+    <message>
+      <source>off</source>
+      <translation>aus</translation>
+    </message>
+    <message>
+      <source> volumes</source>
+      <translation> Volumen</translation>
+    </message>
+    <message>
+      <source>Averages this many consecutive volumes: less speckle, but blurred where the baby moved between them</source>
+      <translation>Mittelt so viele aufeinanderfolgende Volumen: weniger Speckle, aber unscharf, wo sich das Baby dazwischen bewegt hat</translation>
+    </message>
+    <message>
+      <source>Volumes averaged</source>
+      <translation>Gemittelte Volumen</translation>
+    </message>
+    <message>
+      <source>Vol&amp;ume</source>
+      <translation>V&amp;olumen</translation>
+    </message>
+    <message>
+      <source>Avera&amp;ge</source>
+      <translation>&amp;Mitteln</translation>
+    </message>
+    <message>
+      <source>Off</source>
+      <translation>Aus</translation>
+    </message>
+    <message>
+      <source>Median 3×3×3</source>
+      <translation>Median 3×3×3</translation>
+    </message>
+    <message>
+      <source>Median 5×5×5</source>
+      <translation>Median 5×5×5</translation>
+    </message>
+    <message>
+      <source>Gaussian</source>
+      <translation>Gauß</translation>
+    </message>
+    <message>
+      <source>Smooths the speckle of the ultrasound before the threshold. Median keeps edges sharp (5×5×5 is stronger); Gaussian blurs by σ millimetres.</source>
+      <translation>Glättet das Speckle des Ultraschalls vor dem Schwellenwert. Median erhält scharfe Kanten (5×5×5 wirkt stärker); Gauß zeichnet um σ Millimeter weich.</translation>
+    </message>
+    <message>
+      <source>Speckle filter</source>
+      <translation>Speckle-Filter</translation>
+    </message>
+    <message>
+      <source> mm</source>
+      <translation> mm</translation>
+    </message>
+    <message>
+      <source>How far the Gaussian blurs, in millimetres</source>
+      <translation>Wie weit der Gauß-Filter weichzeichnet, in Millimetern</translation>
+    </message>
+    <message>
+      <source>Gaussian filter width σ in millimetres</source>
+      <translation>Breite σ des Gauß-Filters in Millimetern</translation>
+    </message>
+    <message>
+      <source>Speckle fil&amp;ter</source>
+      <translation>Speckle-Fil&amp;ter</translation>
+    </message>
+    <message>
+      <source>Progress of reading or filtering the scan</source>
+      <translation>Fortschritt beim Lesen oder Filtern des Scans</translation>
+    </message>
+    <message>
+      <source>Cancel</source>
+      <translation>Abbrechen</translation>
+    </message>
+    <message>
+      <source>Stop; the scan stays as it is shown</source>
+      <translation>Anhalten; der Scan bleibt, wie er angezeigt wird</translation>
+    </message>
+    <message>
+      <source>to %1 of %2</source>
+      <translation>bis %1 von %2</translation>
+    </message>
+    <message>
+      <source>of %1</source>
+      <translation>von %1</translation>
+    </message>
+    <message>
+      <source>(%1 more when you point here)</source>
+      <translation>(%1 weitere, wenn Sie hierauf zeigen)</translation>
+    </message>
+    <message>
+      <source>What the reader chose and found:</source>
+      <translation>Was beim Lesen gewählt und gefunden wurde:</translation>
+    </message>
+    <message>
+      <source>Reader notes</source>
+      <translation>Hinweise zum Lesen</translation>
+    </message>
+  </context>
+  <context>
     <name>fp::app::SliceView</name>
     <message>
       <source>This slice is outside the crop box</source>
@@ -1073,6 +1200,13 @@ Datei → Scan öffnen oder eine Scandatei auf dieses Fenster ziehen</translatio
     <message>
       <source>You cannot save in the folder %1 (it is read-only).</source>
       <translation>Im Ordner %1 kann nicht gespeichert werden (er ist schreibgeschützt).</translation>
+    </message>
+  </context>
+  <context>
+    <name>fp::app::VoxelSource</name>
+    <message>
+      <source>That volume has another size than the one shown, so it cannot replace it.</source>
+      <translation>Dieses Volumen hat eine andere Größe als das angezeigte und kann es daher nicht ersetzen.</translation>
     </message>
   </context>
 </TS>
