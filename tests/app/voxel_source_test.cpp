@@ -11,6 +11,8 @@
 #include "app/export_controller.h"
 #include "app/main_window.h"
 #include "app/scan_panel.h"
+#include "app/slice_view.h"
+#include "app/volume_textures.h"
 #include "app/voxel_source.h"
 #include "app_test_support.h"
 #include "core/pipeline.h"
@@ -84,6 +86,9 @@ private slots:
         MainWindow& w = *m_window->window;
         QVERIFY(waitForPrintMask(w));
         const fp::BinaryMask unfiltered_mask = *w.document()->printMask();
+        SliceView& view = *w.sliceView(SliceAxis::Axial);
+        view.grabFramebuffer();  // the voxels as read are on the GPU
+        const int uploads = w.textures().volumeUploads();
         choose(*w.scanPanel(), fp::SpeckleFilterKind::Median5);
         QVERIFY(waitUntilIdle(*w.voxelSource()));
         QVERIFY(waitForPrintMask(w));
@@ -92,6 +97,28 @@ private slots:
         const fp::SegmentationResult expected = fp::segmentPrintMask(filtered, options);
         QVERIFY(w.document()->printMask()->data == expected.mask.data);
         QVERIFY(w.document()->printMask()->data != unfiltered_mask.data);
+        // The slices draw the filtered voxels' "will print" tint: on an axial slice where the masks differ, a voxel
+        // only the filtered mask prints is amber, one only the unfiltered mask printed is not.
+        const fp::BinaryMask& mask = *w.document()->printMask();
+        std::optional<Voxel> gained, lost;
+        for (int z = 0; z < w.document()->sliceCount(SliceAxis::Axial) && !(gained && lost); ++z) {
+            w.document()->setCursor({1, 1, z});  // the crosshair in a corner, out of the way
+            if (!gained)
+                gained = findVoxelOnSlice(w, SliceAxis::Axial, 0, [&](const Voxel& v) {
+                    return mask.at(v[0], v[1], v[2]) && !unfiltered_mask.at(v[0], v[1], v[2]);
+                });
+            if (!lost)
+                lost = findVoxelOnSlice(w, SliceAxis::Axial, 0, [&](const Voxel& v) {
+                    return !mask.at(v[0], v[1], v[2]) && unfiltered_mask.at(v[0], v[1], v[2]);
+                });
+        }
+        QVERIFY(gained || lost);
+        for (const auto& [voxel, amber] : {std::pair{gained, true}, std::pair{lost, false}}) {
+            if (!voxel) continue;
+            w.document()->setCursor({1, 1, (*voxel)[2]});
+            QCOMPARE(looksAmber(pixelAt(view.grabFramebuffer(), view, *voxel)), amber);
+        }
+        QCOMPARE(w.textures().volumeUploads(), uploads + 1);
 
         QSignalSpy finished(w.exporter(), &ExportController::finished);
         QTemporaryDir out;
