@@ -326,6 +326,7 @@ void MainWindow::setUpScanPanel()
         m_nothing_to_print.clear();
         refreshVoxelInfo();
         updatePreviewStale();
+        showMessage(m_scan_panel->shownText());
         m_remember_timer->start();
     });
     connect(m_voxel_source, &VoxelSource::busyChanged, this, &MainWindow::updateBusy);

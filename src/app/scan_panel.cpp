@@ -5,6 +5,7 @@
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalBlocker>
@@ -175,6 +176,24 @@ void ScanPanel::syncFromSource()
     if (busy && m_busy_row->isHidden()) m_progress->setValue(0);
     m_busy_row->setVisible(busy);
     showNotes();
+}
+
+QString ScanPanel::shownText() const
+{
+    const fp::SpeckleFilter filter = m_source->shownFilter();
+    QString name;
+    switch (filter.kind) {
+    case fp::SpeckleFilterKind::None: name = tr("off (the scan as read)"); break;
+    case fp::SpeckleFilterKind::Median3: name = tr("median 3×3×3"); break;
+    case fp::SpeckleFilterKind::Median5: name = tr("median 5×5×5"); break;
+    case fp::SpeckleFilterKind::Gaussian: name = tr("Gaussian, σ %1 mm").arg(QLocale().toString(filter.sigma_mm, 'f', 1)); break;
+    }
+    const fp::FrameSelection& frames = m_source->shownFrames();
+    if (frames.count <= 1) return tr("Speckle filter: %1").arg(name);
+    if (frames.averaged > 1)
+        return tr("Volumes %1 to %2 of %3 averaged; speckle filter: %4")
+            .arg(frames.first + 1).arg(frames.first + frames.averaged).arg(frames.count).arg(name);
+    return tr("Volume %1 of %2; speckle filter: %3").arg(frames.first + 1).arg(frames.count).arg(name);
 }
 
 void ScanPanel::showNotes()

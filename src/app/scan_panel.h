@@ -28,6 +28,8 @@ public:
     QDoubleSpinBox* sigmaSpin() const { return m_sigma; }
     QPushButton* cancelButton() const { return m_cancel; }
     QLabel* notesLabel() const { return m_notes; }
+    /// What the document shows, for the status bar: "Volume 3 of 12, median 3×3×3 filter", "Speckle filter off".
+    QString shownText() const;
     /// The frame rows (hidden for files with one volume).
     QWidget* frameRows() const { return m_frame_rows; }
 

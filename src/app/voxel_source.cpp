@@ -58,6 +58,8 @@ const std::vector<std::string>& VoxelSource::readerNotes() const
     return m_original ? m_original->notes : kNone;
 }
 
+fp::SpeckleFilter VoxelSource::shownFilter() const { return m_document->speckleFilter(); }
+
 bool VoxelSource::busy() const { return m_task->running(); }
 
 void VoxelSource::onScanOpened()

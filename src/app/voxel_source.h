@@ -34,6 +34,9 @@ public:
     int64_t averagedFrames() const { return m_want_frames.averaged; }
     /// The filter asked for (the shown one once the work ends; ScanDocument::speckleFilter() is the shown one).
     const fp::SpeckleFilter& filter() const { return m_want_filter; }
+    /// The frames and the filter of the voxels the document shows.
+    const fp::FrameSelection& shownFrames() const { return m_frames; }
+    fp::SpeckleFilter shownFilter() const;
     /// The voxels as read, before the filter; null before a scan is open.
     std::shared_ptr<const fp::Volume> original() const { return m_original; }
     /// The file's reader notes (DICOM series chosen, others in the folder, …), one line each.

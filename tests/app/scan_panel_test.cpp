@@ -10,6 +10,7 @@
 
 #include <filesystem>
 
+#include "app/elided_label.h"
 #include "app/main_window.h"
 #include "app/scan_panel.h"
 #include "app/translations.h"
@@ -85,6 +86,8 @@ private slots:
         QCOMPARE(w.document()->volume()->frames.first, 3);
         QVERIFY(w.document()->volume()->voxels == readFrames(path, 3).voxels);
         QCOMPARE(w.document()->threshold(), threshold);  // another moment of the same scan: the choices stay
+        QCOMPARE(w.findChild<ElidedLabel*>(QStringLiteral("messageLabel"))->fullText(),
+                 QStringLiteral("Volume 4 of 5; speckle filter: off (the scan as read)"));
         QVERIFY(waitForPrintMask(w));
 
         panel.averageSpin()->setValue(2);  // frames 3 and 4

@@ -995,6 +995,34 @@ Dieser Computer bietet OpenGL %1.%2%3 (%4). Bitte den Grafiktreiber aktualisiere
       <translation>von %1</translation>
     </message>
     <message>
+      <source>off (the scan as read)</source>
+      <translation>aus (der Scan, wie gelesen)</translation>
+    </message>
+    <message>
+      <source>median 3×3×3</source>
+      <translation>Median 3×3×3</translation>
+    </message>
+    <message>
+      <source>median 5×5×5</source>
+      <translation>Median 5×5×5</translation>
+    </message>
+    <message>
+      <source>Gaussian, σ %1 mm</source>
+      <translation>Gauß, σ %1 mm</translation>
+    </message>
+    <message>
+      <source>Speckle filter: %1</source>
+      <translation>Speckle-Filter: %1</translation>
+    </message>
+    <message>
+      <source>Volumes %1 to %2 of %3 averaged; speckle filter: %4</source>
+      <translation>Volumen %1 bis %2 von %3 gemittelt; Speckle-Filter: %4</translation>
+    </message>
+    <message>
+      <source>Volume %1 of %2; speckle filter: %3</source>
+      <translation>Volumen %1 von %2; Speckle-Filter: %3</translation>
+    </message>
+    <message>
       <source>(%1 more when you point here)</source>
       <translation>(%1 weitere, wenn Sie hierauf zeigen)</translation>
     </message>
