@@ -593,7 +593,7 @@ QString MainWindow::exportBlockedReason() const
 {
     if (m_exporter->running()) return tr("An export is running.");
     if (m_load_task->running()) return tr("Wait until the scan is open.");
-    if (m_voxel_source->busy()) return tr("Wait until the scan is filtered.");
+    if (m_voxel_source->busy()) return tr("Wait until the scan is updated.");
     if (!m_document->hasVolume()) return tr("Open a scan first (File → Open).");
     if (!m_nothing_to_print.isEmpty()) return tr("Nothing would print: %1").arg(m_nothing_to_print);
     return {};

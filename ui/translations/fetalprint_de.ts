@@ -521,8 +521,8 @@
       <translation>Warten, bis der Scan geöffnet ist.</translation>
     </message>
     <message>
-      <source>Wait until the scan is filtered.</source>
-      <translation>Warten Sie, bis der Scan gefiltert ist.</translation>
+      <source>Wait until the scan is updated.</source>
+      <translation>Warten Sie, bis der Scan aktualisiert ist.</translation>
     </message>
     <message>
       <source>Open a scan first (File → Open).</source>
