@@ -153,6 +153,7 @@ void ScanPanel::onFilterChosen()
 
 void ScanPanel::syncFromSource()
 {
+    setEnabled(m_source->original() != nullptr);  // nothing to filter before a scan is open
     const int64_t count = m_source->frameCount();
     m_frame_rows->setVisible(count > 1);
     {

@@ -67,10 +67,12 @@ private slots:
     {
         TestWindow t;
         MainWindow& w = *t.window;
+        QVERIFY(!w.scanPanel()->isEnabled());  // no scan yet
         QTemporaryDir dir;
         const QString path = writeFourD(dir.path());
         QVERIFY(openAndWait(w, path));
         ScanPanel& panel = *w.scanPanel();
+        QVERIFY(panel.isEnabled());
         QVERIFY(panel.frameRows()->isVisible());
         QCOMPARE(panel.frameSpin()->value(), 1);
         QCOMPARE(panel.frameSpin()->maximum(), kFrameCount);
