@@ -8,6 +8,9 @@ find_program(FETALPRINT_LRELEASE NAMES lrelease lrelease-qt6 HINTS ${QT6_INSTALL
 add_library(fetalprint_app_lib STATIC
   app_settings.cpp
   background_task.cpp
+  base_cut.cpp
+  base_cut_overlay.cpp
+  base_cut_panel.cpp
   elided_label.cpp
   export_controller.cpp
   export_naming.cpp

@@ -12,6 +12,7 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include "app/base_cut_panel.h"
 #include "app/print_size.h"
 #include "app/region_editor.h"
 #include "app/scan_document.h"
@@ -41,6 +42,8 @@ PrintPrepPanel::PrintPrepPanel(RegionEditor* editor, QWidget* parent)
     buildCropRows();
     buildScissorsRows();
     buildSizeRows();
+    m_base_cut = new BaseCutPanel(m_editor, this);
+    layout->addWidget(m_base_cut);
     connect(m_document, &ScanDocument::volumeChanged, this, &PrintPrepPanel::syncFromDocument);
     connect(m_document, &ScanDocument::regionChanged, this, &PrintPrepPanel::syncFromDocument);
     connect(m_editor, &RegionEditor::toolChanged, this, &PrintPrepPanel::syncFromDocument);

@@ -3,7 +3,7 @@
 // slice views), Reset, and the scissors tool: on/off, whether a cut removes the inside or keeps only the
 // inside, how many cuts there are, Clear. Every change goes through the RegionEditor, so it can be undone.
 // Below them the print size (scan size, longest side in mm, or percent) with the printed dimensions of what
-// will print, updated whenever the print mask is.
+// will print, updated whenever the print mask is; then the flat base (BaseCutPanel).
 #include <QGroupBox>
 
 #include <array>
@@ -17,6 +17,7 @@ class QSpinBox;
 
 namespace fp::app {
 
+class BaseCutPanel;
 class RegionEditor;
 class ScanDocument;
 
@@ -29,6 +30,7 @@ public:
     QSpinBox* firstSpin(int axis) const { return m_first[static_cast<size_t>(axis)]; }
     QSpinBox* lastSpin(int axis) const { return m_last[static_cast<size_t>(axis)]; }
     QPushButton* scissorsButton() const { return m_scissors; }
+    BaseCutPanel* baseCutPanel() const { return m_base_cut; }
 
 private:
     void buildCropRows();
@@ -54,6 +56,7 @@ private:
     QComboBox* m_size_mode = nullptr;
     QDoubleSpinBox* m_size_value = nullptr;
     QLabel* m_printed_size = nullptr;
+    BaseCutPanel* m_base_cut = nullptr;
 };
 
 }  // namespace fp::app

@@ -2,6 +2,8 @@
 
 #include <QUndoCommand>
 
+#include <algorithm>
+
 #include "app/scan_document.h"
 #include "core/error.h"
 
@@ -31,6 +33,7 @@ private:
     {
         m_document->setCrop(region.crop);
         m_document->setScissors(region.scissors);
+        m_document->setBaseCut(region.base_cut);
     }
 
     ScanDocument* m_document;
@@ -63,7 +66,10 @@ void RegionEditor::setRemoveInside(bool remove_inside)
     emit removeInsideChanged(m_remove_inside);
 }
 
-RegionEditor::Region RegionEditor::region() const { return {m_document->crop(), m_document->scissors()}; }
+RegionEditor::Region RegionEditor::region() const
+{
+    return {m_document->crop(), m_document->scissors(), m_document->baseCut()};
+}
 
 fp::CropBox RegionEditor::currentCrop() const
 {
@@ -75,7 +81,7 @@ void RegionEditor::push(const QString& text, Region after, int merge_key)
 {
     Region before = region();
     if (m_drag_start) before = *std::exchange(m_drag_start, std::nullopt);
-    if (before.crop == after.crop && before.scissors == after.scissors) return;
+    if (before.crop == after.crop && before.scissors == after.scissors && before.base_cut == after.base_cut) return;
     m_stack.push(new Command(m_document, text, std::move(before), std::move(after), merge_key));
 }
 
@@ -128,6 +134,18 @@ void RegionEditor::clearCuts()
     Region after = region();
     after.scissors.clear();
     push(tr("Clear scissors cuts"), std::move(after));
+}
+
+void RegionEditor::setBaseCut(const std::optional<BaseCut>& cut, int merge_key)
+{
+    if (!m_document->hasVolume()) return;
+    Region after = region();
+    after.base_cut = cut;
+    if (after.base_cut) {  // as the document will store it
+        after.base_cut->depth_mm =
+            std::clamp(after.base_cut->depth_mm, 0.0, baseCutMaxDepthMm(after.base_cut->axis, *m_document->volume()));
+    }
+    push(!cut ? tr("No flat base") : merge_key >= 0 ? tr("Move flat base") : tr("Flat base"), std::move(after), merge_key);
 }
 
 }  // namespace fp::app

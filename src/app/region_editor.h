@@ -1,6 +1,6 @@
 #pragma once
 // The undoable edits of the print region: the crop box (dragged in a slice view or typed in the print
-// preparation panel) and the scissors cuts (drawn in a slice view). Each edit is one step on a QUndoStack
+// preparation panel), the scissors cuts (drawn in a slice view) and the flat base (chosen in the panel). Each edit is one step on a QUndoStack
 // (Edit → Undo / Redo); a face drag is one step however far it moves, and repeated steps of one spin box merge.
 // Also holds which tool the slice views' left button uses. The stack is cleared when a new scan is loaded.
 #include <QObject>
@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "app/base_cut.h"
 #include "core/segmentation/crop_mask.h"
 
 namespace fp::app {
@@ -48,6 +49,8 @@ public:
     bool addCut(const fp::ScissorsCut& cut);
     /// Removes every cut (one undo step).
     void clearCuts();
+    /// Sets or removes the flat base (one undo step; steps with the same merge_key >= 0 in a row merge).
+    void setBaseCut(const std::optional<BaseCut>& cut, int merge_key = -1);
 
 signals:
     void toolChanged(fp::app::RegionEditor::Tool tool);
@@ -57,6 +60,7 @@ private:
     struct Region {
         std::optional<fp::CropBox> crop;
         std::vector<fp::ScissorsCut> scissors;
+        std::optional<BaseCut> base_cut;
     };
     class Command;
     Region region() const;

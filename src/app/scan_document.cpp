@@ -10,6 +10,7 @@ fp::PipelineOptions ScanDocument::pipelineOptions() const
 {
     fp::PipelineOptions options = m_options;
     options.threshold = m_threshold;
+    if (m_base_cut && m_volume) options.cut_plane = cutPlaneFor(*m_base_cut, *m_volume);
     // The print size as the pipeline takes it: the longest side in mm (a percentage of the model's own longest
     // side, from the print mask, once that is known).
     if (m_print_size.mode == PrintSize::Mode::LongestSideMm) {
@@ -41,12 +42,14 @@ void ScanDocument::setVolume(const QString& path, std::shared_ptr<const fp::Volu
     m_options.crop.reset();
     m_options.scissors.clear();
     ++m_region_generation;
+    m_base_cut.reset();
     dropPrintMask();
     m_mesh.reset();
     emit volumeChanged();
     emit thresholdChanged(m_threshold);
     emit cursorChanged(m_cursor);
     emit regionChanged();
+    emit baseCutChanged();
     emit printMaskChanged();
     emit meshChanged();
 }
@@ -135,6 +138,18 @@ void ScanDocument::setPrintSize(const PrintSize& size)
     if (size == m_print_size) return;
     m_print_size = size;
     emit printSizeChanged();
+}
+
+void ScanDocument::setBaseCut(std::optional<BaseCut> cut)
+{
+    if (!m_volume) return;
+    if (cut) {
+        cut->axis = std::clamp(cut->axis, 0, 2);
+        cut->depth_mm = std::clamp(cut->depth_mm, 0.0, baseCutMaxDepthMm(cut->axis, *m_volume));
+    }
+    if (cut == m_base_cut) return;
+    m_base_cut = cut;
+    emit baseCutChanged();
 }
 
 std::shared_ptr<const fp::BinaryMask> ScanDocument::printMask() const

@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "app/base_cut.h"
 #include "app/print_size.h"
 #include "core/binary_mask.h"
 #include "core/pipeline.h"
@@ -70,6 +71,8 @@ public:
 
     /// The size the model prints at (kept when another scan is opened).
     const PrintSize& printSize() const { return m_print_size; }
+    /// The flat base (pipelineOptions().cut_plane follows it); empty: no cut. Dropped when another scan is opened.
+    const std::optional<BaseCut>& baseCut() const { return m_base_cut; }
 
     /// The voxel the three views meet at; each view shows the slice through it.
     Voxel cursor() const { return m_cursor; }
@@ -103,6 +106,8 @@ public slots:
     /// Precondition: every cut passes fp::validateScissorsCut(). Ignored without a volume.
     void setScissors(std::vector<fp::ScissorsCut> scissors);
     void setPrintSize(const PrintSize& size);
+    /// The depth is clamped into the volume. Ignored without a volume.
+    void setBaseCut(std::optional<BaseCut> cut);
     /// Installs the segmentation computed for summary's inputs; ignored if the volume or any option that changes
     /// the mask has changed since.
     void setPrintMask(std::shared_ptr<const fp::SegmentationResult> segmentation, const PrintMaskSummary& summary);
@@ -117,6 +122,7 @@ signals:
     /// The crop box or the scissors cuts changed (the print mask is dropped and recomputed).
     void regionChanged();
     void printSizeChanged();
+    void baseCutChanged();
     /// The print mask was installed or dropped (printMask() may now be null).
     void printMaskChanged();
     void meshChanged();
@@ -134,6 +140,7 @@ private:
     Voxel m_cursor{0, 0, 0};
     quint64 m_region_generation = 0;
     PrintSize m_print_size;
+    std::optional<BaseCut> m_base_cut;
     std::shared_ptr<const fp::SegmentationResult> m_print_segmentation;
     quint64 m_print_mask_generation = 0;
     PrintMaskSummary m_print_mask_summary;

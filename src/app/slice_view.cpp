@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/base_cut_overlay.h"
 #include "app/placeholder_label.h"
 #include "app/region_editor.h"
 #include "app/volume_textures.h"
@@ -57,6 +58,7 @@ void SliceView::setDocument(ScanDocument* document, std::shared_ptr<VolumeTextur
     connect(document, &ScanDocument::thresholdChanged, this, repaint);
     connect(document, &ScanDocument::cursorChanged, this, repaint);
     connect(document, &ScanDocument::printMaskChanged, this, repaint);
+    connect(document, &ScanDocument::baseCutChanged, this, repaint);
 }
 
 void SliceView::setRegionEditor(RegionEditor* editor)
@@ -162,6 +164,7 @@ void SliceView::paintGL()
     drawSlice();
     QPainter painter(this);
     m_region_tool.paint(painter);
+    if (const auto& cut = m_document->baseCut()) paintBaseCut(painter, sliceGeometry(), *cut, m_document->slice(m_axis));
 }
 
 void SliceView::drawSlice()
