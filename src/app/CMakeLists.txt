@@ -20,8 +20,11 @@ add_library(fetalprint_app_lib STATIC
   main_window.cpp
   mesh_view.cpp
   placeholder_label.cpp
+  print_check.cpp
+  print_check_panel.cpp
   print_mask_preview.cpp
   print_prep_panel.cpp
+  print_report_text.cpp
   print_size.cpp
   region_editor.cpp
   scan_document.cpp

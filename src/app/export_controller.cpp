@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "app/export_naming.h"
+#include "app/print_check.h"
+#include "app/print_report_text.h"
 #include "app/scan_document.h"
 #include "core/error.h"
 
@@ -20,7 +22,9 @@ struct ExportController::Job {
     QString volume_path;
     QString folder;
     QString explicit_path;
+    QString extension;
     fp::SurfaceExtractor extractor;
+    std::shared_ptr<const CheckedPrint> checked;  // a current "Check print": written as it is
     // Outputs.
     ExportOutcome outcome;
     fp::TriangleMesh mesh;  // until written
@@ -30,11 +34,14 @@ struct ExportController::Job {
 
 namespace {
 
-// Writes and verifies the STL, adding the write and verify stages to the outcome.
+// Writes and verifies the STL or 3MF (by the path's extension), adding the write and verify stages to the outcome.
 void writeChecked(const fp::Progress& progress, const QString& path, const fp::TriangleMesh& mesh,
                   const std::string& description, ExportOutcome& outcome)
 {
-    fp::ExportReport report = fp::exportPrintableStl(path.toStdString(), mesh, description, progress);
+    fp::ExportReport report =
+        exportFormatOf(path) == ExportFormat::Threemf
+            ? fp::exportPrintable3mf(path.toStdString(), mesh, QFileInfo(path).completeBaseName().toStdString(), progress)
+            : fp::exportPrintableStl(path.toStdString(), mesh, description, progress);
     outcome.check = report.check;
     outcome.timings.insert(outcome.timings.end(), report.timings.begin(), report.timings.end());
 }
@@ -61,17 +68,19 @@ QString ExportOutcome::describe() const
         extractor_text += QStringLiteral(" (%1)").arg(QString::fromStdString(surface.renderer));
     if (!surface.fallback_reason.empty())
         extractor_text += QObject::tr(" — the GPU extractor failed: %1").arg(QString::fromStdString(surface.fallback_reason));
+    const QString summary = (printSummaryLines(print) + thinPartLines(print, 10)).join(u'\n');
     return QObject::tr("Saved %1\n\n"
                        "%2 triangles; print size %3\n"
                        "Mesh check: %4\n"
                        "Surface extracted by: %5\n"
                        "Stage times:\n%6")
-        .arg(QDir::toNativeSeparators(path))
-        .arg(locale.toString(static_cast<qlonglong>(check.triangle_count)))
-        .arg(printSize())
-        .arg(QString::fromStdString(check.summary()))
-        .arg(extractor_text)
-        .arg(QString::fromStdString(fp::stageTable(timings)));
+               .arg(QDir::toNativeSeparators(path))
+               .arg(locale.toString(static_cast<qlonglong>(check.triangle_count)))
+               .arg(printSize())
+               .arg(QString::fromStdString(check.summary()))
+               .arg(extractor_text)
+               .arg(QString::fromStdString(fp::stageTable(timings))) +
+           QObject::tr("\nPrint summary:\n%1").arg(summary);
 }
 
 QString ExportOutcome::panelText() const
@@ -119,7 +128,7 @@ ExportController::ExportController(ScanDocument* document, QObject* parent)
 
 QString ExportController::nextPath() const
 {
-    return uniqueExportPath(m_folder, exportFileBase(m_document->path()));
+    return uniqueExportPath(m_folder, exportFileBase(m_document->path()), exportExtension(m_format));
 }
 
 void ExportController::start(const QString& explicit_path)
@@ -133,24 +142,36 @@ void ExportController::start(const QString& explicit_path)
     job->volume_path = m_document->path();
     job->folder = m_folder;
     job->explicit_path = explicit_path;
-    job->extractor = m_extractors.make();
+    job->extension = exportExtension(m_format);
+    job->checked = m_check ? m_check->currentResult() : nullptr;
+    if (!job->checked) job->extractor = m_extractors.make();
     m_job = job;
     m_task.start([job](const fp::Progress& progress) {
-        fp::PrintMesh print =
-            job->segmentation
-                ? fp::meshPrintMask(*job->volume, *job->segmentation, job->options, progress, job->extractor)
-                : fp::buildPrintMesh(*job->volume, job->options, progress, job->extractor);
+        fp::PrintMesh print;
+        if (job->checked) {
+            print = job->checked->print;  // a copy: the check keeps its own for the next export
+            job->checked.reset();
+            job->segmentation.reset();
+            job->outcome.reused_check = true;
+        } else {
+            print = job->segmentation
+                        ? fp::meshPrintMask(*job->volume, *job->segmentation, job->options, progress, job->extractor)
+                        : fp::buildPrintMesh(*job->volume, job->options, progress, job->extractor);
+            findScanSizeThinParts(print, progress);
+        }
         job->outcome.reused_preview_mask = job->segmentation != nullptr;
         job->segmentation.reset();  // the document keeps its own; the worker lets go of the voxels
         job->outcome.volume_path = job->volume_path;
         job->outcome.segmentation = std::move(print.segmentation);
         job->outcome.surface = print.surface;
         job->outcome.timings = std::move(print.timings);
+        job->outcome.print = std::move(print.print);
+        job->outcome.options = job->options;
         job->mesh = std::move(print.mesh);
         job->built = true;
         // Named only now, just before writing, so a file that appeared meanwhile is not replaced.
         job->outcome.path = job->explicit_path.isEmpty()
-                                ? uniqueExportPath(job->folder, exportFileBase(job->volume_path))
+                                ? uniqueExportPath(job->folder, exportFileBase(job->volume_path), job->extension)
                                 : job->explicit_path;
         try {
             writeChecked(progress, job->outcome.path, job->mesh, stlDescription(*job), job->outcome);

@@ -1,6 +1,7 @@
 #pragma once
-// The export: fp::buildPrintMesh then fp::exportPrintableStl on a worker thread, with per-stage progress and
-// Cancel. The STL goes into folder() under a name from the volume that is not taken yet (scan.stl, scan-2.stl);
+// The export: fp::buildPrintMesh then fp::exportPrintableStl (or fp::exportPrintable3mf) on a worker thread, with
+// per-stage progress and Cancel; the mesh of a current "Check print" is written without building it again.
+// The file goes into folder() under a name from the volume that is not taken yet (scan.stl, scan-2.stl);
 // a cancelled export leaves no file. When writing fails (folder not writable, disk full) the mesh is kept so
 // the front end can offer Save As and write it elsewhere without recomputing.
 #include <QObject>
@@ -10,11 +11,13 @@
 #include <vector>
 
 #include "app/background_task.h"
+#include "app/export_naming.h"
 #include "app/surface_extractor_factory.h"
 #include "core/pipeline.h"
 
 namespace fp::app {
 
+class PrintCheck;
 class ScanDocument;
 
 struct ExportOutcome {
@@ -26,6 +29,9 @@ struct ExportOutcome {
     fp::MeshCheck check;          ///< of the file as a slicer reads it
     fp::SurfaceReport surface;    ///< what extracted the surface
     fp::StageTimings timings;     ///< every stage this export ran, write and verify included
+    fp::PrintReport print;        ///< base, frame, support, thin parts, summary of the mesh written
+    fp::PipelineOptions options;  ///< what it was made with
+    bool reused_check = false;    ///< the mesh of "Check print" was written; no mesh stage ran
 
     /// Several lines for the result message: path, triangles, print size, mesh check, extractor, stage times.
     QString describe() const;
@@ -49,6 +55,11 @@ public:
     void setFolder(const QString& folder) { m_folder = folder; }
     /// The path the next export into folder() would get (for Save As suggestions).
     QString nextPath() const;
+    /// The format exports into folder() are written in (a Save As path's extension decides for itself).
+    ExportFormat format() const { return m_format; }
+    void setFormat(ExportFormat format) { m_format = format; }
+    /// Where a checked print comes from: an export whose inputs match its current result writes that mesh.
+    void setPrintCheck(const PrintCheck* check) { m_check = check; }
 
     bool running() const { return m_task.running(); }
     /// Exports the document's volume with its current options: into folder() under a new name, or, given
@@ -79,6 +90,8 @@ private:
 
     ScanDocument* m_document;
     QString m_folder;
+    ExportFormat m_format = ExportFormat::Stl;
+    const PrintCheck* m_check = nullptr;
     SurfaceExtractorFactory m_extractors;
     std::shared_ptr<Job> m_job;      // the running job
     std::shared_ptr<Job> m_pending;  // a built mesh whose write failed

@@ -35,13 +35,23 @@ QString exportFileBase(const QString& volume_path, const QDate& date)
     return exportBaseName(volume_path) + QLatin1Char('-') + date.toString(Qt::ISODate);
 }
 
-QString uniqueExportPath(const QString& folder, const QString& base_name)
+QString uniqueExportPath(const QString& folder, const QString& base_name, const QString& extension)
 {
     const QDir dir(folder);
-    QString candidate = dir.filePath(base_name + QStringLiteral(".stl"));
+    QString candidate = dir.filePath(base_name + extension);
     for (int n = 2; QFileInfo::exists(candidate); ++n)
-        candidate = dir.filePath(QStringLiteral("%1-%2.stl").arg(base_name).arg(n));
+        candidate = dir.filePath(QStringLiteral("%1-%2%3").arg(base_name).arg(n).arg(extension));
     return candidate;
+}
+
+QString exportExtension(ExportFormat format)
+{
+    return format == ExportFormat::Threemf ? QStringLiteral(".3mf") : QStringLiteral(".stl");
+}
+
+ExportFormat exportFormatOf(const QString& path)
+{
+    return path.endsWith(QLatin1String(".3mf"), Qt::CaseInsensitive) ? ExportFormat::Threemf : ExportFormat::Stl;
 }
 
 bool folderIsWritable(const QString& folder)

@@ -22,6 +22,8 @@
 #include "app/export_controller.h"
 #include "app/export_naming.h"
 #include "app/help_dialogs.h"
+#include "app/print_check.h"
+#include "app/print_check_panel.h"
 #include "app/print_mask_preview.h"
 #include "app/print_prep_panel.h"
 #include "app/region_editor.h"
@@ -47,15 +49,6 @@ const QColor kPreviewColour(0xf0, 0xc0, 0x90);
 QString swatch(const QString& colour, const QString& text)
 {
     return QStringLiteral("<span style='background:%1'>&nbsp;&nbsp;&nbsp;&nbsp;</span>&nbsp;%2").arg(colour, text);
-}
-
-// Whether two exports with these options give the same print.
-bool samePrint(const fp::PipelineOptions& a, const fp::PipelineOptions& b)
-{
-    return fp::sameSegmentationInputs(a, b) && a.smoothing.method == b.smoothing.method &&
-           a.smoothing.iterations == b.smoothing.iterations && a.smoothing.lambda == b.smoothing.lambda &&
-           a.smoothing.mu == b.smoothing.mu && a.print_size_mm == b.print_size_mm && a.cut_plane == b.cut_plane &&
-           a.max_triangles == b.max_triangles && a.max_decimation_error == b.max_decimation_error;
 }
 
 const QString kGeometryKey = QStringLiteral("window/geometry");
@@ -307,6 +300,43 @@ void MainWindow::setUpPrintPreparation()
     edit->addAction(undo);
     edit->addAction(redo);
     menuBar()->insertMenu(m_ui->viewMenu->menuAction(), edit);
+
+    // "Before you print" under the preparation panel; the file format next to Export.
+    auto* check = new PrintCheck(m_document, m_exporter->extractors(), this);
+    m_exporter->setPrintCheck(check);
+    auto* check_panel = new PrintCheckPanel(m_document, check, m_exporter, this);
+    auto* side = static_cast<QBoxLayout*>(m_ui->sidePanel->layout());
+    side->insertWidget(side->indexOf(m_prep_panel) + 1, check_panel);
+    auto* format = new QComboBox(this);
+    format->setObjectName(QStringLiteral("exportFormatCombo"));
+    format->addItem(QStringLiteral("STL"), static_cast<int>(ExportFormat::Stl));
+    format->addItem(QStringLiteral("3MF"), static_cast<int>(ExportFormat::Threemf));
+    format->setToolTip(tr("STL: every slicer. 3MF: smaller, opens in PrusaSlicer, Cura and Bambu Studio with its size"));
+    format->setAccessibleName(tr("File format"));
+    format->setMinimumHeight(m_ui->exportButton->minimumHeight());
+    auto* row = new QHBoxLayout;
+    const int at = side->indexOf(m_ui->exportButton);
+    side->removeWidget(m_ui->exportButton);
+    row->addWidget(format);
+    row->addWidget(m_ui->exportButton, 1);
+    side->insertLayout(at, row);
+    connect(format, &QComboBox::activated, this, [this, format] {
+        m_exporter->setFormat(static_cast<ExportFormat>(format->currentData().toInt()));
+        updateBusy();
+    });
+    auto* export_3mf = new QAction(tr("Export &3MF"), this);
+    export_3mf->setObjectName(QStringLiteral("export3mfAction"));
+    m_ui->fileMenu->insertAction(m_ui->exportFolderAction, export_3mf);
+    connect(export_3mf, &QAction::triggered, this, [this, format] {
+        format->setCurrentIndex(format->findData(static_cast<int>(ExportFormat::Threemf)));
+        m_exporter->setFormat(ExportFormat::Threemf);
+        startExport();
+    });
+    connect(m_document, &ScanDocument::baseCutChanged, this, [this] {
+        updatePreviewStale();
+        m_remember_timer->start();
+    });
+    connect(m_document, &ScanDocument::printSizeChanged, this, &MainWindow::updatePreviewStale);
 }
 
 void MainWindow::showMessage(const QString& text) { m_message_label->setFullText(text); }
@@ -386,6 +416,7 @@ void MainWindow::onVolumeRead(const QString& path, std::shared_ptr<const fp::Vol
 
 void MainWindow::applyRememberedChoices()
 {
+    if (const auto cut = recallBaseCut(m_scan_key)) m_document->setBaseCut(*cut);
     const std::optional<ScanChoices> choices = recallScanChoices(m_scan_key);
     if (!choices) return;
     Ui::MainWindow& ui = *m_ui;
@@ -409,6 +440,7 @@ void MainWindow::rememberChoices()
     c.smoothing_method = m_document->smoothing().method;
     c.smoothing_iterations = m_document->smoothing().iterations;
     rememberScanChoices(m_scan_key, c);
+    rememberBaseCut(m_scan_key, m_document->baseCut());
 }
 
 bool MainWindow::previewOutOfDate() const
@@ -547,7 +579,10 @@ void MainWindow::updateBusy()
     const bool can_export = blocked.isEmpty();
     m_ui->exportButton->setEnabled(can_export);
     m_ui->exportAction->setEnabled(can_export);
-    m_ui->exportButton->setToolTip(can_export ? tr("Build the print and save it as an STL file (Ctrl+E)") : blocked);
+    const bool threemf = m_exporter->format() == ExportFormat::Threemf;
+    m_ui->exportButton->setToolTip(can_export ? (threemf ? tr("Build the print and save it as a 3MF file (Ctrl+E)")
+                                                         : tr("Build the print and save it as an STL file (Ctrl+E)"))
+                                              : blocked);
     m_ui->exportReasonLabel->setText(blocked);
     m_ui->exportReasonLabel->setVisible(!blocked.isEmpty() && !exporting);
     m_ui->cancelButton->setEnabled(exporting);
@@ -558,7 +593,7 @@ void MainWindow::updateBusy()
     showExportFolder();
     m_ui->recentMenu->setEnabled(!exporting && !m_settings.recent_files.isEmpty());
     m_ui->surfaceGroup->setEnabled(!exporting);
-    m_ui->exportButton->setText(exporting ? tr("Exporting…") : tr("Export STL"));
+    m_ui->exportButton->setText(exporting ? tr("Exporting…") : threemf ? tr("Export 3MF") : tr("Export STL"));
 }
 
 QString MainWindow::exportBlockedReason() const
@@ -585,7 +620,7 @@ void MainWindow::startExport()
                                   ? (m_settings.last_folder.isEmpty() ? QDir::homePath() : m_settings.last_folder)
                                   : m_settings.export_folder;
         const QString path = m_dialogs->askSaveAs(
-            this, problem, QDir(start).filePath(exportFileBase(m_document->path()) + QStringLiteral(".stl")));
+            this, problem, QDir(start).filePath(exportFileBase(m_document->path()) + exportExtension(m_exporter->format())));
         if (path.isEmpty()) {
             showMessage(tr("Export not started: no folder chosen."));
             return;
