@@ -116,13 +116,15 @@ if(TARGET fetalprint_app_lib)
   # One ctest per QTest class; the executable runs every class when given none.
   find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
   set(FETALPRINT_APP_TEST_CLASSES
-    BackgroundTaskTest ExportControllerTest ExportNamingTest HelpDialogsTest HistogramWidgetTest MainWindowKeyboardTest
-    MainWindowLayoutTest MainWindowOpenTest MainWindowStateTest MeshViewTest PrintPrepPanelTest PrintSizeTest
+    BackgroundTaskTest BaseCutPanelTest BaseCutTest ExportControllerTest ExportNamingTest HelpDialogsTest HistogramWidgetTest MainWindowKeyboardTest
+    MainWindowLayoutTest MainWindowOpenTest MainWindowStateTest MeshViewTest PrintCheckPanelTest PrintPrepPanelTest PrintSizeTest
     RegionEditorTest SliceGeometryTest SliceRegionToolTest SliceViewTest TranslationsTest UserMessagesTest)
   add_executable(fetalprint_app_tests
     app/app_test_main.cpp
     app/app_test_support.cpp
     app/background_task_test.cpp
+    app/base_cut_panel_test.cpp
+    app/base_cut_test.cpp
     app/export_controller_test.cpp
     app/export_naming_test.cpp
     app/help_dialogs_test.cpp
@@ -132,6 +134,7 @@ if(TARGET fetalprint_app_lib)
     app/main_window_open_test.cpp
     app/main_window_state_test.cpp
     app/mesh_view_test.cpp
+    app/print_check_panel_test.cpp
     app/print_prep_panel_test.cpp
     app/print_size_test.cpp
     app/region_editor_test.cpp

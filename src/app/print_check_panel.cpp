@@ -103,14 +103,14 @@ void PrintCheckPanel::setRunning(bool running)
 {
     m_progress->setVisible(running);
     m_cancel->setVisible(running);
-    m_check_button->setEnabled(!running && m_document->hasVolume() && !m_exporter->running());
+    m_check_button->setEnabled(!running && m_document->hasVolume());
     m_check_button->setText(running ? tr("Checking…") : tr("Check print"));
 }
 
 void PrintCheckPanel::refresh()
 {
     const bool running = m_print_check->running();
-    m_check_button->setEnabled(!running && m_document->hasVolume() && !m_exporter->running());
+    m_check_button->setEnabled(!running && m_document->hasVolume());
     if (running) return;
     if (!m_document->hasVolume()) {
         m_state->clear();

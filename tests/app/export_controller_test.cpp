@@ -1,6 +1,7 @@
 // The export as the user runs it (the Export button): a valid, closed STL in the export folder, a second export
 // beside it, Cancel leaving nothing, Save As when the folder is not writable, and a window that keeps
 // processing events meanwhile.
+#include <QComboBox>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QPushButton>
@@ -18,6 +19,7 @@
 #include "app_test_support.h"
 #include "core/mesh/mesh_check.h"
 #include "core/io/stl.h"
+#include "core/io/threemf_writer.h"
 
 namespace fp::app::test {
 namespace {
@@ -110,6 +112,35 @@ private slots:
         QVERIFY(!fresh.reused_preview_mask);
         QVERIFY(fp::ranStage(fresh.timings, fp::Stage::Threshold));
         QVERIFY(fp::ranStage(fresh.timings, fp::Stage::Cavities));
+    }
+
+    void threemfChosenNextToExportWritesAValid3mf()
+    {
+        TestWindow t;
+        MainWindow& w = *t.window;
+        QTemporaryDir scans, out;
+        QVERIFY(openAndWait(w, writeSmallPhantom(scans.path(), QStringLiteral("scan.mha"))));
+        w.exporter()->setFolder(out.path());
+        auto* format = w.findChild<QComboBox*>(QStringLiteral("exportFormatCombo"));
+        auto* button = w.findChild<QPushButton*>(QStringLiteral("exportButton"));
+        QVERIFY(format && button);
+        QCOMPARE(button->text(), QStringLiteral("Export STL"));
+        format->setCurrentIndex(format->findText(QStringLiteral("3MF")));
+        emit format->activated(format->currentIndex());
+        QCOMPARE(button->text(), QStringLiteral("Export 3MF"));
+        QSignalSpy finished(w.exporter(), &ExportController::finished);
+        QTest::mouseClick(button, Qt::LeftButton);
+        QVERIFY(finished.wait(60000));
+        const ExportOutcome outcome = finished.takeFirst().at(0).value<ExportOutcome>();
+        QCOMPARE(outcome.path, out.filePath(exportFileBase(QStringLiteral("scan.mha")) + QStringLiteral(".3mf")));
+        const fp::ThreemfModel model = fp::readThreemf(outcome.path.toStdString());
+        QCOMPARE(model.unit, std::string("millimeter"));
+        QCOMPARE(QString::fromStdString(model.name), exportFileBase(QStringLiteral("scan.mha")));
+        const fp::MeshCheck check = fp::checkMesh(model.mesh);
+        QVERIFY2(check.printable(), check.problems().c_str());
+        QCOMPARE(check.shell_count, 1);
+        QCOMPARE(check.triangle_count, outcome.check.triangle_count);
+        QCOMPARE(w.exporter()->nextPath(), out.filePath(exportFileBase(QStringLiteral("scan.mha")) + QStringLiteral("-2.3mf")));
     }
 
     void softwareRendererUsesTheCpuReferenceByDefault()

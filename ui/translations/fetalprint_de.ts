@@ -273,6 +273,81 @@
     </message>
   </context>
   <context>
+    <name>fp::app::BaseCutPanel</name>
+    <message>
+      <source>Flat base</source>
+      <translation>Flacher Sockel</translation>
+    </message>
+    <message>
+      <source>Cut the model flat so it stands on its base and the face needs no supports</source>
+      <translation>Das Modell flach abschneiden, damit es auf seinem Sockel steht und das Gesicht keine Stützen braucht</translation>
+    </message>
+    <message>
+      <source>parallel to axial (z)</source>
+      <translation>parallel zu axial (z)</translation>
+    </message>
+    <message>
+      <source>parallel to coronal (y)</source>
+      <translation>parallel zu koronal (y)</translation>
+    </message>
+    <message>
+      <source>parallel to sagittal (x)</source>
+      <translation>parallel zu sagittal (x)</translation>
+    </message>
+    <message>
+      <source>Flat base: the slices the cut is parallel to</source>
+      <translation>Flacher Sockel: die Schichten, zu denen der Schnitt parallel liegt</translation>
+    </message>
+    <message>
+      <source>The cut is a straight line in the other two views</source>
+      <translation>In den beiden anderen Ansichten ist der Schnitt eine gerade Linie</translation>
+    </message>
+    <message>
+      <source>Flat base: depth, by slice</source>
+      <translation>Flacher Sockel: Tiefe, nach Schicht</translation>
+    </message>
+    <message>
+      <source> mm</source>
+      <translation> mm</translation>
+    </message>
+    <message>
+      <source>Flat base: depth in mm from the first slice</source>
+      <translation>Flacher Sockel: Tiefe in mm ab der ersten Schicht</translation>
+    </message>
+    <message>
+      <source>Where the cut lies, in mm from the scan's first slice</source>
+      <translation>Wo der Schnitt liegt, in mm ab der ersten Schicht des Scans</translation>
+    </message>
+    <message>
+      <source>At crosshair</source>
+      <translation>Am Fadenkreuz</translation>
+    </message>
+    <message>
+      <source>Put the cut through the crosshair</source>
+      <translation>Den Schnitt durch das Fadenkreuz legen</translation>
+    </message>
+    <message>
+      <source>Keep other side</source>
+      <translation>Andere Seite behalten</translation>
+    </message>
+    <message>
+      <source>Remove the other side of the cut instead</source>
+      <translation>Stattdessen die andere Seite des Schnitts entfernen</translation>
+    </message>
+    <message>
+      <source>The hatched side is removed; the cut is closed with a flat face the model stands on.</source>
+      <translation>Die schraffierte Seite wird entfernt; der Schnitt wird mit einer flachen Fläche geschlossen, auf der das Modell steht.</translation>
+    </message>
+    <message>
+      <source>Now keeps the slices after the cut; click to keep those before it</source>
+      <translation>Behält jetzt die Schichten nach dem Schnitt; klicken, um die davor zu behalten</translation>
+    </message>
+    <message>
+      <source>Now keeps the slices before the cut; click to keep those after it</source>
+      <translation>Behält jetzt die Schichten vor dem Schnitt; klicken, um die danach zu behalten</translation>
+    </message>
+  </context>
+  <context>
     <name>HelpDialogs</name>
     <message>
       <source>Qt (Core, GUI, Widgets, OpenGL, Concurrent)</source>
@@ -413,6 +488,18 @@
       <translation>&amp;Wiederholen</translation>
     </message>
     <message>
+      <source>STL: every slicer. 3MF: smaller, opens in PrusaSlicer, Cura and Bambu Studio with its size</source>
+      <translation>STL: jeder Slicer. 3MF: kleiner, öffnet sich in PrusaSlicer, Cura und Bambu Studio in seiner Größe</translation>
+    </message>
+    <message>
+      <source>File format</source>
+      <translation>Dateiformat</translation>
+    </message>
+    <message>
+      <source>Export &amp;3MF</source>
+      <translation>Als &amp;3MF exportieren</translation>
+    </message>
+    <message>
       <source>Volumes (%1);;All files (*)</source>
       <translation>Volumen (%1);;Alle Dateien (*)</translation>
     </message>
@@ -497,12 +584,20 @@
       <translation>Liste leeren</translation>
     </message>
     <message>
+      <source>Build the print and save it as a 3MF file (Ctrl+E)</source>
+      <translation>Den Druck erstellen und als 3MF-Datei speichern (Strg+E)</translation>
+    </message>
+    <message>
       <source>Build the print and save it as an STL file (Ctrl+E)</source>
       <translation>Den Druck erstellen und als STL-Datei speichern (Strg+E)</translation>
     </message>
     <message>
       <source>Exporting…</source>
       <translation>Exportiere…</translation>
+    </message>
+    <message>
+      <source>Export 3MF</source>
+      <translation>3MF exportieren</translation>
     </message>
     <message>
       <source>Export STL</source>
@@ -578,6 +673,61 @@ Druckprüfung bestanden.</translation>
     <message>
       <source>Press Export to see the print here</source>
       <translation>Auf „STL exportieren“ drücken, um den Druck hier zu sehen</translation>
+    </message>
+  </context>
+  <context>
+    <name>fp::app::PrintCheckPanel</name>
+    <message>
+      <source>Before you print</source>
+      <translation>Vor dem Drucken</translation>
+    </message>
+    <message>
+      <source>Check print</source>
+      <translation>Druck prüfen</translation>
+    </message>
+    <message>
+      <source>Build the print without saving it: size, filament, file size and thin parts</source>
+      <translation>Den Druck erstellen, ohne ihn zu speichern: Größe, Filament, Dateigröße und dünne Stellen</translation>
+    </message>
+    <message>
+      <source>Cancel</source>
+      <translation>Abbrechen</translation>
+    </message>
+    <message>
+      <source>Cancel the print check</source>
+      <translation>Die Druckprüfung abbrechen</translation>
+    </message>
+    <message>
+      <source>The check failed: %1</source>
+      <translation>Die Prüfung ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+      <source>Starting…</source>
+      <translation>Startet…</translation>
+    </message>
+    <message>
+      <source>Building the print to check it; nothing is saved.</source>
+      <translation>Der Druck wird zur Prüfung erstellt; nichts wird gespeichert.</translation>
+    </message>
+    <message>
+      <source>Checking…</source>
+      <translation>Prüft…</translation>
+    </message>
+    <message>
+      <source>Check print shows the size, the filament, the file size and any parts too thin to print, before you save.</source>
+      <translation>„Druck prüfen“ zeigt vor dem Speichern Größe, Filament, Dateigröße und Stellen, die zu dünn zum Drucken sind.</translation>
+    </message>
+    <message>
+      <source>Settings changed since this summary; check again.</source>
+      <translation>Die Einstellungen haben sich seit dieser Übersicht geändert; bitte erneut prüfen.</translation>
+    </message>
+    <message>
+      <source>The file saved:</source>
+      <translation>Die gespeicherte Datei:</translation>
+    </message>
+    <message>
+      <source>If you export now:</source>
+      <translation>Wenn Sie jetzt exportieren:</translation>
     </message>
   </context>
   <context>
@@ -745,6 +895,14 @@ Zeiten der Schritte:
 %6</translation>
     </message>
     <message>
+      <source>
+Print summary:
+%1</source>
+      <translation>
+Druckübersicht:
+%1</translation>
+    </message>
+    <message>
       <source>Saved %1
 %2 triangles, %3
 %4</source>
@@ -813,6 +971,66 @@ Dieser Computer bietet OpenGL %1.%2%3 (%4). Bitte den Grafiktreiber aktualisiere
       <translation>Zuschnitt und Schere entfernen %1 cm³.</translation>
     </message>
     <message>
+      <source>%1 mm thick over %2 × %3 × %4 mm, in the scan at %5, %6, %7 mm</source>
+      <translation>%1 mm dick auf %2 × %3 × %4 mm, im Scan bei %5, %6, %7 mm</translation>
+    </message>
+    <message>
+      <source>Warning: 1 part is thinner than %1 mm and may break or not print:</source>
+      <translation>Warnung: 1 Stelle ist dünner als %1 mm und kann brechen oder fehlen:</translation>
+    </message>
+    <message>
+      <source>Warning: %1 parts are thinner than %2 mm and may break or not print:</source>
+      <translation>Warnung: %1 Stellen sind dünner als %2 mm und können brechen oder fehlen:</translation>
+    </message>
+    <message>
+      <source>Size %1 × %2 × %3 mm, volume %4 cm³</source>
+      <translation>Größe %1 × %2 × %3 mm, Volumen %4 cm³</translation>
+    </message>
+    <message>
+      <source>PLA about %1 g at %2 % infill (%3 g solid)</source>
+      <translation>PLA etwa %1 g bei %2 % Füllung (%3 g massiv)</translation>
+    </message>
+    <message>
+      <source>%1 triangles, STL file %2 MB</source>
+      <translation>%1 Dreiecke, STL-Datei %2 MB</translation>
+    </message>
+    <message>
+      <source>Stands on a flat base of %1 cm²</source>
+      <translation>Steht auf einem flachen Sockel von %1 cm²</translation>
+    </message>
+    <message>
+      <source>The cut left 1 loose piece; only the largest piece prints.</source>
+      <translation>Der Schnitt hat 1 loses Teil abgetrennt; nur das größte Teil wird gedruckt.</translation>
+    </message>
+    <message>
+      <source>The cut left %1 loose pieces; only the largest piece prints.</source>
+      <translation>Der Schnitt hat %1 lose Teile abgetrennt; nur das größte Teil wird gedruckt.</translation>
+    </message>
+    <message>
+      <source>Needs support under %1 cm² that faces down</source>
+      <translation>Braucht Stützen unter %1 cm², die nach unten zeigen</translation>
+    </message>
+    <message>
+      <source>Needs no support</source>
+      <translation>Braucht keine Stützen</translation>
+    </message>
+    <message>
+      <source>Thin parts were not looked for.</source>
+      <translation>Nach dünnen Stellen wurde nicht gesucht.</translation>
+    </message>
+    <message>
+      <source>No part is thinner than %1 mm.</source>
+      <translation>Keine Stelle ist dünner als %1 mm.</translation>
+    </message>
+    <message>
+      <source>… and %1 more</source>
+      <translation>… und %1 weitere</translation>
+    </message>
+    <message>
+      <source>Show</source>
+      <translation>Zeigen</translation>
+    </message>
+    <message>
       <source>the CPU extractor was chosen ($FETALPRINT_EXTRACTOR=cpu)</source>
       <translation>die CPU-Extraktion wurde gewählt ($FETALPRINT_EXTRACTOR=cpu)</translation>
     </message>
@@ -878,6 +1096,18 @@ Dieser Computer bietet OpenGL %1.%2%3 (%4). Bitte den Grafiktreiber aktualisiere
     <message>
       <source>Clear scissors cuts</source>
       <translation>Scherenschnitte löschen</translation>
+    </message>
+    <message>
+      <source>No flat base</source>
+      <translation>Kein flacher Sockel</translation>
+    </message>
+    <message>
+      <source>Move flat base</source>
+      <translation>Flachen Sockel verschieben</translation>
+    </message>
+    <message>
+      <source>Flat base</source>
+      <translation>Flacher Sockel</translation>
     </message>
   </context>
   <context>
@@ -1073,6 +1303,17 @@ Datei → Scan öffnen oder eine Scandatei auf dieses Fenster ziehen</translatio
     <message>
       <source>You cannot save in the folder %1 (it is read-only).</source>
       <translation>Im Ordner %1 kann nicht gespeichert werden (er ist schreibgeschützt).</translation>
+    </message>
+  </context>
+  <context>
+    <name>fp::app::SliceView</name>
+    <message>
+      <source>This slice is cut away by the flat base</source>
+      <translation>Diese Schicht wird vom flachen Sockel abgeschnitten</translation>
+    </message>
+    <message>
+      <source>flat base</source>
+      <translation>flacher Sockel</translation>
     </message>
   </context>
 </TS>
