@@ -23,7 +23,7 @@ double planeMm(const SliceGeometry& g, const BaseCut& cut)
 
 }  // namespace
 
-QColor baseCutColour() { return QColor(0x6c, 0xe0, 0x7c); }
+QColor baseCutColour() { return QColor(0xf8, 0xf8, 0xf8); }  // apart from the views' identity colours
 
 std::optional<QLineF> baseCutLine(const SliceGeometry& g, const BaseCut& cut)
 {

@@ -150,6 +150,7 @@ void ExportController::start(const QString& explicit_path)
         fp::PrintMesh print;
         if (job->checked) {
             print = job->checked->print;  // a copy: the check keeps its own for the next export
+            print.timings.clear();         // this export ran no mesh stage
             job->checked.reset();
             job->segmentation.reset();
             job->outcome.reused_check = true;

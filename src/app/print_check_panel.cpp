@@ -1,5 +1,6 @@
 #include "app/print_check_panel.h"
 
+#include <QCoreApplication>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QProgressBar>
@@ -121,6 +122,7 @@ void PrintCheckPanel::refresh()
         m_state->setText(tr("Check print shows the size, the filament, the file size and any parts too thin to "
                             "print, before you save."));
         m_report->clear();
+        settleLayout();
         return;
     }
     const bool stale = !samePrint(m_shown_options, m_document->pipelineOptions());
@@ -129,6 +131,14 @@ void PrintCheckPanel::refresh()
                                          : tr("If you export now:"));
     m_report->setEnabled(!stale);
     m_report->setText(printReportHtml(*m_shown));
+    settleLayout();
+}
+
+void PrintCheckPanel::settleLayout()
+{
+    // The report grows the side panel by several lines; lay it out now, not a round of posted events per layout
+    // level later, each behind the views' (software GL) repaints, so the panel is never drawn squeezed.
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
 }
 
 void PrintCheckPanel::showThinPart(const QString& link)

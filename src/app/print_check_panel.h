@@ -36,6 +36,7 @@ private:
     void showThinPart(const QString& link);
     void refresh();
     void setRunning(bool running);
+    void settleLayout();
 
     ScanDocument* m_document;
     PrintCheck* m_print_check;

@@ -9,6 +9,9 @@
 namespace fp::app {
 namespace {
 
+// Small prints get a decimal, so a 10 mm test print does not read "0 g".
+int decimalsFor(double value, int usual) { return value < 10.0 ? usual + 1 : usual; }
+
 QString thinPartLine(const fp::ThinPartWarning& w)
 {
     const fp::ThinPart& p = w.part;
@@ -44,11 +47,11 @@ QStringList printSummaryLines(const fp::PrintReport& report)
                  .arg(s.size_mm[0], 0, 'f', 1)
                  .arg(s.size_mm[1], 0, 'f', 1)
                  .arg(s.size_mm[2], 0, 'f', 1)
-                 .arg(s.volume_cm3, 0, 'f', 1);
+                 .arg(s.volume_cm3, 0, 'f', decimalsFor(s.volume_cm3, 1));
     lines << QObject::tr("PLA about %1 g at %2 % infill (%3 g solid)")
-                 .arg(s.filament_infill_g, 0, 'f', 0)
+                 .arg(s.filament_infill_g, 0, 'f', decimalsFor(s.filament_infill_g, 0))
                  .arg(filament.infill * 100.0, 0, 'f', 0)
-                 .arg(s.filament_solid_g, 0, 'f', 0);
+                 .arg(s.filament_solid_g, 0, 'f', decimalsFor(s.filament_solid_g, 0));
     lines << QObject::tr("%1 triangles, STL file %2 MB")
                  .arg(locale.toString(static_cast<qlonglong>(s.triangles)))
                  .arg(static_cast<double>(s.stl_bytes) / 1e6, 0, 'f', 1);

@@ -7,6 +7,7 @@
 #include <QDoubleSpinBox>
 #include <QDir>
 #include <QPushButton>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSignalSpy>
@@ -39,7 +40,8 @@ void shoot(MainWindow& w, const QString& name, QWidget* focus)
     if (auto* scroll = w.findChild<QScrollArea*>(QStringLiteral("sidePanelScroll"))) scroll->ensureWidgetVisible(focus, 0, 0);
     QTest::qWait(300);
     QDir().mkpath(folder);
-    w.grab().save(QDir(folder).filePath(name + QStringLiteral(".png")));
+    // The screen, not QWidget::grab(): the slice views' painted overlays are only in what the screen shows.
+    w.screen()->grabWindow(0).copy(w.frameGeometry()).save(QDir(folder).filePath(name + QStringLiteral(".png")));
 }
 
 ExportOutcome exportAndWait(MainWindow& w)

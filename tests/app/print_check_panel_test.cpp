@@ -5,6 +5,7 @@
 #include <QLabel>
 #include <QDir>
 #include <QPushButton>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -33,8 +34,12 @@ void shoot(MainWindow& w, const QString& name, QWidget* focus)
     if (auto* scroll = w.findChild<QScrollArea*>(QStringLiteral("sidePanelScroll"))) scroll->ensureWidgetVisible(focus, 0, 0);
     QTest::qWait(300);
     QDir().mkpath(folder);
-    w.grab().save(QDir(folder).filePath(name + QStringLiteral(".png")));
+    // The screen, not QWidget::grab(): the slice views' painted overlays are only in what the screen shows.
+    w.screen()->grabWindow(0).copy(w.frameGeometry()).save(QDir(folder).filePath(name + QStringLiteral(".png")));
 }
+
+// The panel's rounding: one more decimal under 10.
+QString rounded(double value, int decimals) { return QString::number(value, 'f', value < 10.0 ? decimals + 1 : decimals); }
 
 QString plainText(const QLabel* label) { return QTextDocumentFragment::fromHtml(label->text()).toPlainText(); }
 
@@ -78,9 +83,8 @@ private slots:
         const QString text = plainText(m_panel->reportLabel());
         for (const QString& number :
              {QString::number(s.size_mm[0], 'f', 1), QString::number(s.size_mm[1], 'f', 1),
-              QString::number(s.size_mm[2], 'f', 1), QString::number(s.volume_cm3, 'f', 1),
-              QString::number(s.filament_infill_g, 'f', 0) + QStringLiteral(" g"),
-              QString::number(s.filament_solid_g, 'f', 0) + QStringLiteral(" g solid"),
+              QString::number(s.size_mm[2], 'f', 1), rounded(s.volume_cm3, 1),
+              rounded(s.filament_infill_g, 0) + QStringLiteral(" g"), rounded(s.filament_solid_g, 0) + QStringLiteral(" g solid"),
               QLocale().toString(static_cast<qlonglong>(s.triangles)),
               QString::number(static_cast<double>(s.stl_bytes) / 1e6, 'f', 1) + QStringLiteral(" MB")})
             QVERIFY2(text.contains(number), qPrintable(number + QStringLiteral(" not in: ") + text));
