@@ -13,6 +13,7 @@ add_library(fetalprint_app_lib STATIC
   base_cut_panel.cpp
   elided_label.cpp
   export_controller.cpp
+  export_format_combo.cpp
   export_naming.cpp
   gl_support.cpp
   help_dialogs.cpp

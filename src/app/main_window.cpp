@@ -20,6 +20,7 @@
 
 #include "app/elided_label.h"
 #include "app/export_controller.h"
+#include "app/export_format_combo.h"
 #include "app/export_naming.h"
 #include "app/help_dialogs.h"
 #include "app/print_check.h"
@@ -307,29 +308,20 @@ void MainWindow::setUpPrintPreparation()
     auto* check_panel = new PrintCheckPanel(m_document, check, m_exporter, this);
     auto* side = static_cast<QBoxLayout*>(m_ui->sidePanel->layout());
     side->insertWidget(side->indexOf(m_prep_panel) + 1, check_panel);
-    auto* format = new QComboBox(this);
-    format->setObjectName(QStringLiteral("exportFormatCombo"));
-    format->addItem(QStringLiteral("STL"), static_cast<int>(ExportFormat::Stl));
-    format->addItem(QStringLiteral("3MF"), static_cast<int>(ExportFormat::Threemf));
-    format->setToolTip(tr("STL: every slicer. 3MF: smaller, opens in PrusaSlicer, Cura and Bambu Studio with its size"));
-    format->setAccessibleName(tr("File format"));
+    auto* format = new ExportFormatCombo(m_exporter, this);
     format->setMinimumHeight(m_ui->exportButton->minimumHeight());
+    connect(format, &ExportFormatCombo::formatChosen, this, &MainWindow::updateBusy);
     auto* row = new QHBoxLayout;
     const int at = side->indexOf(m_ui->exportButton);
     side->removeWidget(m_ui->exportButton);
     row->addWidget(format);
     row->addWidget(m_ui->exportButton, 1);
     side->insertLayout(at, row);
-    connect(format, &QComboBox::activated, this, [this, format] {
-        m_exporter->setFormat(static_cast<ExportFormat>(format->currentData().toInt()));
-        updateBusy();
-    });
     auto* export_3mf = new QAction(tr("Export &3MF"), this);
     export_3mf->setObjectName(QStringLiteral("export3mfAction"));
     m_ui->fileMenu->insertAction(m_ui->exportFolderAction, export_3mf);
     connect(export_3mf, &QAction::triggered, this, [this, format] {
-        format->setCurrentIndex(format->findData(static_cast<int>(ExportFormat::Threemf)));
-        m_exporter->setFormat(ExportFormat::Threemf);
+        format->choose(ExportFormat::Threemf);
         startExport();
     });
     connect(m_document, &ScanDocument::baseCutChanged, this, [this] {

@@ -100,7 +100,8 @@ private slots:
         QVERIFY2(!t.dialogs->result_texts.front().contains(kEnglish), qPrintable(t.dialogs->result_texts.front()));
 
         w.resize(1024, 700);
-        QTest::qWait(150);
+        // Late texts (the preview of the new threshold) relayout the side panel; under load that settles later.
+        QTest::qWaitFor([&w] { return layoutProblems(w).isEmpty(); }, 3000);
         const QStringList problems = layoutProblems(w);
         QVERIFY2(problems.isEmpty(), qPrintable(problems.join(u'\n')));
     }

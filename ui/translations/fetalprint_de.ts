@@ -348,6 +348,17 @@
     </message>
   </context>
   <context>
+    <name>fp::app::ExportFormatCombo</name>
+    <message>
+      <source>STL: every slicer. 3MF: smaller, opens in PrusaSlicer, Cura and Bambu Studio with its size</source>
+      <translation>STL: jeder Slicer. 3MF: kleiner, öffnet sich in PrusaSlicer, Cura und Bambu Studio in seiner Größe</translation>
+    </message>
+    <message>
+      <source>File format</source>
+      <translation>Dateiformat</translation>
+    </message>
+  </context>
+  <context>
     <name>HelpDialogs</name>
     <message>
       <source>Qt (Core, GUI, Widgets, OpenGL, Concurrent)</source>
@@ -486,14 +497,6 @@
     <message>
       <source>&amp;Redo</source>
       <translation>&amp;Wiederholen</translation>
-    </message>
-    <message>
-      <source>STL: every slicer. 3MF: smaller, opens in PrusaSlicer, Cura and Bambu Studio with its size</source>
-      <translation>STL: jeder Slicer. 3MF: kleiner, öffnet sich in PrusaSlicer, Cura und Bambu Studio in seiner Größe</translation>
-    </message>
-    <message>
-      <source>File format</source>
-      <translation>Dateiformat</translation>
     </message>
     <message>
       <source>Export &amp;3MF</source>
