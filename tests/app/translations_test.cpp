@@ -101,7 +101,8 @@ private slots:
 
         w.resize(1024, 700);
         // Late texts (the preview of the new threshold) relayout the side panel; under load that settles later.
-        QTest::qWaitFor([&w] { return layoutProblems(w).isEmpty(); }, 3000);
+        const bool settled = QTest::qWaitFor([&w] { return layoutProblems(w).isEmpty(); }, 3000);
+        Q_UNUSED(settled);  // the check below says what is wrong when it did not
         const QStringList problems = layoutProblems(w);
         QVERIFY2(problems.isEmpty(), qPrintable(problems.join(u'\n')));
     }
