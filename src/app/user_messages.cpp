@@ -90,9 +90,16 @@ UserMessage exportSucceededMessage(const ExportOutcome& outcome)
 {
     const QFileInfo file(outcome.path);
     UserMessage m;
-    m.title = UserMessages::tr("STL saved");
+    m.title = exportFormatOf(outcome.path) == ExportFormat::Threemf ? UserMessages::tr("3MF saved")
+                                                                    : UserMessages::tr("STL saved");
     m.text = UserMessages::tr("%1 is saved in %2. Print size %3; it passed the print check, ready for the slicer.")
                  .arg(file.fileName(), QDir::toNativeSeparators(file.absolutePath()), outcome.printSize());
+    const size_t thin = outcome.print.thin_parts.size();
+    if (thin > 0)  // a warning, not a refusal: said here, where it is read, with the places in the details
+        m.text += QLatin1Char(' ') +
+                  (thin == 1 ? UserMessages::tr("Warning: 1 part is thinner than 0.8 mm and may break; see the details.")
+                             : UserMessages::tr("Warning: %1 parts are thinner than 0.8 mm and may break; see the details.")
+                                   .arg(thin));
     if (!outcome.check.printable())  // exportPrintableStl refuses these; said plainly should that ever change
         m.text = UserMessages::tr("%1 is saved in %2, but it did not pass the print check.")
                      .arg(file.fileName(), QDir::toNativeSeparators(file.absolutePath()));

@@ -120,6 +120,8 @@ private slots:
         QVERIFY2(details.contains(QStringLiteral("Print summary")) && details.contains(QStringLiteral("PLA about")) &&
                      details.contains(QStringLiteral("thinner than")),
                  qPrintable(details));
+        const QString text = m_window->dialogs->result_texts.back();
+        QCOMPARE(text.contains(QStringLiteral("thinner than 0.8 mm")), !outcome.print.thin_parts.empty());
 
         // Another setting: the export builds the mesh itself again.
         w.document()->setSmoothing(fp::defaultSmoothing(fp::SmoothingMethod::Taubin));

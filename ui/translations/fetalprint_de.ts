@@ -1284,12 +1284,24 @@ Datei → Scan öffnen oder eine Scandatei auf dieses Fenster ziehen</translatio
       <translation>Keine STL-Datei gespeichert. %1</translation>
     </message>
     <message>
+      <source>3MF saved</source>
+      <translation>3MF gespeichert</translation>
+    </message>
+    <message>
       <source>STL saved</source>
       <translation>STL gespeichert</translation>
     </message>
     <message>
       <source>%1 is saved in %2. Print size %3; it passed the print check, ready for the slicer.</source>
       <translation>%1 ist in %2 gespeichert. Druckgröße %3; Druckprüfung bestanden, bereit für den Slicer.</translation>
+    </message>
+    <message>
+      <source>Warning: 1 part is thinner than 0.8 mm and may break; see the details.</source>
+      <translation>Warnung: 1 Stelle ist dünner als 0,8 mm und kann brechen; siehe Details.</translation>
+    </message>
+    <message>
+      <source>Warning: %1 parts are thinner than 0.8 mm and may break; see the details.</source>
+      <translation>Warnung: %1 Stellen sind dünner als 0,8 mm und können brechen; siehe Details.</translation>
     </message>
     <message>
       <source>%1 is saved in %2, but it did not pass the print check.</source>
