@@ -308,6 +308,13 @@ void MainWindow::setUpPrintPreparation()
     auto* check_panel = new PrintCheckPanel(m_document, check, m_exporter, this);
     auto* side = static_cast<QBoxLayout*>(m_ui->sidePanel->layout());
     side->insertWidget(side->indexOf(m_prep_panel) + 1, check_panel);
+    connect(check, &PrintCheck::finished, this, [this, check] {  // the checked print in the 3D preview
+        const std::shared_ptr<const CheckedPrint> result = check->result();
+        m_exported_with = ExportedWith{result->volume_generation, result->options};
+        m_document->setMesh(std::shared_ptr<const fp::TriangleMesh>(result, &result->print.mesh));
+        m_ui->previewTitle->setToolTip(tr("Checked, not saved yet"));
+        updatePreviewStale();
+    });
     auto* format = new ExportFormatCombo(m_exporter, this);
     format->setMinimumHeight(m_ui->exportButton->minimumHeight());
     connect(format, &ExportFormatCombo::formatChosen, this, &MainWindow::updateBusy);

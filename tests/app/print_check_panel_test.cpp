@@ -14,6 +14,7 @@
 
 #include "app/export_controller.h"
 #include "app/main_window.h"
+#include "app/mesh_view.h"
 #include "app/print_check.h"
 #include "app/print_check_panel.h"
 #include "app/print_report_text.h"
@@ -71,6 +72,9 @@ private slots:
         QVERIFY(!finished.isEmpty() || finished.wait(60000));
         QVERIFY(!m_panel->cancelButton()->isVisible());
         QCOMPARE(QDir(m_out.path()).entryList(QDir::Files).size(), 0);  // nothing saved
+        QVERIFY(m_window->window->meshView()->hasMesh());  // the checked print in the 3D preview
+        QCOMPARE(static_cast<int64_t>(doc.mesh()->triangles.size()), m_check->result()->print.print.summary.triangles);
+        QVERIFY(!m_window->window->previewOutOfDate());
 
         fp::PrintMesh expected = fp::buildPrintMesh(*doc.volume(), doc.pipelineOptions());
         findScanSizeThinParts(expected, {});
@@ -94,6 +98,7 @@ private slots:
 
         doc.setThreshold(doc.threshold() + 2);
         QVERIFY(m_panel->stateLabel()->text().contains(QStringLiteral("check again")));
+        QVERIFY(m_window->window->previewOutOfDate());
         QVERIFY(!m_panel->reportLabel()->isEnabled());
         doc.setThreshold(doc.threshold() - 2);
         QVERIFY(m_panel->reportLabel()->isEnabled());

@@ -499,6 +499,10 @@
       <translation>&amp;Wiederholen</translation>
     </message>
     <message>
+      <source>Checked, not saved yet</source>
+      <translation>Geprüft, noch nicht gespeichert</translation>
+    </message>
+    <message>
       <source>Export &amp;3MF</source>
       <translation>Als &amp;3MF exportieren</translation>
     </message>
