@@ -67,7 +67,8 @@ PrintCheckPanel::PrintCheckPanel(ScanDocument* document, PrintCheck* check, Expo
         setRunning(false);
         m_shown.reset();
         m_report->clear();
-        m_state->setText(tr("The check failed: %1").arg(exportFailedMessage(message).text));
+        m_state->setText(tr("The check failed: %1").arg(nothingToPrintReason(message)));
+        m_state->setToolTip(message);
     });
     connect(m_print_check, &PrintCheck::cancelled, this, [this] {
         setRunning(false);
@@ -113,6 +114,7 @@ void PrintCheckPanel::refresh()
     const bool running = m_print_check->running();
     m_check_button->setEnabled(!running && m_document->hasVolume());
     if (running) return;
+    m_state->setToolTip({});
     if (!m_document->hasVolume()) {
         m_state->clear();
         m_report->clear();

@@ -68,6 +68,14 @@ QString nothingToPrintReason(const QString& technical)
         return UserMessages::tr("The threshold is so low that the whole scan would print as one block: raise it.");
     if (technical.contains(QLatin1String("every voxel")) || technical.contains(QLatin1String("NaN")))
         return UserMessages::tr("The scan holds no picture to print (every voxel is alike). Open another scan.");
+    if (technical.contains(QLatin1String("cut plane"))) {  // the flat base
+        if (technical.contains(QLatin1String("keeps nothing")))
+            return UserMessages::tr("The flat base cuts away the whole model: move it, or keep the other side.");
+        if (technical.contains(QLatin1String("misses the model")))
+            return UserMessages::tr("The flat base does not cross the model: move it until the hatched side covers part "
+                                    "of it.");
+        return UserMessages::tr("The flat base could not be closed cleanly there: move it a little.");
+    }
     if (technical.contains(QLatin1String("crop box and scissors")))
         return UserMessages::tr("Nothing to print is left inside the crop box and cuts: widen the box or undo a cut.");
     return UserMessages::tr("Nothing would print with these settings. Try another threshold.");

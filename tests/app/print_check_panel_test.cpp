@@ -160,6 +160,23 @@ private slots:
             QVERIFY(std::abs(mm[a] - first.scan_centroid_mm[a]) <= doc.volume()->spacing[a] / 2 + 1e-9);
     }
 
+    void aCutThatMissesTheModelSaysSo()
+    {
+        ScanDocument& doc = *m_window->window->document();
+        // Keeps only what lies past the last slice (the head does not reach the top): nothing.
+        doc.setBaseCut(BaseCut{2, baseCutMaxDepthMm(2, *doc.volume()), true});
+        QSignalSpy failed(m_check, &PrintCheck::failed);
+        QSignalSpy finished(m_check, &PrintCheck::finished);
+        m_panel->checkButton()->click();
+        QVERIFY(failed.wait(60000) || !finished.isEmpty());
+        QCOMPARE(failed.size(), 1);
+        const QString text = m_panel->stateLabel()->text();
+        QVERIFY2(text.startsWith(QStringLiteral("The check failed: ")) && text.contains(QStringLiteral("flat base")),
+                 qPrintable(text));
+        QVERIFY(m_panel->reportLabel()->text().isEmpty());
+        QVERIFY(m_panel->checkButton()->isEnabled());
+    }
+
     void cancelLeavesNoResult()
     {
         QSignalSpy cancelled(m_check, &PrintCheck::cancelled);

@@ -1268,6 +1268,18 @@ Datei → Scan öffnen oder eine Scandatei auf dieses Fenster ziehen</translatio
       <translation>Der Scan enthält kein druckbares Bild (alle Voxel sind gleich). Öffnen Sie einen anderen Scan.</translation>
     </message>
     <message>
+      <source>The flat base cuts away the whole model: move it, or keep the other side.</source>
+      <translation>Der flache Sockel schneidet das ganze Modell weg: verschieben Sie ihn oder behalten Sie die andere Seite.</translation>
+    </message>
+    <message>
+      <source>The flat base does not cross the model: move it until the hatched side covers part of it.</source>
+      <translation>Der flache Sockel schneidet das Modell nicht: verschieben Sie ihn, bis die schraffierte Seite einen Teil davon bedeckt.</translation>
+    </message>
+    <message>
+      <source>The flat base could not be closed cleanly there: move it a little.</source>
+      <translation>Der flache Sockel lässt sich dort nicht sauber schließen: verschieben Sie ihn ein wenig.</translation>
+    </message>
+    <message>
       <source>Nothing to print is left inside the crop box and cuts: widen the box or undo a cut.</source>
       <translation>Im Zuschnitt und nach den Schnitten bleibt nichts zu drucken: den Rahmen vergrößern oder einen Schnitt rückgängig machen.</translation>
     </message>
