@@ -8,8 +8,12 @@ find_program(FETALPRINT_LRELEASE NAMES lrelease lrelease-qt6 HINTS ${QT6_INSTALL
 add_library(fetalprint_app_lib STATIC
   app_settings.cpp
   background_task.cpp
+  base_cut.cpp
+  base_cut_overlay.cpp
+  base_cut_panel.cpp
   elided_label.cpp
   export_controller.cpp
+  export_format_combo.cpp
   export_naming.cpp
   gl_support.cpp
   help_dialogs.cpp
@@ -17,8 +21,11 @@ add_library(fetalprint_app_lib STATIC
   main_window.cpp
   mesh_view.cpp
   placeholder_label.cpp
+  print_check.cpp
+  print_check_panel.cpp
   print_mask_preview.cpp
   print_prep_panel.cpp
+  print_report_text.cpp
   print_size.cpp
   region_editor.cpp
   scan_document.cpp

@@ -68,6 +68,14 @@ QString nothingToPrintReason(const QString& technical)
         return UserMessages::tr("The threshold is so low that the whole scan would print as one block: raise it.");
     if (technical.contains(QLatin1String("every voxel")) || technical.contains(QLatin1String("NaN")))
         return UserMessages::tr("The scan holds no picture to print (every voxel is alike). Open another scan.");
+    if (technical.contains(QLatin1String("cut plane"))) {  // the flat base
+        if (technical.contains(QLatin1String("keeps nothing")))
+            return UserMessages::tr("The flat base cuts away the whole model: move it, or keep the other side.");
+        if (technical.contains(QLatin1String("misses the model")))
+            return UserMessages::tr("The flat base does not cross the model: move it until the hatched side covers part "
+                                    "of it.");
+        return UserMessages::tr("The flat base could not be closed cleanly there: move it a little.");
+    }
     if (technical.contains(QLatin1String("crop box and scissors")))
         return UserMessages::tr("Nothing to print is left inside the crop box and cuts: widen the box or undo a cut.");
     return UserMessages::tr("Nothing would print with these settings. Try another threshold.");
@@ -90,9 +98,16 @@ UserMessage exportSucceededMessage(const ExportOutcome& outcome)
 {
     const QFileInfo file(outcome.path);
     UserMessage m;
-    m.title = UserMessages::tr("STL saved");
+    m.title = exportFormatOf(outcome.path) == ExportFormat::Threemf ? UserMessages::tr("3MF saved")
+                                                                    : UserMessages::tr("STL saved");
     m.text = UserMessages::tr("%1 is saved in %2. Print size %3; it passed the print check, ready for the slicer.")
                  .arg(file.fileName(), QDir::toNativeSeparators(file.absolutePath()), outcome.printSize());
+    const size_t thin = outcome.print.thin_parts.size();
+    if (thin > 0)  // a warning, not a refusal: said here, where it is read, with the places in the details
+        m.text += QLatin1Char(' ') +
+                  (thin == 1 ? UserMessages::tr("Warning: 1 part is thinner than 0.8 mm and may break; see the details.")
+                             : UserMessages::tr("Warning: %1 parts are thinner than 0.8 mm and may break; see the details.")
+                                   .arg(thin));
     if (!outcome.check.printable())  // exportPrintableStl refuses these; said plainly should that ever change
         m.text = UserMessages::tr("%1 is saved in %2, but it did not pass the print check.")
                      .arg(file.fileName(), QDir::toNativeSeparators(file.absolutePath()));
