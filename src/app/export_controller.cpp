@@ -28,6 +28,7 @@ struct ExportController::Job {
     // Outputs.
     ExportOutcome outcome;
     fp::TriangleMesh mesh;  // until written
+    fp::MeshCheck mesh_check;  // the check stage's, reused by the verify when the file holds exactly this mesh
     bool built = false;
     QString write_error;
 };
@@ -36,12 +37,12 @@ namespace {
 
 // Writes and verifies the STL or 3MF (by the path's extension), adding the write and verify stages to the outcome.
 void writeChecked(const fp::Progress& progress, const QString& path, const fp::TriangleMesh& mesh,
-                  const std::string& description, ExportOutcome& outcome)
+                  const fp::MeshCheck& mesh_check, const std::string& description, ExportOutcome& outcome)
 {
     fp::ExportReport report =
         exportFormatOf(path) == ExportFormat::Threemf
             ? fp::exportPrintable3mf(path.toStdString(), mesh, QFileInfo(path).completeBaseName().toStdString(), progress)
-            : fp::exportPrintableStl(path.toStdString(), mesh, description, progress);
+            : fp::exportPrintableStl(path.toStdString(), mesh, description, progress, &mesh_check);
     outcome.check = report.check;
     outcome.timings.insert(outcome.timings.end(), report.timings.begin(), report.timings.end());
 }
@@ -169,13 +170,15 @@ void ExportController::start(const QString& explicit_path)
         job->outcome.print = std::move(print.print);
         job->outcome.options = job->options;
         job->mesh = std::move(print.mesh);
+        job->mesh_check = print.check;
         job->built = true;
         // Named only now, just before writing, so a file that appeared meanwhile is not replaced.
         job->outcome.path = job->explicit_path.isEmpty()
                                 ? uniqueExportPath(job->folder, exportFileBase(job->volume_path), job->extension)
                                 : job->explicit_path;
         try {
-            writeChecked(progress, job->outcome.path, job->mesh, stlDescription(*job), job->outcome);
+            writeChecked(progress, job->outcome.path, job->mesh, job->mesh_check, stlDescription(*job),
+                         job->outcome);
         } catch (const fp::OutputError& e) {
             job->write_error = QString::fromStdString(e.what());
         }
@@ -195,7 +198,8 @@ void ExportController::retryWrite(const QString& path)
     m_job = job;
     m_task.start([job](const fp::Progress& progress) {
         try {
-            writeChecked(progress, job->outcome.path, job->mesh, stlDescription(*job), job->outcome);
+            writeChecked(progress, job->outcome.path, job->mesh, job->mesh_check, stlDescription(*job),
+                         job->outcome);
         } catch (const fp::OutputError& e) {
             job->write_error = QString::fromStdString(e.what());
         }
