@@ -1,9 +1,11 @@
 // Decimation of the smoothed 300³ phantom surface: own quadric edge collapse vs meshoptimizer's simplifier, to
 // the CLI's --max-triangles 200000 and to the 50 MB STL default, at the 0.05 mm bound. Besides the time, each
 // run reports the triangles reached and the Hausdorff distance to the input measured independently
-// (tests/support/mesh_distance: sampled points, nearest triangle both ways).
+// (tests/support/mesh_distance: sampled points, nearest triangle both ways). BM_DecimateDefault times the
+// conversion's own case alone: `fetalprint-cli convert` at threshold 60 (1.26 M triangles) to the 50 MB default.
 #include <benchmark/benchmark.h>
 
+#include <map>
 #include <string>
 
 #include "core/mesh/decimation.h"
@@ -14,16 +16,24 @@
 
 namespace {
 
-const fp::TriangleMesh& phantomSurface()
+const fp::Phantom& phantom()
 {
-    static const fp::TriangleMesh mesh = [] {
-        const fp::Phantom p = fp::makeFetalPhantom({300, 1});
+    static const fp::Phantom p = fp::makeFetalPhantom({300, 1});
+    return p;
+}
+
+// The undecimated, smoothed surface at a threshold (0: the phantom's suggested one).
+const fp::TriangleMesh& phantomSurface(int threshold = 0)
+{
+    static std::map<int, fp::TriangleMesh> cache;
+    auto it = cache.find(threshold);
+    if (it == cache.end()) {
         fp::PipelineOptions options;
-        options.threshold = p.suggested_threshold;
-        options.max_triangles = 0;  // the undecimated surface
-        return fp::buildPrintMesh(p.volume, options).mesh;
-    }();
-    return mesh;
+        options.threshold = threshold > 0 ? threshold : phantom().suggested_threshold;
+        options.max_triangles = 0;
+        it = cache.emplace(threshold, fp::buildPrintMesh(phantom().volume, options).mesh).first;
+    }
+    return it->second;
 }
 
 // range(0): 0 = quadric, 1 = meshoptimizer; range(1): target triangles.
@@ -50,6 +60,27 @@ BENCHMARK(BM_Decimate)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->Iterations(1);
+
+// range(0): target triangles; the CLI's default conversion of the 300³ phantom at threshold 60 (1.26 M).
+void BM_DecimateDefault(benchmark::State& state)
+{
+    const fp::TriangleMesh& mesh = phantomSurface(60);
+    const fp::DecimationOptions options{state.range(0), fp::kDefaultDecimationErrorMm, fp::DecimationMethod::Quadric};
+    fp::DecimationReport report;
+    for (auto _ : state) {
+        fp::TriangleMesh out = fp::decimateMesh(mesh, options, report);
+        benchmark::DoNotOptimize(out.triangles.data());
+    }
+    state.counters["input"] = static_cast<double>(mesh.triangles.size());
+    state.counters["triangles"] = static_cast<double>(report.output_triangles);
+    state.counters["estimate_mm"] = report.error_estimate;
+}
+BENCHMARK(BM_DecimateDefault)
+    ->Arg(fp::stlTrianglesForBytes(fp::kDefaultMaxStlBytes))
+    ->Arg(200'000)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 }  // namespace
 

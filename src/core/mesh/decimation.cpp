@@ -3,13 +3,18 @@
 #include <meshoptimizer.h>
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <cstdlib>
 #include <numeric>
-#include <thread>
+#include <utility>
+#include <vector>
 
 #include "core/mesh/mesh_check.h"
+#include "core/huge_page_allocator.h"
 #include "core/parallel_for.h"
 
 namespace fp {
@@ -36,10 +41,12 @@ constexpr double kMinQuality = 0.1;
 // meshoptimizer's error is a quadric estimate, not a distance bound: measured up to ~1.03× the target on a
 // torus, so it is asked for half the bound.
 constexpr double kMeshoptimizerMargin = 0.5;
+// A collapse is refused when the merged vertex would have more triangles than this (keeps every fan short).
+constexpr uint32_t kMaxFan = 40;
 
 // Sum of squared distances to a set of planes n·x + d = 0 (|n| = 1): the upper triangle of the 4×4 matrix.
 struct Quadric {
-    std::array<double, 10> q{};  // xx xy xz xd yy yz yd zz zd dd
+    std::array<double, 10> q;  // xx xy xz xd yy yz yd zz zd dd; Quadric{} is zero
 
     void addPlane(const Vec3& n, double d)
     {
@@ -73,16 +80,60 @@ struct Quadric {
     }
 };
 
-// What the pass sorts: 16 bytes, the position recomputed for the few edges tried.
-struct EdgeKey {
-    double cost;
-    uint32_t a, b;
+// Storage that the set-up fills on all cores: elements are default-initialised (left as they are for plain
+// data), so each page is first touched by the thread that writes it, once.
+template <typename T>
+struct FillLaterAllocator : HugePageAllocator<T> {
+    template <typename U>
+    struct rebind {
+        using other = FillLaterAllocator<U>;
+    };
+    FillLaterAllocator() = default;
+    template <typename U>
+    FillLaterAllocator(const FillLaterAllocator<U>&) noexcept  // NOLINT: allocators convert implicitly
+    {
+    }
+    template <typename U>
+    void construct(U* p) noexcept
+    {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <typename U, typename... Args>
+    void construct(U* p, Args&&... args)
+    {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
 };
+template <typename T>
+using FillLaterVector = std::vector<T, FillLaterAllocator<T>>;
+
+// An edge waiting in a cost bucket: stale once either end changed after it was costed.
+struct EdgeEntry {
+    uint32_t a, b;  // a < b; b collapses into a
+    uint32_t time;  // collapses done when it was costed
+};
+
+// Collapses go in order of cost buckets, each a factor 2^(1/4) wide (a float's exponent and two mantissa bits),
+// and within a bucket in the order the edges arrived (mesh order first): nearly the greedy order, and a pass
+// through a bucket walks the mesh in memory order instead of jumping across it.
+constexpr int kBucketShift = 21;
+constexpr size_t kBuckets = size_t{1} << (31 - kBucketShift);
+// Among edges of about equal error the shorter goes first: this multiple of its squared length is added to the
+// order (never to the error), which keeps collapses from making slivers that refuse the next ones.
+constexpr double kLengthWeight = 1e-4;
+
+uint32_t bucketOf(double order)
+{
+    const float key = static_cast<float>(order);
+    uint32_t bits = 0;
+    std::memcpy(&bits, &key, sizeof bits);
+    return bits >> kBucketShift;  // order >= 0: the sign bit is clear
+}
 
 struct Candidate {
     double cost;
-    uint32_t a, b;  // a < b; b collapses into a
     Vec3 position;
+    double order;  ///< cost + kLengthWeight · length²
 };
 
 double quality(const Vec3& p0, const Vec3& p1, const Vec3& p2, double& area2)
@@ -93,38 +144,57 @@ double quality(const Vec3& p0, const Vec3& p1, const Vec3& p2, double& area2)
     return edges > 0.0 ? 2.0 * std::sqrt(3.0) * area2 / edges : 0.0;
 }
 
-// The quadric edge collapse on a welded closed manifold, in passes: each pass rebuilds the vertex → triangle
-// fans, costs every edge, and collapses the cheapest edges whose one-rings no earlier collapse of the pass
-// touched (so every fan it reads is current).
+bool hasVertex(const std::array<uint32_t, 3>& t, uint32_t v) { return t[0] == v || t[1] == v || t[2] == v; }
+
+// The quadric edge collapse on a welded closed manifold (Garland & Heckbert 1997), in one order of cost buckets.
+// Set-up on all cores: vertex → triangle fans (flat, one slice per vertex), quadrics, and the cost of every edge,
+// counting-sorted into its bucket. Then one thread walks the buckets from the cheapest: each entry that is not
+// stale is checked against the current fans and collapsed, and the merged vertex's edges are re-costed into
+// their buckets (the current one at the cheapest). It stops the moment the target is reached.
 class QuadricCollapser {
 public:
-    QuadricCollapser(const TriangleMesh& mesh, double max_error)
-        : m_positions(mesh.vertices.size()), m_quadrics(mesh.vertices.size()),
-          m_normals(mesh.vertices.size(), Vec3{0, 0, 0}), m_triangles(mesh.triangles),
-          m_alive(mesh.triangles.size(), 1), m_alive_count(static_cast<int64_t>(mesh.triangles.size())),
-          m_max_cost(max_error * max_error), m_touched(mesh.vertices.size(), 0), m_changed(mesh.vertices.size(), 0)
+    QuadricCollapser(const TriangleMesh& mesh, double max_error, const Progress& progress)
+        : m_positions(mesh.vertices.size()), m_quadrics(mesh.vertices.size()), m_normals(mesh.vertices.size()),
+          m_triangles(mesh.triangles.size()), m_alive(mesh.triangles.size(), 1),
+          m_alive_count(static_cast<int64_t>(mesh.triangles.size())), m_max_cost(max_error * max_error),
+          m_changed_at(mesh.vertices.size(), 0), m_blocked(mesh.vertices.size(), 0), m_seen(mesh.vertices.size(), 0)
     {
-        for (size_t v = 0; v < mesh.vertices.size(); ++v)
-            for (int k = 0; k < 3; ++k) m_positions[v][k] = mesh.vertices[v][k];
-        for (const auto& t : m_triangles) {
-            Vec3 n = cross(sub(m_positions[t[1]], m_positions[t[0]]), sub(m_positions[t[2]], m_positions[t[0]]));
-            const double length = std::sqrt(dot(n, n));
-            if (!(length > 0.0)) continue;
-            for (const uint32_t v : t)
-                for (int k = 0; k < 3; ++k) m_normals[v][k] += n[k];  // area-weighted: n is not yet unit
-            for (double& c : n) c /= length;
-            Quadric plane;
-            plane.addPlane(n, -dot(n, m_positions[t[0]]));
-            for (const uint32_t v : t) m_quadrics[v].add(plane);
-        }
+        const auto vertex_count = static_cast<int64_t>(mesh.vertices.size());
+        parallelFor(vertex_count, [&](int64_t first, int64_t last) {
+            for (int64_t v = first; v < last; ++v)
+                for (int k = 0; k < 3; ++k) m_positions[size_t(v)][k] = mesh.vertices[size_t(v)][k];
+        });
+        parallelFor(static_cast<int64_t>(m_triangles.size()), [&](int64_t first, int64_t last) {
+            std::copy(mesh.triangles.begin() + first, mesh.triangles.begin() + last, m_triangles.begin() + first);
+        });
+        buildFans();
+        progress.report(kStage, 0.0);
+        parallelFor(vertex_count, [&](int64_t first, int64_t last) {
+            for (int64_t v = first; v < last; ++v) {
+                if ((v & 0xFFFF) == 0 && progress.cancelled()) return;  // the report below throws
+                initialiseVertex(static_cast<uint32_t>(v));
+            }
+        }, 1024);
+        progress.report(kStage, 0.0);
+        costAllEdges(progress);
+        progress.report(kStage, 0.0);
     }
 
     void run(int64_t target, const Progress& progress)
     {
         m_start = m_alive_count;
-        while (m_alive_count > target) {
-            progress.report(kStage, doneFraction(target));
-            if (runPass(target, progress) == 0) break;
+        uint32_t visited = 0;
+        const auto visit = [&](const EdgeEntry& e) {
+            if ((++visited & 0xFFF) == 0) progress.report(kStage, doneFraction(target));
+            if (m_changed_at[e.a] > e.time || m_changed_at[e.b] > e.time) return;  // stale
+            tryCollapse(e.a, e.b);
+        };
+        const auto more = [&] { return m_alive_count > target && m_alive_count > 4; };
+        for (m_current = 0; m_current < kBuckets && more(); ++m_current) {
+            for (size_t i = m_bucket_begin[m_current]; i < m_bucket_begin[m_current + 1] && more(); ++i) visit(m_costed[i]);
+            std::vector<EdgeEntry>& later = m_later[m_current];
+            for (size_t i = 0; i < later.size() && more(); ++i) visit(EdgeEntry(later[i]));  // a copy: visit appends
+            std::vector<EdgeEntry>().swap(later);
         }
     }
 
@@ -158,18 +228,111 @@ public:
     }
 
 private:
+    // Fans in one flat pool: vertex v's triangles are m_pool[m_fan_begin[v] .. + m_fan_size[v]). A collapse
+    // appends the merged fan; the pool is compacted when it runs out of room.
     void buildFans()
     {
-        m_fan_start.assign(m_positions.size() + 1, 0);
+        const size_t vertex_count = m_positions.size();
+        m_fan_begin.assign(vertex_count, 0);
+        m_fan_size.assign(vertex_count, 0);
+        for (const auto& t : m_triangles)
+            for (const uint32_t v : t) ++m_fan_size[v];
+        uint32_t offset = 0;
+        for (size_t v = 0; v < vertex_count; ++v) {
+            m_fan_begin[v] = offset;
+            offset += m_fan_size[v];
+            m_fan_size[v] = 0;
+        }
+        m_pool.reserve(size_t(offset) + size_t(offset) / 2);
+        m_pool.resize(offset);
         for (size_t t = 0; t < m_triangles.size(); ++t)
-            if (m_alive[t])
-                for (const uint32_t v : m_triangles[t]) ++m_fan_start[v + 1];
-        std::partial_sum(m_fan_start.begin(), m_fan_start.end(), m_fan_start.begin());
-        m_fans.resize(m_fan_start.back());
-        std::vector<uint32_t> fill(m_fan_start.begin(), m_fan_start.end() - 1);
-        for (size_t t = 0; t < m_triangles.size(); ++t)
-            if (m_alive[t])
-                for (const uint32_t v : m_triangles[t]) m_fans[fill[v]++] = static_cast<uint32_t>(t);
+            for (const uint32_t v : m_triangles[t]) m_pool[m_fan_begin[v] + m_fan_size[v]++] = static_cast<uint32_t>(t);
+    }
+
+    const uint32_t* fanBegin(uint32_t v) const { return m_pool.data() + m_fan_begin[v]; }
+    const uint32_t* fanEnd(uint32_t v) const { return m_pool.data() + m_fan_begin[v] + m_fan_size[v]; }
+
+    // Quadric and area-weighted normal of a vertex, summed over its fan in triangle order.
+    void initialiseVertex(uint32_t v)
+    {
+        Quadric sum{};
+        Vec3 normal{0, 0, 0};
+        for (const uint32_t* f = fanBegin(v); f != fanEnd(v); ++f) {
+            const auto& t = m_triangles[*f];
+            Vec3 n = cross(sub(m_positions[t[1]], m_positions[t[0]]), sub(m_positions[t[2]], m_positions[t[0]]));
+            const double length = std::sqrt(dot(n, n));
+            if (!(length > 0.0)) continue;
+            for (int k = 0; k < 3; ++k) normal[k] += n[k];  // area-weighted: n is not yet unit
+            for (double& c : n) c /= length;
+            Quadric plane{};
+            plane.addPlane(n, -dot(n, m_positions[t[0]]));
+            sum.add(plane);
+        }
+        m_quadrics[v] = sum;
+        m_normals[v] = normal;
+    }
+
+    // Every edge once (from the triangle that runs it from the lower index up), costed in fixed blocks of
+    // triangles on all cores and counting-sorted by bucket, blocks in order: the same for any thread count.
+    void costAllEdges(const Progress& progress)
+    {
+        constexpr int64_t kBlock = 8192;
+        constexpr uint16_t kOver = UINT16_MAX;  // over the error bound: never collapsed
+        static_assert(kBuckets < kOver);
+        const auto count = static_cast<int64_t>(m_triangles.size());
+        const auto blocks = static_cast<size_t>((count + kBlock - 1) / kBlock);
+        const auto forEachOwnedEdge = [&](size_t block, auto&& body) {
+            for (int64_t t = int64_t(block) * kBlock; t < std::min(count, int64_t(block + 1) * kBlock); ++t) {
+                const auto& tri = m_triangles[size_t(t)];
+                for (int k = 0; k < 3; ++k)
+                    if (tri[k] < tri[(k + 1) % 3]) body(tri[k], tri[(k + 1) % 3]);
+            }
+        };
+        std::vector<size_t> first_edge(blocks + 1, 0);
+        parallelFor(int64_t(blocks), [&](int64_t first, int64_t last) {
+            for (auto block = size_t(first); block < size_t(last); ++block) {
+                size_t owned = 0;
+                forEachOwnedEdge(block, [&](uint32_t, uint32_t) { ++owned; });
+                first_edge[block + 1] = owned;
+            }
+        }, 1);
+        std::partial_sum(first_edge.begin(), first_edge.end(), first_edge.begin());
+        LargeVector<uint16_t> bucket(first_edge.back());
+        std::vector<size_t> start(blocks * kBuckets, 0);  // entries of each bucket in each block, then where they go
+        parallelFor(int64_t(blocks), [&](int64_t first, int64_t last) {
+            for (auto block = size_t(first); block < size_t(last); ++block) {
+                if (progress.cancelled()) return;  // the caller's report throws
+                size_t edge = first_edge[block];
+                forEachOwnedEdge(block, [&](uint32_t a, uint32_t b) {
+                    Candidate c{};
+                    const uint16_t key = cost(a, b, c) ? static_cast<uint16_t>(bucketOf(c.order)) : kOver;
+                    bucket[edge++] = key;
+                    if (key != kOver) ++start[block * kBuckets + key];
+                });
+            }
+        }, 1);
+        progress.report(kStage, 0.0);
+        m_bucket_begin.assign(kBuckets + 1, 0);
+        size_t total = 0;
+        for (size_t key = 0; key < kBuckets; ++key) {
+            m_bucket_begin[key] = total;
+            for (size_t block = 0; block < blocks; ++block) {
+                const size_t n = start[block * kBuckets + key];
+                start[block * kBuckets + key] = total;
+                total += n;
+            }
+        }
+        m_bucket_begin[kBuckets] = total;
+        m_costed.resize(total);
+        parallelFor(int64_t(blocks), [&](int64_t first, int64_t last) {
+            for (auto block = size_t(first); block < size_t(last); ++block) {
+                size_t edge = first_edge[block];
+                forEachOwnedEdge(block, [&](uint32_t a, uint32_t b) {
+                    const uint16_t key = bucket[edge++];
+                    if (key != kOver) m_costed[start[block * kBuckets + key]++] = {a, b, 0};
+                });
+            }
+        }, 1);
     }
 
     bool cost(uint32_t a, uint32_t b, Candidate& candidate) const
@@ -194,47 +357,44 @@ private:
         }
         best_cost = std::max(0.0, best_cost);
         if (!(best_cost <= m_max_cost)) return false;
-        candidate = {best_cost, a, b, best};
+        candidate = {best_cost, best, best_cost + kLengthWeight * edge2};
         return true;
     }
 
-    bool linkConditionHolds(uint32_t a, uint32_t b) const
+    // A fresh stamp for m_seen (marks the vertices of one ring without clearing the array).
+    uint32_t nextSeenStamp()
     {
-        std::array<uint32_t, 64> ring_a{};
-        size_t na = 0;
-        for (uint32_t i = m_fan_start[a]; i < m_fan_start[a + 1]; ++i)
-            for (const uint32_t v : m_triangles[m_fans[i]])
-                if (v != a) {
-                    if (na == ring_a.size()) return false;  // a vertex of valence > 32: leave it alone
-                    ring_a[na++] = v;
-                }
-        std::sort(ring_a.begin(), ring_a.begin() + na);
-        na = static_cast<size_t>(std::unique(ring_a.begin(), ring_a.begin() + na) - ring_a.begin());
+        if (++m_seen_stamp == 0) {
+            std::fill(m_seen.begin(), m_seen.end(), 0);
+            m_seen_stamp = 1;
+        }
+        return m_seen_stamp;
+    }
+
+    // The link condition: the common neighbours of a and b are exactly the two vertices opposite the edge, and
+    // the edge between those two is not in both links (a tetrahedron would fold flat).
+    bool linkConditionHolds(uint32_t a, uint32_t b)
+    {
         std::array<uint32_t, 2> opposite{};
         int shared = 0;
-        for (uint32_t i = m_fan_start[b]; i < m_fan_start[b + 1]; ++i) {
-            const auto& t = m_triangles[m_fans[i]];
-            const bool has_a = t[0] == a || t[1] == a || t[2] == a;
-            if (has_a) {
-                if (shared == 2) return false;
-                opposite[shared++] = t[0] != a && t[0] != b ? t[0] : t[1] != a && t[1] != b ? t[1] : t[2];
-            }
+        for (const uint32_t* f = fanBegin(b); f != fanEnd(b); ++f) {
+            const auto& t = m_triangles[*f];
+            if (!hasVertex(t, a)) continue;
+            if (shared == 2) return false;
+            opposite[shared++] = t[0] != a && t[0] != b ? t[0] : t[1] != a && t[1] != b ? t[1] : t[2];
         }
-        if (shared != 2) return false;
-        // Common neighbours of a and b must be exactly the two vertices opposite the edge.
-        for (uint32_t i = m_fan_start[b]; i < m_fan_start[b + 1]; ++i)
-            for (const uint32_t v : m_triangles[m_fans[i]]) {
+        if (shared != 2 || opposite[0] == opposite[1]) return false;
+        const uint32_t stamp = nextSeenStamp();
+        for (const uint32_t* f = fanBegin(a); f != fanEnd(a); ++f)
+            for (const uint32_t v : m_triangles[*f]) m_seen[v] = stamp;
+        for (const uint32_t* f = fanBegin(b); f != fanEnd(b); ++f)
+            for (const uint32_t v : m_triangles[*f]) {
                 if (v == b || v == a || v == opposite[0] || v == opposite[1]) continue;
-                if (std::binary_search(ring_a.begin(), ring_a.begin() + na, v)) return false;
+                if (m_seen[v] == stamp) return false;
             }
-        // And the edge between them must not lie in both links (a tetrahedron would fold flat).
         const auto hasTriangleWith = [&](uint32_t centre, uint32_t x, uint32_t y) {
-            for (uint32_t i = m_fan_start[centre]; i < m_fan_start[centre + 1]; ++i) {
-                const auto& t = m_triangles[m_fans[i]];
-                const bool hx = t[0] == x || t[1] == x || t[2] == x;
-                const bool hy = t[0] == y || t[1] == y || t[2] == y;
-                if (hx && hy) return true;
-            }
+            for (const uint32_t* f = fanBegin(centre); f != fanEnd(centre); ++f)
+                if (hasVertex(m_triangles[*f], x) && hasVertex(m_triangles[*f], y)) return true;
             return false;
         };
         return !(hasTriangleWith(a, opposite[0], opposite[1]) && hasTriangleWith(b, opposite[0], opposite[1]));
@@ -246,11 +406,9 @@ private:
         const Vec3 merged{m_normals[a][0] + m_normals[b][0], m_normals[a][1] + m_normals[b][1],
                           m_normals[a][2] + m_normals[b][2]};
         for (const uint32_t centre : {a, b}) {
-            for (uint32_t i = m_fan_start[centre]; i < m_fan_start[centre + 1]; ++i) {
-                const auto& t = m_triangles[m_fans[i]];
-                const bool has_a = t[0] == a || t[1] == a || t[2] == a;
-                const bool has_b = t[0] == b || t[1] == b || t[2] == b;
-                if (has_a && has_b) continue;  // removed by the collapse
+            for (const uint32_t* f = fanBegin(centre); f != fanEnd(centre); ++f) {
+                const auto& t = m_triangles[*f];
+                if (hasVertex(t, a) && hasVertex(t, b)) continue;  // removed by the collapse
                 std::array<Vec3, 3> before{}, after{};
                 for (int k = 0; k < 3; ++k) {
                     before[k] = m_positions[t[k]];
@@ -275,103 +433,143 @@ private:
         return true;
     }
 
-    void collapse(const Candidate& c, std::vector<uint32_t>& touched_stamp, uint32_t stamp)
+    void tryCollapse(uint32_t a, uint32_t b)
     {
-        for (const uint32_t centre : {c.a, c.b})
-            for (uint32_t i = m_fan_start[centre]; i < m_fan_start[centre + 1]; ++i)
-                for (const uint32_t v : m_triangles[m_fans[i]]) touched_stamp[v] = stamp;
-        for (uint32_t i = m_fan_start[c.b]; i < m_fan_start[c.b + 1]; ++i) {
-            const uint32_t t = m_fans[i];
+        Candidate c{};
+        const bool ok = m_fan_size[a] + m_fan_size[b] <= kMaxFan + 4 && linkConditionHolds(a, b) && cost(a, b, c) &&
+                        shapesHold(a, b, c.position);
+        if (!ok) {
+            m_blocked[a] = m_blocked[b] = 1;  // worth another try once something around them changes
+            return;
+        }
+        collapse(a, b, c);
+        recostAround(a);
+    }
+
+    // Room for `count` more pool entries; when there is none, the live slices move to a fresh pool, in vertex order.
+    void reservePool(size_t count)
+    {
+        if (m_pool.size() + count <= m_pool.capacity()) return;
+        size_t live = 0;
+        for (size_t v = 0; v < m_fan_size.size(); ++v) live += m_fan_size[v];
+        LargeVector<uint32_t> pool;
+        pool.reserve(live + live / 2 + count);
+        for (size_t v = 0; v < m_fan_size.size(); ++v) {
+            const uint32_t begin = m_fan_begin[v];
+            m_fan_begin[v] = static_cast<uint32_t>(pool.size());
+            pool.insert(pool.end(), m_pool.begin() + begin, m_pool.begin() + begin + m_fan_size[v]);
+        }
+        m_pool = std::move(pool);
+    }
+
+    void removeFromFan(uint32_t v, uint32_t triangle)
+    {
+        uint32_t* fan = m_pool.data() + m_fan_begin[v];
+        uint32_t* last = fan + m_fan_size[v] - 1;
+        uint32_t* it = std::find(fan, last + 1, triangle);
+        assert(it != last + 1);
+        *it = *last;
+        --m_fan_size[v];
+    }
+
+    // b merges into a at the candidate's position: the two triangles on the edge go, b's others turn to a.
+    void collapse(uint32_t a, uint32_t b, const Candidate& c)
+    {
+        reservePool(size_t(m_fan_size[a]) + m_fan_size[b]);
+        const auto start = static_cast<uint32_t>(m_pool.size());
+        for (uint32_t i = 0; i < m_fan_size[a]; ++i) {
+            const uint32_t t = m_pool[m_fan_begin[a] + i];
+            if (!hasVertex(m_triangles[t], b)) m_pool.push_back(t);
+        }
+        for (uint32_t i = 0; i < m_fan_size[b]; ++i) {
+            const uint32_t t = m_pool[m_fan_begin[b] + i];
             auto& tri = m_triangles[t];
-            if (tri[0] == c.a || tri[1] == c.a || tri[2] == c.a) {
+            if (hasVertex(tri, a)) {
                 m_alive[t] = 0;
                 --m_alive_count;
+                for (const uint32_t v : tri)
+                    if (v != a && v != b) removeFromFan(v, t);
             } else {
                 for (uint32_t& v : tri)
-                    if (v == c.b) v = c.a;
+                    if (v == b) v = a;
+                m_pool.push_back(t);
             }
         }
-        m_positions[c.a] = c.position;
-        m_changed[c.a] = stamp;
-        m_quadrics[c.a].add(m_quadrics[c.b]);
-        for (int k = 0; k < 3; ++k) m_normals[c.a][k] += m_normals[c.b][k];
+        m_fan_begin[a] = start;
+        m_fan_size[a] = static_cast<uint32_t>(m_pool.size()) - start;
+        m_fan_size[b] = 0;
+        m_positions[a] = c.position;
+        m_quadrics[a].add(m_quadrics[b]);
+        for (int k = 0; k < 3; ++k) m_normals[a][k] += m_normals[b][k];
         m_worst_cost = std::max(m_worst_cost, c.cost);
+        ++m_time;
+        m_changed_at[b] = UINT32_MAX;  // gone: every entry with it is stale
     }
 
-    int64_t runPass(int64_t target, const Progress& progress)
+    // Ring of v: each neighbour once, in fan order.
+    void collectRing(uint32_t v, std::vector<uint32_t>& ring)
     {
-        buildFans();
-        // An edge costs the same as last pass when neither end changed since; it need not be costed again when
-        // one end had only edges over the bound then. Costing runs in parallel; the sort by (cost, a, b) makes
-        // the order independent of the thread count.
-        const uint32_t previous = m_stamp;
-        const auto count = static_cast<int64_t>(m_triangles.size());
-        const int64_t hardware = std::max<int64_t>(1, std::thread::hardware_concurrency());
-        const int64_t chunk = std::max<int64_t>(65536, (count + hardware - 1) / hardware);
-        std::vector<std::vector<EdgeKey>> found(static_cast<size_t>((count + chunk - 1) / chunk));
-        parallelFor(static_cast<int64_t>(found.size()), [&](int64_t first, int64_t last) {
-            for (int64_t part = first; part < last; ++part) {
-                std::vector<EdgeKey>& out = found[static_cast<size_t>(part)];
-                out.reserve(static_cast<size_t>(chunk));
-                for (int64_t t = part * chunk; t < std::min(count, (part + 1) * chunk); ++t) {
-                    if ((t & 0xFFFF) == 0 && progress.cancelled()) return;  // report() below throws
-                    if (!m_alive[static_cast<size_t>(t)]) continue;
-                    const auto& tri = m_triangles[static_cast<size_t>(t)];
-                    for (int k = 0; k < 3; ++k) {
-                        const uint32_t a = tri[k], b = tri[(k + 1) % 3];
-                        if (a > b) continue;
-                        const bool unchanged = m_changed[a] != previous && m_changed[b] != previous;
-                        if (previous > 0 && unchanged && (m_expensive[a] || m_expensive[b])) continue;
-                        Candidate c{};
-                        if (cost(a, b, c)) out.push_back({c.cost, a, b});
-                    }
+        ring.clear();
+        const uint32_t stamp = nextSeenStamp();
+        m_seen[v] = stamp;
+        for (const uint32_t* f = fanBegin(v); f != fanEnd(v); ++f)
+            for (const uint32_t u : m_triangles[*f])
+                if (m_seen[u] != stamp) {
+                    m_seen[u] = stamp;
+                    ring.push_back(u);
                 }
-            }
-        }, 1);
-        progress.report(kStage, doneFraction(target));
-        m_candidates.clear();
-        size_t total = 0;
-        for (const auto& part : found) total += part.size();
-        m_candidates.reserve(total);
-        for (const auto& part : found) m_candidates.insert(m_candidates.end(), part.begin(), part.end());
-        m_expensive.assign(m_positions.size(), 1);
-        for (const EdgeKey& c : m_candidates) m_expensive[c.a] = m_expensive[c.b] = 0;
-        std::sort(m_candidates.begin(), m_candidates.end(), [](const EdgeKey& x, const EdgeKey& y) {
-            return x.cost != y.cost ? x.cost < y.cost : x.a != y.a ? x.a < y.a : x.b < y.b;
-        });
-        const std::vector<EdgeKey>& candidates = m_candidates;
-        ++m_stamp;
-        int64_t collapsed = 0;
-        for (size_t i = 0; i < candidates.size() && m_alive_count > target; ++i) {
-            if ((i & 0xFFFF) == 0 && progress.cancelled()) progress.report(kStage, 0.0);
-            const EdgeKey& key = candidates[i];
-            if (m_touched[key.a] == m_stamp || m_touched[key.b] == m_stamp) continue;
-            if (m_alive_count <= 4 || !linkConditionHolds(key.a, key.b)) continue;
-            Candidate c{};
-            cost(key.a, key.b, c);  // the position again: the same arithmetic gives the same answer
-            if (!shapesHold(c.a, c.b, c.position)) continue;
-            collapse(c, m_touched, m_stamp);
-            ++collapsed;
-        }
-        return collapsed;
     }
 
-    std::vector<Vec3> m_positions;
-    std::vector<Quadric> m_quadrics;
-    std::vector<Vec3> m_normals;  ///< sum of the original area-weighted normals of the vertices merged into each
-    std::vector<std::array<uint32_t, 3>> m_triangles;
-    std::vector<uint8_t> m_alive;
+    void pushEdge(uint32_t u, uint32_t v)
+    {
+        const uint32_t a = std::min(u, v), b = std::max(u, v);
+        Candidate c{};
+        if (!cost(a, b, c)) return;
+        m_later[std::max<size_t>(bucketOf(c.order), m_current)].push_back({a, b, m_time});
+    }
+
+    // The merged vertex's edges get new costs; so do those of neighbours whose collapse was refused before (the
+    // collapse may have changed what refused it). Each re-costed vertex's older entries turn stale.
+    void recostAround(uint32_t a)
+    {
+        m_changed_at[a] = m_time;
+        m_blocked[a] = 0;
+        collectRing(a, m_ring);
+        for (const uint32_t v : m_ring) pushEdge(a, v);
+        m_retry.clear();
+        for (const uint32_t v : m_ring)
+            if (m_blocked[v]) m_retry.push_back(v);
+        for (const uint32_t v : m_retry) {
+            m_blocked[v] = 0;
+            m_changed_at[v] = m_time;
+            collectRing(v, m_ring);
+            for (const uint32_t u : m_ring)
+                if (m_changed_at[u] != m_time) pushEdge(v, u);  // else a or an earlier retry pushed the edge
+        }
+    }
+
+    FillLaterVector<Vec3> m_positions;
+    FillLaterVector<Quadric> m_quadrics;
+    FillLaterVector<Vec3> m_normals;  ///< sum of the original area-weighted normals of the vertices merged into each
+    FillLaterVector<std::array<uint32_t, 3>> m_triangles;
+    LargeVector<uint8_t> m_alive;
     int64_t m_alive_count;
     double m_max_cost;
     double m_worst_cost = 0.0;
-    std::vector<uint32_t> m_fan_start;
-    std::vector<uint32_t> m_fans;
-    std::vector<uint32_t> m_touched;  ///< pass stamp: in the one-ring of a collapse of that pass
-    std::vector<uint32_t> m_changed;  ///< pass stamp: moved and merged in that pass
-    std::vector<uint8_t> m_expensive; ///< every edge of the vertex was over the bound when last costed
-    std::vector<EdgeKey> m_candidates;
+    LargeVector<uint32_t> m_fan_begin;
+    LargeVector<uint32_t> m_fan_size;
+    LargeVector<uint32_t> m_pool;
+    FillLaterVector<EdgeEntry> m_costed;     ///< the set-up's entries, by bucket
+    std::vector<size_t> m_bucket_begin;  ///< bucket k's set-up entries: m_costed[m_bucket_begin[k] .. [k + 1])
+    std::vector<std::vector<EdgeEntry>> m_later = std::vector<std::vector<EdgeEntry>>(kBuckets);  ///< re-costed
+    size_t m_current = 0;                ///< the bucket being walked
+    LargeVector<uint32_t> m_changed_at;  ///< collapse count when the vertex's edges were last costed; max once gone
+    LargeVector<uint8_t> m_blocked;      ///< a collapse of one of its edges was refused since it was last costed
+    LargeVector<uint32_t> m_seen;        ///< ring marks (m_seen_stamp)
+    uint32_t m_seen_stamp = 0;
+    std::vector<uint32_t> m_ring, m_retry;
+    uint32_t m_time = 0;
     int64_t m_start = 0;
-    uint32_t m_stamp = 0;
 };
 
 // Drops vertices no triangle uses, keeping the order of the rest.
@@ -469,7 +667,7 @@ TriangleMesh decimateMesh(const TriangleMesh& mesh, const DecimationOptions& opt
     if (options.method == DecimationMethod::Meshoptimizer) {
         out = decimateWithMeshoptimizer(mesh, options, report, progress);
     } else {
-        QuadricCollapser collapser(mesh, options.max_error);
+        QuadricCollapser collapser(mesh, options.max_error, progress);
         collapser.run(options.target_triangles, progress);
         out = collapser.result();
         report.output_triangles = collapser.aliveCount();

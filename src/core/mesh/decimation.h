@@ -45,8 +45,9 @@ struct DecimationReport {
 /// Collapses edges until the mesh has at most options.target_triangles triangles or no further collapse keeps
 /// the error within options.max_error. The result stays a closed, oriented 2-manifold with the input's shell
 /// count and genus; no triangle turns against its normal before the collapse; no triangle degenerates.
-/// Deterministic (single-threaded, ties broken by vertex index). A mesh already at or below the target is
-/// returned unchanged.
+/// Quadric: the set-up (quadrics, every edge's cost) runs on all cores, the collapses on one in a fixed order
+/// (cost buckets, then mesh order), so the result is the same for any thread count and on every run; it stops as
+/// soon as the target is reached. A mesh already at or below the target is returned unchanged.
 /// Preconditions: mesh passes checkMesh().printable(); target_triangles >= 4; max_error > 0.
 /// On failure (the meshoptimizer result failing the safety checks) the input is returned unchanged and the
 /// report says why. Throws CancelledError if progress is cancelled (reports as stage "decimate").

@@ -4,11 +4,13 @@
 
 #include <atomic>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/mesh/marching_tetrahedra.h"
 #include "core/mesh/mesh_check.h"
 #include "core/mesh/smoothing.h"
+#include "core/parallel_for.h"
 #include "core/segmentation/connected_components.h"
 #include "support/blobby_mask.h"
 #include "support/mask_shapes.h"
@@ -152,6 +154,42 @@ TEST(Decimation, IsDeterministic)
     const fp::TriangleMesh second = fp::decimateMesh(mesh, options, second_report);
     EXPECT_EQ(first.vertices, second.vertices);
     EXPECT_EQ(first.triangles, second.triangles);
+}
+
+TEST(Decimation, SameResultForOneAndTwoThreads)
+{
+    const fp::TriangleMesh& mesh = samples()[3].mesh;
+    const fp::DecimationOptions options{static_cast<int64_t>(mesh.triangles.size() / 5), kBoundMm,
+                                        fp::DecimationMethod::Quadric};
+    fp::DecimationReport one_report, two_report;
+    fp::setThreadLimit(1);
+    const fp::TriangleMesh one = fp::decimateMesh(mesh, options, one_report);
+    fp::setThreadLimit(2);
+    const fp::TriangleMesh two = fp::decimateMesh(mesh, options, two_report);
+    fp::setThreadLimit(0);
+    EXPECT_LT(one.triangles.size(), mesh.triangles.size());
+    EXPECT_EQ(one.vertices, two.vertices);
+    EXPECT_EQ(one.triangles, two.triangles);
+    EXPECT_EQ(one_report.error_estimate, two_report.error_estimate);
+}
+
+// Cancelled while collapsing (after the set-up's reports): the next report throws, and every report was the
+// decimation stage's.
+TEST(Decimation, CancelledWhileCollapsingStopsAtTheNextReport)
+{
+    std::atomic<bool> cancel{false};
+    int reports = 0;
+    bool other_stage = false;
+    const fp::Progress progress{[&](std::string_view stage, double) {
+                                    other_stage = other_stage || stage != fp::stageName(fp::Stage::Decimate);
+                                    if (++reports == 4) cancel = true;
+                                },
+                                &cancel};
+    fp::DecimationReport report;
+    const fp::TriangleMesh& mesh = samples()[2].mesh;
+    EXPECT_THROW(fp::decimateMesh(mesh, {4, 5.0, fp::DecimationMethod::Quadric}, report, progress), fp::CancelledError);
+    EXPECT_EQ(reports, 4);
+    EXPECT_FALSE(other_stage);
 }
 
 TEST(Decimation, HonoursCancellation)
