@@ -73,9 +73,10 @@ struct Quadric {
         const double trace = a + e + i;
         if (!(std::abs(det) > 1e-10 * trace * trace * trace)) return false;
         const double r0 = -q[3], r1 = -q[6], r2 = -q[8];
-        v[0] = (r0 * (e * i - f * f) - b * (r1 * i - f * r2) + c * (r1 * f - e * r2)) / det;
-        v[1] = (a * (r1 * i - f * r2) - r0 * (b * i - f * c) + c * (b * r2 - r1 * c)) / det;
-        v[2] = (a * (e * r2 - r1 * f) - b * (b * r2 - r1 * c) + r0 * (b * f - e * c)) / det;
+        const double inverse = 1.0 / det;
+        v[0] = (r0 * (e * i - f * f) - b * (r1 * i - f * r2) + c * (r1 * f - e * r2)) * inverse;
+        v[1] = (a * (r1 * i - f * r2) - r0 * (b * i - f * c) + c * (b * r2 - r1 * c)) * inverse;
+        v[2] = (a * (e * r2 - r1 * f) - b * (b * r2 - r1 * c) + r0 * (b * f - e * c)) * inverse;
         return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
     }
 };
@@ -233,7 +234,7 @@ private:
     void buildFans()
     {
         const size_t vertex_count = m_positions.size();
-        m_fan_begin.assign(vertex_count, 0);
+        m_fan_begin.resize(vertex_count);
         m_fan_size.assign(vertex_count, 0);
         for (const auto& t : m_triangles)
             for (const uint32_t v : t) ++m_fan_size[v];
@@ -263,10 +264,9 @@ private:
             const double length = std::sqrt(dot(n, n));
             if (!(length > 0.0)) continue;
             for (int k = 0; k < 3; ++k) normal[k] += n[k];  // area-weighted: n is not yet unit
-            for (double& c : n) c /= length;
-            Quadric plane{};
-            plane.addPlane(n, -dot(n, m_positions[t[0]]));
-            sum.add(plane);
+            const double inverse = 1.0 / length;
+            for (double& c : n) c *= inverse;
+            sum.addPlane(n, -dot(n, m_positions[t[0]]));
         }
         m_quadrics[v] = sum;
         m_normals[v] = normal;
@@ -297,7 +297,7 @@ private:
             }
         }, 1);
         std::partial_sum(first_edge.begin(), first_edge.end(), first_edge.begin());
-        LargeVector<uint16_t> bucket(first_edge.back());
+        FillLaterVector<uint16_t> bucket(first_edge.back());
         std::vector<size_t> start(blocks * kBuckets, 0);  // entries of each bucket in each block, then where they go
         parallelFor(int64_t(blocks), [&](int64_t first, int64_t last) {
             for (auto block = size_t(first); block < size_t(last); ++block) {
@@ -343,17 +343,19 @@ private:
         const Vec3& pb = m_positions[b];
         const Vec3 mid = lerp(pa, pb, 0.5);
         const double edge2 = dot(sub(pb, pa), sub(pb, pa));
-        Vec3 best = mid;
-        double best_cost = q.evaluate(mid);
-        Vec3 v{};
+        Vec3 best{};
+        double best_cost = 0.0;
         // The minimiser counts only when it lies near the edge: far away means an ill-posed, nearly flat quadric.
-        if (q.minimiser(v) && dot(sub(v, mid), sub(v, mid)) <= edge2) {
-            const double c = q.evaluate(v);
-            if (c < best_cost) best = v, best_cost = c;
-        }
-        for (const Vec3* end : {&pa, &pb}) {
-            const double c = q.evaluate(*end);
-            if (c < best_cost) best = *end, best_cost = c;
+        // Then the cheapest of the midpoint and the ends.
+        if (q.minimiser(best) && dot(sub(best, mid), sub(best, mid)) <= edge2) {
+            best_cost = q.evaluate(best);
+        } else {
+            best = mid;
+            best_cost = q.evaluate(mid);
+            for (const Vec3* end : {&pa, &pb}) {
+                const double c = q.evaluate(*end);
+                if (c < best_cost) best = *end, best_cost = c;
+            }
         }
         best_cost = std::max(0.0, best_cost);
         if (!(best_cost <= m_max_cost)) return false;
@@ -452,7 +454,7 @@ private:
         if (m_pool.size() + count <= m_pool.capacity()) return;
         size_t live = 0;
         for (size_t v = 0; v < m_fan_size.size(); ++v) live += m_fan_size[v];
-        LargeVector<uint32_t> pool;
+        FillLaterVector<uint32_t> pool;
         pool.reserve(live + live / 2 + count);
         for (size_t v = 0; v < m_fan_size.size(); ++v) {
             const uint32_t begin = m_fan_begin[v];
@@ -556,9 +558,9 @@ private:
     int64_t m_alive_count;
     double m_max_cost;
     double m_worst_cost = 0.0;
-    LargeVector<uint32_t> m_fan_begin;
+    FillLaterVector<uint32_t> m_fan_begin;
     LargeVector<uint32_t> m_fan_size;
-    LargeVector<uint32_t> m_pool;
+    FillLaterVector<uint32_t> m_pool;
     FillLaterVector<EdgeEntry> m_costed;     ///< the set-up's entries, by bucket
     std::vector<size_t> m_bucket_begin;  ///< bucket k's set-up entries: m_costed[m_bucket_begin[k] .. [k + 1])
     std::vector<std::vector<EdgeEntry>> m_later = std::vector<std::vector<EdgeEntry>>(kBuckets);  ///< re-costed
