@@ -114,10 +114,11 @@ struct EdgeEntry {
     uint32_t time;  // collapses done when it was costed
 };
 
-// Collapses go in order of cost buckets, each a factor 2^(1/4) wide (a float's exponent and two mantissa bits),
-// and within a bucket in the order the edges arrived (mesh order first): nearly the greedy order, and a pass
-// through a bucket walks the mesh in memory order instead of jumping across it.
-constexpr int kBucketShift = 21;
+// Collapses go in order of cost buckets, each a factor 2 wide (a float's exponent), and within a bucket in the
+// order the edges arrived (mesh order first): the greedy order within a factor 2, and a pass through a bucket
+// walks the mesh in memory order instead of jumping across it. On the 300³ phantom to 1 M triangles, buckets
+// 2^(1/4) wide gave an error estimate of 0.0029 instead of 0.0037 mm and a slower collapse loop.
+constexpr int kBucketShift = 23;
 constexpr size_t kBuckets = size_t{1} << (31 - kBucketShift);
 // Among edges of about equal error the shorter goes first: this multiple of its squared length is added to the
 // order (never to the error), which keeps collapses from making slivers that refuse the next ones.
