@@ -256,7 +256,10 @@ void finishPrintMesh(const PipelineOptions& options, const Progress& progress, P
         clock.finish(Stage::Decimate);
     }
     progress.report(Stage::Check, 0.0);
-    result.check = checkMesh(result.mesh);
+    // Decimation checked the mesh it returned; the fingerprint proves that it is this mesh.
+    const MeshCheck& decimated = result.decimation.check;
+    const bool reuse = decimated.triangle_count > 0 && decimated.mesh_fingerprint == meshFingerprint(result.mesh);
+    result.check = reuse ? decimated : checkMesh(result.mesh);
     progress.report(Stage::Check, 1.0);
     clock.finish(Stage::Check);
 }

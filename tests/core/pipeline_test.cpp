@@ -282,6 +282,12 @@ TEST(Pipeline, DecimatesToMaxTrianglesBeforeTheCheckAndTimesIt)
     EXPECT_LE(static_cast<int64_t>(half.mesh.triangles.size()), options.max_triangles);
     EXPECT_EQ(half.check.triangle_count, static_cast<int64_t>(half.mesh.triangles.size()));  // checked after
     EXPECT_TRUE(half.check.printable()) << half.check.problems();
+    // The check stage reused the decimation's check of this very mesh: the same as checking it again.
+    const fp::MeshCheck again = fp::checkMesh(half.mesh);
+    EXPECT_EQ(half.check.mesh_fingerprint, again.mesh_fingerprint);
+    EXPECT_EQ(half.check.shell_count, again.shell_count);
+    EXPECT_EQ(half.check.euler_characteristic, again.euler_characteristic);
+    EXPECT_EQ(half.check.volume_mm3, again.volume_mm3);
     const auto decimate = std::find_if(half.timings.begin(), half.timings.end(),
                                        [](const fp::StageTiming& t) { return t.stage == fp::Stage::Decimate; });
     ASSERT_NE(decimate, half.timings.end());

@@ -645,6 +645,7 @@ TriangleMesh decimateWithMeshoptimizer(const TriangleMesh& mesh, const Decimatio
         return mesh;
     }
     report.output_triangles = static_cast<int64_t>(out.triangles.size());
+    report.check = check;
     return out;
 }
 
@@ -684,6 +685,7 @@ TriangleMesh decimateMesh(const TriangleMesh& mesh, const DecimationOptions& opt
             report.reason = "decimation broke the mesh (" + check.problems() + "); the mesh was kept as it was";
             return mesh;
         }
+        report.check = check;
     }
     report.target_reached = report.output_triangles <= options.target_triangles;
     if (!report.target_reached && report.reason.empty()) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/progress.h"
+#include "core/mesh/mesh_check.h"
 #include "core/mesh/triangle_mesh.h"
 
 namespace fp {
@@ -40,6 +41,9 @@ struct DecimationReport {
     double error_estimate = 0.0;
     /// Empty when the target was reached; else why not, e.g. "the 0.05 mm error bound stops at 212000 triangles".
     std::string reason;
+    /// checkMesh() of the returned mesh when decimation changed it (its mesh_fingerprint says which mesh), so a
+    /// caller need not check it again; default (no triangles) when the input was returned.
+    MeshCheck check;
 };
 
 /// Collapses edges until the mesh has at most options.target_triangles triangles or no further collapse keeps

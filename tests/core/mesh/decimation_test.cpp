@@ -83,6 +83,10 @@ void expectSafeDecimation(fp::DecimationMethod method, bool must_reduce)
             EXPECT_EQ(after.shell_count, 1);
             EXPECT_EQ(after.euler_characteristic, before.euler_characteristic);  // genus kept
             EXPECT_EQ(report.output_triangles, static_cast<int64_t>(out.triangles.size()));
+            if (report.output_triangles < input) {
+                EXPECT_EQ(report.check.mesh_fingerprint, fp::meshFingerprint(out));  // the check of this result
+                EXPECT_EQ(report.check.triangle_count, report.output_triangles);
+            }
             EXPECT_EQ(report.target_reached, report.output_triangles <= target);
             if (!report.target_reached) {
                 EXPECT_FALSE(report.reason.empty());
