@@ -95,8 +95,9 @@ const char* usageText()
            "                      [--backend auto|cpu|gpu] [--threads N] [--filter median3|median5|gaussian:SIGMA]\n"
            "                      [--frame N] [--average-frames K] [--max-triangles N | --no-decimate] [--max-error-mm E]\n"
            "                      [--size-mm L] [--cut-plane PX,PY,PZ,NX,NY,NZ]\n"
-           "                      [--crop X0,X1,Y0,Y1,Z0,Z1]\n"
+           "                      [--crop X0,X1,Y0,Y1,Z0,Z1] [--series N|UID] [--volume N]\n"
            "       fetalprint-cli info INPUT [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM] [--frame N]\n"
+           "                      [--series N|UID] [--volume N]\n"
            "\n"
            "convert  threshold the volume, keep the largest connected part (the fetus), fill enclosed cavities,\n"
            "         extract a closed surface (marching tetrahedra), smooth it, check it and write a binary STL.\n"
@@ -110,6 +111,10 @@ const char* usageText()
            "         Gaussian with SIGMA in mm (0 < SIGMA <= 10).\n"
            "         --frame N: the volume to use from a file holding several (Voluson 4D), 0 = the first;\n"
            "         --average-frames K: average K consecutive frames from N (default 1; the fetus may move).\n"
+           "         --series N|UID: of a DICOM folder (or archive) holding several series, the one to read: its\n"
+           "         index in info's list (0, the default, has the most slices) or its SeriesInstanceUID;\n"
+           "         --volume N: of an enhanced multi-frame DICOM file holding several volumes (stacks, time\n"
+           "         points), the one to read by its index in info's list (default: the one with the most frames).\n"
            "         -o OUT.3mf writes a 3MF (millimetres, one object named after the file) instead of an STL.\n"
            "         Decimation: a surface whose STL would exceed 50 MB is simplified to fit (quadric edge collapse,\n"
            "         still closed and 2-manifold, no triangle flipped, at most --max-error-mm from the unsimplified\n"
@@ -123,7 +128,8 @@ const char* usageText()
            "         at that size are reported.\n"
            "         --crop: keep only the voxels with X0 <= x <= X1, Y0 <= y <= Y1, Z0 <= z <= Z1 (voxel indices,\n"
            "         inclusive; see info for the dimensions), applied before the largest part is chosen.\n"
-           "info     print dimensions, spacing, intensity mapping, histogram percentiles, suggested threshold.\n"
+           "info     print dimensions, spacing, intensity mapping, histogram percentiles, suggested threshold;\n"
+           "         the frames, series and volumes a file or folder holds, each with the index that chooses it.\n"
            "\n"
            "Inputs: .mha .mhd .nrrd .nhdr .nii .nii.gz .hdr/.img .vol (GE Kretz) .raw (needs --raw-dims),\n"
            "        DICOM: a folder of slices, an enhanced multi-frame or Voluson 3D file (.dcm or DICM magic).\n"
@@ -206,6 +212,18 @@ CliOptions parseCommandLine(const std::vector<std::string>& args)
             options.filter = *filter;
         } else if (arg == "--frame") {
             options.read.frame = parseInteger(arg, cursor.value(arg), 0, 65535);
+        } else if (arg == "--series") {
+            const std::string& v = cursor.value(arg);
+            if (!v.empty() && v.find_first_not_of("0123456789") == std::string::npos) {
+                options.read.series = parseInteger(arg, v, 0, 1000000);
+            } else {
+                if (v.empty() || v.find_first_not_of("0123456789.") != std::string::npos || v.size() > 64)
+                    throw UsageError("--series: expected an index N from info's list or a SeriesInstanceUID "
+                                     "(digits and dots), got \"" + v + "\"");
+                options.read.series_uid = v;
+            }
+        } else if (arg == "--volume") {
+            options.read.volume = parseInteger(arg, cursor.value(arg), 0, 1000000);
         } else if (arg == "--average-frames") {
             options.read.average_frames = parseInteger(arg, cursor.value(arg), 1, 65535);
         } else if (arg == "--max-triangles") {

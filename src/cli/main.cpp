@@ -182,11 +182,36 @@ void printFrames(const fp::Volume& volume, bool list)
                     static_cast<long long>(f.count - 1));
 }
 
+// DICOM folders with several series and enhanced files with several volumes: all of them with the index that
+// chooses each (info), or which one this is (convert).
+void printChoices(const fp::Volume& volume, bool list)
+{
+    const struct {
+        const fp::ChoiceList& choices;
+        const char* what;
+        const char* option;
+    } kinds[] = {{volume.series, "series", "--series N (or --series UID)"}, {volume.volumes, "volumes", "--volume N"}};
+    for (const auto& kind : kinds) {
+        const auto& options = kind.choices.options;
+        if (options.empty()) continue;
+        if (list) {
+            std::printf("%s: %zu to choose from with %s:\n", kind.what, options.size(), kind.option);
+            for (size_t i = 0; i < options.size(); ++i)
+                std::printf("  [%zu]%s %s\n", i, static_cast<int64_t>(i) == kind.choices.chosen ? " (read)" : "",
+                            options[i].c_str());
+        } else {
+            std::printf("note: using %s [%lld] of %zu (choose with %s; info lists them)\n", kind.what,
+                        static_cast<long long>(kind.choices.chosen), options.size(), kind.option);
+        }
+    }
+}
+
 int runInfo(const fp::cli::CliOptions& options, const fp::Progress& progress)
 {
     const fp::Volume volume = fp::readVolume(options.input, options.read, progress);
     std::printf("file: %s\n", options.input.c_str());
     printFrames(volume, true);
+    printChoices(volume, true);
     printReaderNotes(volume);
     printGeometry(volume);
     printMapping(volume);
@@ -256,6 +281,7 @@ int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress,
     clock.finish(fp::Stage::Read);
     printer.finish();
     printFrames(volume, false);
+    printChoices(volume, false);
     if (!options.quiet) {
         printReaderNotes(volume);
         printGeometry(volume);

@@ -9,7 +9,8 @@
 namespace fp {
 
 /// How the file's sample values were mapped to uint8: stored = clamp(round((source - offset) * scale)).
-/// For uint8 input the mapping is the identity (scale 1, offset 0).
+/// For uint8 input the mapping is the identity (scale 1, offset 0). scale is negative when the reader inverted the
+/// grey scale (DICOM MONOCHROME1, where the lowest value is white).
 struct IntensityMapping {
     std::string source_type = "uint8";  ///< e.g. "uint8", "int16", "uint16 big endian", "float32"
     double offset = 0.0;                ///< source value that maps to 0
@@ -27,6 +28,13 @@ struct FrameSelection {
     int64_t averaged = 1;  ///< consecutive frames averaged from first (1: a single frame)
 };
 
+/// What a container offered to choose from (a DICOM folder's series, an enhanced DICOM file's volumes): one line
+/// per option, in the order ReadOptions picks them by index, and the one read. Empty when there was one option.
+struct ChoiceList {
+    std::vector<std::string> options;
+    int64_t chosen = 0;  ///< index into options
+};
+
 /// A 3-D scalar volume in patient/scanner space. Voxel (i, j, k) sits at
 /// origin + direction * (spacing ∘ (i, j, k)) millimetres, where direction's columns are the axis directions.
 struct Volume {
@@ -37,6 +45,8 @@ struct Volume {
     std::vector<uint8_t> voxels;  ///< dims[0] * dims[1] * dims[2] values, x fastest, then y, then z
     IntensityMapping mapping;
     FrameSelection frames;
+    ChoiceList series;   ///< the series of a DICOM folder or archive (ReadOptions::series, series_uid)
+    ChoiceList volumes;  ///< the volumes of an enhanced multi-frame DICOM file (ReadOptions::volume)
     /// What the reader decided that the user should know, one line each (e.g. which DICOM series of several it
     /// read, the spacing it derived), for `info` and the app's status. Empty for most files.
     std::vector<std::string> notes;

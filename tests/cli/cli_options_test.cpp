@@ -154,6 +154,25 @@ TEST(CliOptions, FrameAndAveragedFramesGoToTheReader)
     EXPECT_EQ(parseCommandLine({"info", "a.vol", "--frame", "2"}).read.frame, 2);
 }
 
+TEST(CliOptions, SeriesByIndexOrUidAndVolumeByIndex)
+{
+    const auto defaults = parseCommandLine({"convert", "dir"});
+    EXPECT_FALSE(defaults.read.series.has_value());
+    EXPECT_TRUE(defaults.read.series_uid.empty());
+    EXPECT_FALSE(defaults.read.volume.has_value());
+    const auto by_index = parseCommandLine({"info", "dir", "--series", "3", "--volume", "1"});
+    EXPECT_EQ(by_index.read.series, 3);
+    EXPECT_TRUE(by_index.read.series_uid.empty());
+    EXPECT_EQ(by_index.read.volume, 1);
+    const auto by_uid = parseCommandLine({"convert", "dir", "--series", "1.2.840.113619.2.55.3"});
+    EXPECT_FALSE(by_uid.read.series.has_value());
+    EXPECT_EQ(by_uid.read.series_uid, "1.2.840.113619.2.55.3");
+    for (const char* bad : {"", "-1", "abc", "1.2.x"})
+        EXPECT_THROW(parseCommandLine({"convert", "dir", "--series", bad}), UsageError) << bad;
+    EXPECT_THROW(parseCommandLine({"convert", "dir", "--volume", "-1"}), UsageError);
+    EXPECT_THROW(parseCommandLine({"convert", "dir", "--volume"}), UsageError);
+}
+
 }  // namespace
 
 namespace {

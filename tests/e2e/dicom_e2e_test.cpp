@@ -11,9 +11,40 @@
 #include "core/io/volume_reader.h"
 #include "core/mesh/mesh_check.h"
 #include "core/pipeline.h"
+#include "support/dicom_writer.h"
 #include "support/test_support.h"
 
 namespace {
+
+struct RunResult {
+    int exit_code = -1;
+    std::string output;  // stdout and stderr together
+};
+
+RunResult run(const std::string& arguments)
+{
+    const std::string command = std::string(FETALPRINT_CLI_PATH) + " " + arguments + " 2>&1";
+    RunResult result;
+    std::FILE* pipe = ::popen(command.c_str(), "r");
+    if (pipe == nullptr) return result;
+    std::array<char, 4096> buffer{};
+    size_t n = 0;
+    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+    const int status = ::pclose(pipe);
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return result;
+}
+
+std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+
+int16_t ramp(int c, int r, int k) { return static_cast<int16_t>(100 * k + 10 * r + c); }
+
+std::vector<std::array<double, 3>> axial(int count, double step)
+{
+    std::vector<std::array<double, 3>> positions;
+    for (int k = 0; k < count; ++k) positions.push_back({0.0, 0.0, step * k});
+    return positions;
+}
 
 std::filesystem::path ctSeries() { return fp::test::sharedDataDir() / "dicom" / "ct-head-phantom-axial"; }
 
@@ -78,6 +109,41 @@ TEST(DicomEndToEnd, InfoOnAFolderSaysWhatTheReaderDid)
                              "reader: slice spacing 5 mm, from ImagePositionPatient",
                              "reader: rescale: value = 1 * stored + -1024", "dimensions: 512 x 512 x 28 voxels"})
         EXPECT_NE(output.find(line), std::string::npos) << line << "\n" << output;
+}
+
+TEST(DicomEndToEnd, InfoListsTheSeriesAndSeriesChoosesOne)
+{
+    fp::test::TempDir dir;
+    fp::test::DicomTestImage image;
+    image.series_uid = "1.2.826.0.1.3680043.9.7777.5";
+    image.series_number = 5;
+    fp::test::writeDicomSeries(dir / "exam", image, axial(4, 2.0), ramp);
+    image.series_uid = "1.2.826.0.1.3680043.9.7777.6";
+    image.series_number = 6;
+    fp::test::TempDir other;
+    fp::test::writeDicomSeries(other.path(), image, axial(3, 1.0), ramp);
+    for (const auto& entry : std::filesystem::directory_iterator(other.path()))
+        std::filesystem::copy_file(entry.path(), dir / "exam" / ("b-" + entry.path().filename().string()));
+
+    const RunResult info = run("info " + quoted(dir / "exam"));
+    ASSERT_EQ(info.exit_code, 0) << info.output;
+    for (const char* line : {"series: 2 to choose from with --series N (or --series UID):\n",
+                             "  [0] (read) series 5 (CT), 4 slices, UID 1.2.826.0.1.3680043.9.7777.5\n",
+                             "  [1] series 6 (CT), 3 slices, UID 1.2.826.0.1.3680043.9.7777.6\n",
+                             "dimensions: 5 x 6 x 4 voxels"})
+        EXPECT_NE(info.output.find(line), std::string::npos) << line << "\n" << info.output;
+    for (const std::string choice : {"1", "1.2.826.0.1.3680043.9.7777.6"}) {
+        const RunResult chosen = run("info " + quoted(dir / "exam") + " --series " + choice);
+        ASSERT_EQ(chosen.exit_code, 0) << chosen.output;
+        EXPECT_NE(chosen.output.find("  [1] (read) series 6"), std::string::npos) << chosen.output;
+        EXPECT_NE(chosen.output.find("dimensions: 5 x 6 x 3 voxels"), std::string::npos) << chosen.output;
+    }
+    const RunResult bad = run("convert " + quoted(dir / "exam") + " --series 2 -o " + quoted(dir / "out.stl"));
+    EXPECT_EQ(bad.exit_code, 3) << bad.output;
+    EXPECT_NE(bad.output.find("series: there is no series 2; there are 2 series: [0] series 5 (CT), 4 slices"),
+              std::string::npos)
+        << bad.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.stl"));
 }
 
 }  // namespace

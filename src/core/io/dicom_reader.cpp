@@ -33,10 +33,21 @@ std::string formatNumber(double value)
     return text;
 }
 
-// Per-file byte limit: room for max_voxels float64 samples plus headers.
-uint64_t maxFileBytes(const ReadOptions& options)
+// "[0] a; [1] b": options with the index that chooses each.
+std::string listChoices(const std::vector<std::string>& labels)
 {
-    return static_cast<uint64_t>(std::max<int64_t>(options.max_voxels, 1)) * 8 + (uint64_t{64} << 20);
+    std::string text;
+    for (size_t i = 0; i < labels.size(); ++i) text += (i > 0 ? "; " : "") + ("[" + std::to_string(i) + "] ") + labels[i];
+    return text;
+}
+
+// A volume choice for something that holds one volume: only index 0 is valid.
+void checkSingleVolume(const std::string& name, const ReadOptions& options)
+{
+    if (options.volume.value_or(0) != 0)
+        throw InputError(name, "volume",
+                         "there is no volume " + std::to_string(*options.volume) +
+                             ": this holds one volume (volumes are chosen among those of an enhanced multi-frame file)");
 }
 
 bool isUltrasound(const DicomFile& file)
@@ -222,6 +233,7 @@ Volume buildVolume(std::vector<SliceRef> slices, const std::string& file, const 
 // Hands the Kretz file a Voluson DICOM carries to the Kretz reader; errors name the DICOM file and the private tag.
 Volume readVolusonDicom(const DicomFile& file, const ReadOptions& options, const Progress& progress)
 {
+    checkSingleVolume(file.name, options);
     Volume volume;
     try {
         volume = readKretzBytes(file.kretz, file.name, options, progress);
@@ -275,13 +287,34 @@ std::vector<std::vector<int64_t>> framesByVolume(const DicomFile& file)
     return volumes;
 }
 
+// "4 frames, stack "1", time point 2" for one of an enhanced file's volumes.
+std::string enhancedVolumeLabel(const DicomFile& file, const std::vector<int64_t>& frames)
+{
+    std::string label = std::to_string(frames.size()) + (frames.size() == 1 ? " frame" : " frames");
+    const DicomFrame& f = file.per_frame[static_cast<size_t>(frames.front())];
+    if (!f.stack_id.empty()) label += ", stack " + quoteForMessage(f.stack_id);
+    if (f.temporal_index > 0) label += ", time point " + std::to_string(f.temporal_index);
+    return label;
+}
+
 Volume readEnhanced(const DicomFile& file, std::span<const uint8_t> bytes, const ReadOptions& options,
                     const Progress& progress)
 {
     const auto volumes = framesByVolume(file);
+    std::vector<std::string> labels;
+    for (const auto& frames : volumes) labels.push_back(enhancedVolumeLabel(file, frames));
     size_t chosen = 0;
-    for (size_t v = 1; v < volumes.size(); ++v) {
-        if (volumes[v].size() > volumes[chosen].size()) chosen = v;
+    if (options.volume) {
+        if (*options.volume < 0 || *options.volume >= static_cast<int64_t>(volumes.size()))
+            throw InputError(file.name, "volume",
+                             "there is no volume " + std::to_string(*options.volume) + "; the file holds " +
+                                 std::to_string(volumes.size()) + (volumes.size() == 1 ? " volume: " : " volumes: ") +
+                                 listChoices(labels));
+        chosen = static_cast<size_t>(*options.volume);
+    } else {
+        for (size_t v = 1; v < volumes.size(); ++v) {
+            if (volumes[v].size() > volumes[chosen].size()) chosen = v;
+        }
     }
     checkedVoxelCount({file.columns, file.rows, file.frames}, options.max_voxels, file.name, "NumberOfFrames (0028,0008)");
     std::vector<SliceRef> slices;
@@ -295,15 +328,14 @@ Volume readEnhanced(const DicomFile& file, std::span<const uint8_t> bytes, const
     });
     std::string line = "enhanced multi-frame (" + file.sop_class_name + "): " + std::to_string(file.frames) + " frames";
     if (volumes.size() > 1) {
-        line += " in " + std::to_string(volumes.size()) + " volumes (stacks, time points or repeats); read volume " +
-                std::to_string(chosen + 1) + " (" + std::to_string(volumes[chosen].size()) + " frames";
-        const DicomFrame& f = file.per_frame[static_cast<size_t>(volumes[chosen].front())];
-        if (!f.stack_id.empty()) line += ", stack " + quoteForMessage(f.stack_id);
-        if (f.temporal_index > 0) line += ", time point " + std::to_string(f.temporal_index);
-        line += "); the others:";
+        line += " in " + std::to_string(volumes.size()) + " volumes (stacks, time points or repeats); read volume [" +
+                std::to_string(chosen) + "] (" + labels[chosen] + ")" +
+                (options.volume ? " as chosen" : ", the one with the most frames") + "; the others:";
         for (size_t v = 0; v < volumes.size(); ++v) {
-            if (v != chosen) line += " " + std::to_string(v + 1) + " (" + std::to_string(volumes[v].size()) + " frames)";
+            if (v != chosen) line += " [" + std::to_string(v) + "] (" + labels[v] + ")";
         }
+        volume.volumes.options = labels;
+        volume.volumes.chosen = static_cast<int64_t>(chosen);
     } else {
         line += ", one volume";
     }
@@ -311,7 +343,7 @@ Volume readEnhanced(const DicomFile& file, std::span<const uint8_t> bytes, const
     return volume;
 }
 
-// ---- folders --------------------------------------------------------------------------------------------------
+// ---- folders and other sets of files --------------------------------------------------------------------------
 
 bool hasMagic(const std::filesystem::path& path)
 {
@@ -321,9 +353,11 @@ bool hasMagic(const std::filesystem::path& path)
     return in.gcount() == sizeof head && std::memcmp(head + 128, "DICM", 4) == 0;
 }
 
-struct SeriesGroup {
+// One volume the set offers: a classic series (its slices) or one multi-frame file (enhanced or Voluson).
+struct Candidate {
     std::string uid;
-    std::vector<size_t> files;  // indices into the scanned files
+    std::vector<size_t> files;  // indices into the parsed files
+    bool multi_frame = false;
 };
 
 std::string seriesLabel(const DicomFile& file, size_t count)
@@ -333,6 +367,132 @@ std::string seriesLabel(const DicomFile& file, size_t count)
     if (!file.series_description.empty()) label += " " + quoteForMessage(file.series_description);
     if (!file.modality.empty()) label += " (" + file.modality + ")";
     return label + ", " + std::to_string(count) + (count == 1 ? " slice" : " slices");
+}
+
+std::string candidateLabel(const Candidate& candidate, const std::vector<DicomFile>& files)
+{
+    const DicomFile& first = files[candidate.files.front()];
+    std::string label;
+    if (!candidate.multi_frame) {
+        label = seriesLabel(first, candidate.files.size());
+    } else {
+        label = "series";
+        if (first.series_number != 0) label += " " + std::to_string(first.series_number);
+        if (!first.series_description.empty()) label += " " + quoteForMessage(first.series_description);
+        if (!first.modality.empty()) label += " (" + first.modality + ")";
+        label += ", " + std::string(first.kretz.empty() ? "multi-frame file " : "Voluson 3D DICOM ") +
+                 std::filesystem::path(first.name).filename().string();
+        if (first.kretz.empty()) label += " (" + std::to_string(first.frames) + " frames)";
+    }
+    return label + ", UID " + (candidate.uid.empty() ? std::string("(none)") : candidate.uid);
+}
+
+
+// The candidate options.series / series_uid asks for (0 when neither is set).
+size_t chooseCandidate(const std::vector<std::string>& labels, const std::vector<Candidate>& candidates,
+                       const std::string& set_name, const ReadOptions& options)
+{
+    const std::string count = std::to_string(candidates.size()) + (candidates.size() == 1 ? " series: " : " series: ");
+    if (!options.series_uid.empty()) {
+        for (size_t i = 0; i < candidates.size(); ++i)
+            if (candidates[i].uid == options.series_uid) return i;
+        throw InputError(set_name, "series", "no series has the UID " + quoteForMessage(options.series_uid) +
+                                                 "; there are " + count + listChoices(labels));
+    }
+    const int64_t index = options.series.value_or(0);
+    if (index < 0 || index >= static_cast<int64_t>(candidates.size()))
+        throw InputError(set_name, "series", "there is no series " + std::to_string(index) + "; there are " + count +
+                                                 listChoices(labels));
+    return static_cast<size_t>(index);
+}
+
+// Parses each DICOM file of the set, groups them into candidates and reads the one chosen.
+// kind names the set in notes ("folder", "ZIP archive"); empty_extra follows "no DICOM image files in this KIND".
+Volume readSet(const std::string& set_name, const std::vector<DicomSource>& sources, int64_t non_dicom,
+               const std::string& only_series, const std::string& kind, const std::string& empty_extra,
+               const ReadOptions& options, const Progress& progress)
+{
+    std::vector<DicomFile> files;
+    std::vector<const DicomSource*> source_of;
+    std::vector<InputError> refused;
+    for (size_t i = 0; i < sources.size(); ++i) {
+        progress.report("read", 0.25 * static_cast<double>(i) / static_cast<double>(sources.size()));
+        DicomFile file = parseDicomFile(sources[i].load(), sources[i].name);
+        if (!only_series.empty() && file.series_uid != only_series) continue;
+        if (auto why = refusal(file)) {
+            refused.push_back(*why);
+            continue;
+        }
+        files.push_back(std::move(file));
+        source_of.push_back(&sources[i]);
+    }
+
+    // Classic slices group by series; enhanced and Voluson files are volumes of their own. Listed: series of two
+    // or more slices (most first), then multi-frame files (in name order), then single slices.
+    std::vector<Candidate> series;
+    std::vector<Candidate> multi_frame;
+    for (size_t i = 0; i < files.size(); ++i) {
+        if (files[i].enhanced || !files[i].kretz.empty()) {
+            multi_frame.push_back({files[i].series_uid, {i}, true});
+            continue;
+        }
+        auto it = std::find_if(series.begin(), series.end(), [&](const Candidate& s) { return s.uid == files[i].series_uid; });
+        if (it == series.end()) {
+            series.push_back({files[i].series_uid, {}, false});
+            it = series.end() - 1;
+        }
+        it->files.push_back(i);
+    }
+    std::stable_sort(series.begin(), series.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.files.size() > b.files.size(); });
+    std::vector<Candidate> candidates;
+    for (const Candidate& s : series)
+        if (s.files.size() >= 2) candidates.push_back(s);
+    candidates.insert(candidates.end(), multi_frame.begin(), multi_frame.end());
+    for (const Candidate& s : series)
+        if (s.files.size() < 2) candidates.push_back(s);
+    if (candidates.empty()) {
+        if (!refused.empty()) throw refused.front();
+        throw InputError(set_name, "", "no DICOM image files in this " + kind + empty_extra);
+    }
+
+    std::vector<std::string> labels;
+    for (const Candidate& c : candidates) labels.push_back(candidateLabel(c, files));
+    const size_t chosen_index = chooseCandidate(labels, candidates, set_name, options);
+    const bool chosen_by_user = options.series.has_value() || !options.series_uid.empty();
+    const Candidate& chosen = candidates[chosen_index];
+    const DicomFile& first = files[chosen.files.front()];
+
+    Volume volume;
+    std::vector<std::string> notes;
+    if (chosen.multi_frame) {
+        volume = !first.kretz.empty() ? readVolusonDicom(first, options, progress)
+                                      : readEnhanced(first, source_of[chosen.files.front()]->load(), options, progress);
+        notes.push_back("read the multi-frame file " + first.name + " from " + set_name);
+    } else {
+        checkSingleVolume(first.name, options);
+        std::vector<SliceRef> slices;
+        for (size_t i : chosen.files) slices.push_back({&files[i], 0, files[i].frame, files[i].name});
+        volume = buildVolume(std::move(slices), set_name, options, progress, [&](const SliceRef& slice) {
+            const size_t at = static_cast<size_t>(slice.file - files.data());
+            return decodeDicomPixels(source_of[at]->load(), *slice.file);
+        });
+        notes.push_back("DICOM " + kind + ": " + seriesLabel(first, chosen.files.size()) + ", " + first.sop_class_name);
+    }
+    if (candidates.size() > 1) {
+        std::string others = "other series in the " + kind + ", not read:";
+        for (size_t s = 0; s < candidates.size(); ++s)
+            if (s != chosen_index) others += (others.back() == ':' ? " " : "; ") + ("[" + std::to_string(s) + "] ") + labels[s];
+        notes.push_back(others + (chosen_by_user ? " (series [" + std::to_string(chosen_index) + "] was chosen)"
+                                                 : std::string(" (the series with the most slices is read)")));
+        volume.series.options = labels;
+        volume.series.chosen = static_cast<int64_t>(chosen_index);
+    }
+    if (non_dicom > 0 || !refused.empty())
+        notes.push_back("skipped " + std::to_string(non_dicom) + " non-DICOM and " + std::to_string(refused.size()) +
+                        " non-volume DICOM files");
+    volume.notes.insert(volume.notes.begin(), notes.begin(), notes.end());
+    return volume;
 }
 
 Volume readFolder(const std::filesystem::path& folder, const std::string& only_series, const ReadOptions& options,
@@ -350,79 +510,18 @@ Volume readFolder(const std::filesystem::path& folder, const std::string& only_s
     if (ec) throw InputError(name, "", "the folder cannot be listed: " + ec.message());
     std::sort(paths.begin(), paths.end());
 
-    std::vector<DicomFile> files;
+    std::vector<DicomSource> sources;
     int64_t non_dicom = 0;
-    std::vector<InputError> refused;
-    for (size_t i = 0; i < paths.size(); ++i) {
-        progress.report("read", 0.25 * static_cast<double>(i) / static_cast<double>(paths.size()));
-        if (!hasMagic(paths[i]) && !endsWithNoCase(paths[i].filename().string(), ".dcm")) {
+    const uint64_t limit = maxDicomFileBytes(options);
+    for (const std::filesystem::path& path : paths) {
+        if (!hasMagic(path) && !endsWithNoCase(path.filename().string(), ".dcm")) {
             ++non_dicom;
             continue;
         }
-        DicomFile file = parseDicomFile(readDicomBytes(paths[i], maxFileBytes(options)), paths[i].string());
-        if (!only_series.empty() && file.series_uid != only_series) continue;
-        if (auto why = refusal(file)) {
-            refused.push_back(*why);
-            continue;
-        }
-        files.push_back(std::move(file));
+        sources.push_back({path.string(), [path, limit] { return readDicomBytes(path, limit); }});
     }
-
-    // Enhanced and Voluson files are volumes of their own; classic slices group by series.
-    std::vector<SeriesGroup> series;
-    std::optional<size_t> volume_file;
-    for (size_t i = 0; i < files.size(); ++i) {
-        if (files[i].enhanced || !files[i].kretz.empty()) {
-            if (!volume_file) volume_file = i;
-            continue;
-        }
-        auto it = std::find_if(series.begin(), series.end(), [&](const SeriesGroup& s) { return s.uid == files[i].series_uid; });
-        if (it == series.end()) {
-            series.push_back({files[i].series_uid, {}});
-            it = series.end() - 1;
-        }
-        it->files.push_back(i);
-    }
-    std::stable_sort(series.begin(), series.end(),
-                     [](const SeriesGroup& a, const SeriesGroup& b) { return a.files.size() > b.files.size(); });
-
-    const bool no_series = series.empty() || series.front().files.size() < 2;
-    if (volume_file && no_series) {
-        const DicomFile& file = files[*volume_file];
-        Volume volume = !file.kretz.empty()
-                            ? readVolusonDicom(file, options, progress)
-                            : readEnhanced(file, readDicomBytes(file.name, maxFileBytes(options)), options, progress);
-        volume.notes.insert(volume.notes.begin(), "folder: read the multi-frame file " + file.name);
-        return volume;
-    }
-    if (series.empty()) {
-        if (!refused.empty()) throw refused.front();
-        throw InputError(name, "", std::string("no DICOM image files in this folder") +
-                                       (has_subfolders ? " (sub-folders are not searched: open the folder that holds "
-                                                         "the slices)"
-                                                       : ""));
-    }
-
-    const SeriesGroup& chosen = series.front();
-    std::vector<SliceRef> slices;
-    for (size_t i : chosen.files) slices.push_back({&files[i], 0, files[i].frame, files[i].name});
-    Volume volume = buildVolume(std::move(slices), name, options, progress, [&](const SliceRef& slice) {
-        return decodeDicomPixels(readDicomBytes(slice.file->name, maxFileBytes(options)), *slice.file);
-    });
-    const DicomFile& first = files[chosen.files.front()];
-    std::vector<std::string> notes;
-    notes.push_back("DICOM folder: " + seriesLabel(first, chosen.files.size()) + ", " + first.sop_class_name);
-    if (series.size() > 1) {
-        std::string others = "other series in the folder, not read:";
-        for (size_t s = 1; s < series.size(); ++s)
-            others += (s > 1 ? "; " : " ") + seriesLabel(files[series[s].files.front()], series[s].files.size());
-        notes.push_back(others + " (the series with the most slices is read)");
-    }
-    if (non_dicom > 0 || !refused.empty())
-        notes.push_back("skipped " + std::to_string(non_dicom) + " non-DICOM and " + std::to_string(refused.size()) +
-                        " non-volume DICOM files");
-    volume.notes.insert(volume.notes.begin(), notes.begin(), notes.end());
-    return volume;
+    const char* extra = has_subfolders ? " (sub-folders are not searched: open the folder that holds the slices)" : "";
+    return readSet(name, sources, non_dicom, only_series, "folder", extra, options, progress);
 }
 
 }  // namespace
@@ -434,23 +533,47 @@ bool isDicomFile(const std::filesystem::path& path)
     return endsWithNoCase(path.filename().string(), ".dcm") || hasMagic(path);
 }
 
+uint64_t maxDicomFileBytes(const ReadOptions& options)
+{
+    return static_cast<uint64_t>(std::max<int64_t>(options.max_voxels, 1)) * 8 + (uint64_t{64} << 20);
+}
+
+Volume readDicomSet(const std::string& set_name, const std::string& kind, const std::vector<DicomSource>& files,
+                    int64_t non_dicom, const ReadOptions& options, const Progress& progress)
+{
+    progress.report("read", 0.0);
+    return readSet(set_name, files, non_dicom, "", kind, "", options, progress);
+}
+
 Volume readDicom(const std::filesystem::path& path, const ReadOptions& options, const Progress& progress)
 {
     progress.report("read", 0.0);
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) return readFolder(path, "", options, progress);
-    const std::vector<uint8_t> bytes = readDicomBytes(path, maxFileBytes(options));
+    const std::vector<uint8_t> bytes = readDicomBytes(path, maxDicomFileBytes(options));
     const DicomFile file = parseDicomFile(bytes, path.string());
-    if (!file.kretz.empty()) return readVolusonDicom(file, options, progress);
+    const bool series_chosen = options.series.has_value() || !options.series_uid.empty();
+    if (!file.kretz.empty() || file.enhanced) {
+        // A multi-frame file is one series: a choice must name it.
+        const bool other = options.series_uid.empty() ? options.series.value_or(0) != 0 : options.series_uid != file.series_uid;
+        if (other)
+            throw InputError(path.string(), "series", "there is no series " +
+                                                          (options.series_uid.empty() ? std::to_string(*options.series)
+                                                                                      : quoteForMessage(options.series_uid)) +
+                                                          ": this file holds one, [0] UID " + file.series_uid);
+        if (!file.kretz.empty()) return readVolusonDicom(file, options, progress);
+    }
     if (auto why = refusal(file)) throw *why;
     if (file.enhanced) return readEnhanced(file, bytes, options, progress);
-    // One classic slice: read its series from its folder, as viewers do when one file of a series is opened.
+    // One classic slice: read its series from its folder, as viewers do when one file of a series is opened (or,
+    // with a series chosen, the folder's choice).
     if (file.series_uid.empty() || !file.frame.position)
         throw InputError(path.string(), "ImagePositionPatient (0020,0032)",
                          "a single 2D image without a position, not a 3D volume");
     const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-    Volume volume = readFolder(folder, file.series_uid, options, progress);
-    volume.notes.insert(volume.notes.begin(), path.filename().string() + " is one slice: read its series from " +
+    Volume volume = readFolder(folder, series_chosen ? "" : file.series_uid, options, progress);
+    volume.notes.insert(volume.notes.begin(), path.filename().string() + " is one slice: read " +
+                                                  (series_chosen ? "the chosen series" : "its series") + " from " +
                                                   folder.string());
     return volume;
 }

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <string>
 
 #include "core/progress.h"
 #include "core/volume.h"
@@ -25,6 +26,14 @@ struct ReadOptions {
     int64_t frame = 0;
     /// Consecutive frames from `frame` to average sample by sample (1: none). Reduces speckle; the fetus moves.
     int64_t average_frames = 1;
+    /// For a DICOM folder or archive holding several series: the one to read, by its index in Volume::series
+    /// (series with the most slices first, then multi-frame files; none: index 0).
+    std::optional<int64_t> series;
+    /// ... or by its SeriesInstanceUID (0020,000E); when set it takes precedence over the index.
+    std::string series_uid;
+    /// For an enhanced multi-frame DICOM file holding several volumes (stacks, time points, repeats): the one to
+    /// read, by its index in Volume::volumes (none: the one with the most frames).
+    std::optional<int64_t> volume;
 };
 
 /// Reads a volume (.mha, .mhd, .nrrd, .nhdr, .nii, .nii.gz, .hdr/.img, .raw, .vol, .dcm or a DICOM file recognised

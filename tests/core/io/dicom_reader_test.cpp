@@ -208,7 +208,65 @@ TEST(DicomReader, SeveralSeriesReadsTheLargestAndSaysSo)
     EXPECT_EQ(volume.dims[2], 5);
     EXPECT_DOUBLE_EQ(volume.spacing[2], 2.0);
     EXPECT_TRUE(anyNoteContains(volume, "series 2 (CT), 5 slices"));
-    EXPECT_TRUE(anyNoteContains(volume, "other series in the folder, not read: series 1 (CT), 3 slices"));
+    EXPECT_TRUE(anyNoteContains(volume, "other series in the folder, not read: [1] series 1 (CT), 3 slices"));
+    ASSERT_EQ(volume.series.options.size(), 2u);
+    EXPECT_EQ(volume.series.chosen, 0);
+    EXPECT_EQ(volume.series.options[1], "series 1 (CT), 3 slices, UID 1.2.826.0.1.3680043.9.7777.1");
+}
+
+// A folder with a 3-slice series (UID ...1) and a 5-slice one (UID ...2).
+void writeTwoSeries(const std::filesystem::path& folder)
+{
+    DicomTestImage base = smallImage();
+    fp::test::writeDicomSeries(folder, base, axialPositions({0, 1, 2}), ramp);
+    base.series_uid = "1.2.826.0.1.3680043.9.7777.2";
+    base.series_number = 2;
+    fp::test::TempDir other;
+    fp::test::writeDicomSeries(other.path(), base, axialPositions({0, 2, 4, 6, 8}), ramp);
+    for (const auto& entry : std::filesystem::directory_iterator(other.path()))
+        std::filesystem::copy_file(entry.path(), folder / ("b-" + entry.path().filename().string()));
+}
+
+TEST(DicomReader, SeriesIsChosenByIndexOrUid)
+{
+    fp::test::TempDir dir;
+    writeTwoSeries(dir.path());
+    fp::ReadOptions options;
+    options.series = 1;
+    const fp::Volume by_index = fp::readVolume(dir.path(), options);
+    EXPECT_EQ(by_index.dims[2], 3);
+    EXPECT_EQ(by_index.series.chosen, 1);
+    EXPECT_TRUE(anyNoteContains(by_index, "(series [1] was chosen)"));
+    options = {};
+    options.series_uid = "1.2.826.0.1.3680043.9.7777.1";
+    EXPECT_EQ(fp::readVolume(dir.path(), options).dims[2], 3);
+    // One slice opened with a choice reads the folder's choice.
+    options = {};
+    options.series = 0;
+    EXPECT_EQ(fp::readVolume(dir / "slice000.dcm", options).dims[2], 5);
+    EXPECT_EQ(fp::readVolume(dir / "slice000.dcm").dims[2], 3);
+}
+
+TEST(DicomReader, ABadSeriesChoiceListsTheSeriesThatExist)
+{
+    fp::test::TempDir dir;
+    writeTwoSeries(dir.path());
+    fp::ReadOptions options;
+    options.series = 2;
+    const std::string error = readError(dir.path(), options);
+    EXPECT_NE(error.find(": series: there is no series 2; there are 2 series: [0] series 2 (CT), 5 slices, UID "
+                         "1.2.826.0.1.3680043.9.7777.2; [1] series 1 (CT), 3 slices, UID 1.2.826.0.1.3680043.9.7777.1"),
+              std::string::npos)
+        << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos);
+    options = {};
+    options.series_uid = "1.2.3";
+    EXPECT_NE(readError(dir.path(), options).find("no series has the UID \"1.2.3\"; there are 2 series: [0]"),
+              std::string::npos);
+    options = {};
+    options.volume = 1;
+    EXPECT_NE(readError(dir.path(), options).find("volume: there is no volume 1: this holds one volume"),
+              std::string::npos);
 }
 
 TEST(DicomReader, UnevenSpacingIsRefused)
@@ -285,7 +343,27 @@ TEST(DicomReader, SeveralVolumesInOneFileReadsOneAndListsThem)
     const fp::Volume volume = fp::readVolume(dir / "4d.dcm");
     EXPECT_EQ(volume.dims[2], 4);
     EXPECT_TRUE(anyNoteContains(volume, "7 frames in 2 volumes"));
-    EXPECT_TRUE(anyNoteContains(volume, "read volume 2 (4 frames, stack \"1\", time point 2); the others: 1 (3 frames)"));
+    EXPECT_TRUE(anyNoteContains(volume, "read volume [1] (4 frames, stack \"1\", time point 2), the one with the most "
+                                        "frames; the others: [0] (3 frames, stack \"1\", time point 1)"));
+    EXPECT_EQ(volume.volumes.options, (std::vector<std::string>{"3 frames, stack \"1\", time point 1",
+                                                                "4 frames, stack \"1\", time point 2"}));
+    EXPECT_EQ(volume.volumes.chosen, 1);
+    fp::ReadOptions options;
+    options.volume = 0;
+    const fp::Volume chosen = fp::readVolume(dir / "4d.dcm", options);
+    EXPECT_EQ(chosen.dims[2], 3);
+    EXPECT_EQ(chosen.volumes.chosen, 0);
+    EXPECT_TRUE(anyNoteContains(chosen, "read volume [0] (3 frames, stack \"1\", time point 1) as chosen"));
+    options.volume = 2;
+    const std::string error = readError(dir / "4d.dcm", options);
+    EXPECT_NE(error.find("volume: there is no volume 2; the file holds 2 volumes: [0] 3 frames, stack \"1\", time "
+                         "point 1; [1] 4 frames, stack \"1\", time point 2"),
+              std::string::npos)
+        << error;
+    options = {};
+    options.series = 1;
+    EXPECT_NE(readError(dir / "4d.dcm", options).find("series: there is no series 1: this file holds one"),
+              std::string::npos);
     // Repeated positions without time indices split by repeat.
     std::vector<DicomTestFrame> repeats;
     for (int rep = 0; rep < 2; ++rep) {
