@@ -130,7 +130,7 @@ std::vector<uint8_t> encodeDicom(const DicomTestImage& image)
     putText(ds, 0x0020, 0x0011, gdcm::VR::IS, std::to_string(image.series_number));
     if (image.image_attributes) {
         putU16(ds, 0x0028, 0x0002, 1);
-        putText(ds, 0x0028, 0x0004, gdcm::VR::CS, "MONOCHROME2");
+        putText(ds, 0x0028, 0x0004, gdcm::VR::CS, image.photometric);
         putU16(ds, 0x0028, 0x0010, image.rows);
         putU16(ds, 0x0028, 0x0011, image.columns);
         putU16(ds, 0x0028, 0x0100, 16);

@@ -34,6 +34,7 @@ struct DicomTestImage {
     double intercept = 0.0;
     std::vector<DicomTestFrame> frames;   ///< non-empty: an enhanced multi-frame file (geometry per frame)
     std::vector<uint8_t> kretz;           ///< non-empty: private creator (7FE1,0011) "KRETZ_US", data (7FE1,1101)
+    std::string photometric = "MONOCHROME2";  ///< (0028,0004)
     bool pixel_data = true;               ///< false: no (7FE0,0010)
     bool image_attributes = true;         ///< false: no Rows/Columns/pixel module (a non-image object)
 };

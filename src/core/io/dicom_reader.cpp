@@ -167,7 +167,13 @@ Volume buildVolume(std::vector<SliceRef> slices, const std::string& file, const 
             throw InputError(file, "Rows (0028,0010)", s.name + " has a different image size from " + slices.front().name);
         if (!std::isfinite(s.frame.slope) || s.frame.slope == 0.0)
             throw InputError(s.file->name, "RescaleSlope (0028,1053)", "must be a finite, non-zero number");
+        if ((s.file->photometric == "MONOCHROME1") != (slices.front().file->photometric == "MONOCHROME1"))
+            throw InputError(file, "PhotometricInterpretation (0028,0004)",
+                             s.name + " is " + quoteForMessage(s.file->photometric) + " but " + slices.front().name +
+                                 " is " + quoteForMessage(slices.front().file->photometric) +
+                                 ": one grey scale is inverted and the other not");
     }
+    const bool monochrome1 = slices.front().file->photometric == "MONOCHROME1";
 
     Volume volume;
     const int64_t columns = slices.front().file->columns;
@@ -205,6 +211,7 @@ Volume buildVolume(std::vector<SliceRef> slices, const std::string& file, const 
 
     SampleFormat format;
     format.type = rescale ? type : SampleType::Float32;
+    format.invert = monochrome1;
     if (rescale) {
         format.slope = rescale->first;
         format.intercept = rescale->second;
@@ -222,6 +229,11 @@ Volume buildVolume(std::vector<SliceRef> slices, const std::string& file, const 
     volume.notes.push_back(rescale ? "rescale: value = " + formatNumber(rescale->first) + " * stored + " +
                                          formatNumber(rescale->second) + " (RescaleSlope, RescaleIntercept)"
                                    : std::string("rescale: a different RescaleSlope/Intercept per slice, each applied"));
+    if (monochrome1)
+        volume.notes.push_back("MONOCHROME1 (the lowest value is white): the grey scale is inverted after the rescale, "
+                               "over the range mapped to 0-255, so bright is high signal as in MONOCHROME2 (file value " +
+                               formatNumber(volume.mapping.toSource(255)) + " -> 255, " +
+                               formatNumber(volume.mapping.toSource(0)) + " -> 0)");
     volume.notes.push_back("coordinates: DICOM patient frame LPS (+x left, +y posterior, +z head); first slice at " +
                            formatNumber(stack.origin[0]) + " " + formatNumber(stack.origin[1]) + " " +
                            formatNumber(stack.origin[2]) + " mm");

@@ -46,6 +46,7 @@ std::string sourceTypeName(const SampleFormat& format, bool rescaled)
     std::string name = sampleTypeName(format.type);
     if (sampleSize(format.type) > 1 && format.byte_order == ByteOrder::Big) name += " big endian";
     if (rescaled) name += " rescaled";
+    if (format.invert) name += " inverted";
     return name;
 }
 
@@ -108,7 +109,12 @@ ConvertedSamples convertTyped(const std::vector<uint8_t>& bytes, const SampleFor
         const double value = rescaled ? static_cast<double>(v) * format.slope + format.intercept : static_cast<double>(v);
         if (!std::isfinite(value)) continue;
         const double mapped = (value * factor - lo_scaled) / range * 255.0;  // divide first: exact at midpoints
-        dst[i] = mapped > 0.0 ? (mapped >= 254.5 ? uint8_t{255} : static_cast<uint8_t>(mapped + 0.5)) : uint8_t{0};
+        const uint8_t q = mapped > 0.0 ? (mapped >= 254.5 ? uint8_t{255} : static_cast<uint8_t>(mapped + 0.5)) : uint8_t{0};
+        dst[i] = format.invert ? static_cast<uint8_t>(255 - q) : q;
+    }
+    if (format.invert) {  // stored = (value - hi) * -scale
+        out.mapping.offset = hi_value;
+        out.mapping.scale = -out.mapping.scale;
     }
     return out;
 }
@@ -156,6 +162,11 @@ ConvertedSamples convertSamples(std::vector<uint8_t> bytes, const SampleFormat& 
         out.mapping.source_type = sourceTypeName(format, rescaled);
         out.mapping.offset = format.intercept;
         out.mapping.scale = 1.0 / format.slope;
+        if (format.invert) {  // 255 - stored = (value - (intercept + 255 slope)) * -1/slope
+            for (uint8_t& v : out.voxels) v = static_cast<uint8_t>(255 - v);
+            out.mapping.offset = format.intercept + 255.0 * format.slope;
+            out.mapping.scale = -out.mapping.scale;
+        }
         progress.report("read", 1.0);
         return out;
     }

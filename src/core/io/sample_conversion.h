@@ -26,6 +26,7 @@ struct SampleFormat {
     ByteOrder byte_order = ByteOrder::Little;
     double slope = 1.0;      ///< 1 with intercept 0: no rescale. Must be finite and non-zero.
     double intercept = 0.0;  ///< must be finite
+    bool invert = false;     ///< reverse the grey scale after the rescale (DICOM MONOCHROME1: the lowest value is white)
 };
 
 struct ConvertedSamples {
@@ -41,7 +42,11 @@ struct ConvertedSamples {
 ///   mapping.non_finite_samples. A constant volume (or one whose range is too narrow to scale, a few denormals)
 ///   maps to 0 with offset = its value (toSource(0) gives the value back); a volume with no finite sample maps
 ///   to 0, identity.
-/// source_type is the type name, with " big endian" for multi-byte big-endian data and " rescaled" for a rescale.
+/// - invert: the same mapping reversed, 255 - q, over the mapped range (uint8: over 0..255), so the lowest value
+///   becomes 255; the mapping's scale is then negative (toSource() still gives file values). NaN and infinite
+///   samples stay 0 and a constant volume stays 0.
+/// source_type is the type name, with " big endian" for multi-byte big-endian data, " rescaled" for a rescale and
+/// " inverted" for invert.
 /// Preconditions: bytes.size() is a multiple of sampleSize(format.type); slope finite and non-zero; intercept finite.
 /// Throws CancelledError if progress is cancelled.
 ConvertedSamples convertSamples(std::vector<uint8_t> bytes, const SampleFormat& format, const Progress& progress = {});

@@ -191,6 +191,35 @@ TEST(DicomReader, SeriesSortedByPositionWithRescale)
     EXPECT_NE(volume.mapping.source_type.find("rescaled"), std::string::npos);
 }
 
+TEST(DicomReader, MonochromeOneIsInvertedAfterTheRescale)
+{
+    fp::test::TempDir dir;
+    DicomTestImage base = smallImage();
+    base.slope = 2.0;
+    base.intercept = -100.0;
+    fp::test::writeDicomSeries(dir / "m2", base, axialPositions({0, 1, 2}), ramp);
+    base.photometric = "MONOCHROME1";
+    fp::test::writeDicomSeries(dir / "m1", base, axialPositions({0, 1, 2}), ramp);
+    const fp::Volume m2 = fp::readVolume(dir / "m2");
+    const fp::Volume m1 = fp::readVolume(dir / "m1");
+    ASSERT_EQ(m1.voxels.size(), m2.voxels.size());
+    for (size_t i = 0; i < m1.voxels.size(); ++i) ASSERT_EQ(m1.voxels[i], 255 - m2.voxels[i]) << i;
+    // The lowest stored value (slice 0, row 0, column 0: 2 * 0 - 100) is white; toSource still gives file values.
+    EXPECT_EQ(m1.at(0, 0, 0), 255);
+    EXPECT_NEAR(m1.mapping.toSource(255), -100.0, 1e-9);
+    EXPECT_NEAR(m1.mapping.toSource(0), 2.0 * (200 + 54) - 100, 1e-9);
+    EXPECT_NEAR(m1.mapping.toSource(m1.at(4, 5, 1)), 2.0 * (100 + 54) - 100, 1.0 / std::abs(m1.mapping.scale));
+    EXPECT_TRUE(anyNoteContains(m1, "MONOCHROME1 (the lowest value is white): the grey scale is inverted after the "
+                                    "rescale"));
+    EXPECT_FALSE(anyNoteContains(m2, "MONOCHROME1"));
+    // A series mixing both is refused, naming both slices.
+    std::filesystem::copy_file(dir / "m2" / "slice001.dcm", dir / "m1" / "slice001.dcm",
+                               std::filesystem::copy_options::overwrite_existing);
+    const std::string error = readError(dir / "m1");
+    EXPECT_NE(error.find("PhotometricInterpretation (0028,0004): "), std::string::npos) << error;
+    EXPECT_NE(error.find("one grey scale is inverted and the other not"), std::string::npos) << error;
+}
+
 TEST(DicomReader, SeveralSeriesReadsTheLargestAndSaysSo)
 {
     fp::test::TempDir dir;

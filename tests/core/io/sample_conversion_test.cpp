@@ -156,6 +156,53 @@ TEST(SampleConversion, RescaleIsAppliedBeforeMapping)
     EXPECT_EQ(out.mapping.source_type, "int16 rescaled");
 }
 
+TEST(SampleConversion, InvertReversesTheMappedRangeAfterTheRescale)
+{
+    SampleFormat format = formatOf(SampleType::Int16);
+    format.slope = 2.0;
+    format.intercept = -100.0;
+    const std::vector<int16_t> stored{0, 10, 50};  // values -100, -80, 0
+    const auto plain = fp::convertSamples(encode<int16_t>(stored, ByteOrder::Little), format);
+    format.invert = true;
+    const auto inverted = fp::convertSamples(encode<int16_t>(stored, ByteOrder::Little), format);
+    ASSERT_EQ(inverted.voxels.size(), plain.voxels.size());
+    for (size_t i = 0; i < plain.voxels.size(); ++i) EXPECT_EQ(inverted.voxels[i], 255 - plain.voxels[i]) << i;
+    EXPECT_EQ(inverted.voxels, (std::vector<uint8_t>{255, 204, 0}));
+    EXPECT_LT(inverted.mapping.scale, 0.0);
+    EXPECT_NEAR(inverted.mapping.toSource(255), -100.0, 1e-9);  // the lowest value is the brightest
+    EXPECT_NEAR(inverted.mapping.toSource(0), 0.0, 1e-9);
+    EXPECT_NEAR(inverted.mapping.toSource(204), -80.0, 0.5 / 255.0 * 100.0);
+    EXPECT_EQ(inverted.mapping.source_type, "int16 rescaled inverted");
+}
+
+TEST(SampleConversion, InvertedUint8IsReversedOverItsWholeRange)
+{
+    SampleFormat format = formatOf(SampleType::UInt8);
+    format.invert = true;
+    const auto out = fp::convertSamples({0, 100, 255}, format);
+    EXPECT_EQ(out.voxels, (std::vector<uint8_t>{255, 155, 0}));
+    EXPECT_DOUBLE_EQ(out.mapping.toSource(155), 100.0);
+    format.slope = 0.5;
+    format.intercept = 10.0;
+    const auto rescaled = fp::convertSamples({0, 100, 255}, format);
+    EXPECT_EQ(rescaled.voxels, (std::vector<uint8_t>{255, 155, 0}));
+    EXPECT_DOUBLE_EQ(rescaled.mapping.toSource(155), 60.0);
+    EXPECT_DOUBLE_EQ(rescaled.mapping.toSource(255), 10.0);
+}
+
+TEST(SampleConversion, InvertKeepsNonFiniteAndConstantSamplesAtZero)
+{
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    SampleFormat format = formatOf(SampleType::Float32);
+    format.invert = true;
+    const auto out = fp::convertSamples(encode<float>({1.0f, nan, 3.0f}, ByteOrder::Little), format);
+    EXPECT_EQ(out.voxels, (std::vector<uint8_t>{255, 0, 0}));
+    EXPECT_EQ(out.mapping.non_finite_samples, 1);
+    const auto constant = fp::convertSamples(encode<float>({7.0f, 7.0f}, ByteOrder::Little), format);
+    EXPECT_EQ(constant.voxels, (std::vector<uint8_t>{0, 0}));
+    EXPECT_DOUBLE_EQ(constant.mapping.toSource(0), 7.0);
+}
+
 TEST(SampleConversion, ReportsProgressAndStopsWhenCancelled)
 {
     std::vector<double> fractions;
