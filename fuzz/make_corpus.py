@@ -135,7 +135,7 @@ def kretz():
     return magic + b"".join(four_d)
 
 
-def zip_archives(four_d_vol):
+def zip_archives(four_d_vol, dicom_files):
     def archive(members, method=zipfile.ZIP_DEFLATED):
         out = io.BytesIO()
         with zipfile.ZipFile(out, "w", method) as z:
@@ -147,6 +147,10 @@ def zip_archives(four_d_vol):
     write("zip", "4dv-deflated", archive([("readme.txt", b"exported"), ("scan.vol", four_d_vol)]))
     write("zip", "3dv-stored", archive([("scan.vol", four_d_vol)], zipfile.ZIP_STORED))
     write("zip", "dicom-inside", archive([("IM0001", b"\0" * 128 + b"DICM" + b"\0" * 16)]))
+    # Real DICOM inside: one enhanced file; a folder of two classic slices of one series with a text file.
+    write("zip", "dicom-enhanced", archive([("DICOM/IM0001", dicom_files["enhanced"])]))
+    write("zip", "dicom-series", archive([("exam/readme.txt", b"exported")] +
+                                         [("exam/S1/IM%d.dcm" % k, f) for k, f in enumerate(dicom_files["slices"])]))
 
 
 def stl_file(triangles):
@@ -223,12 +227,22 @@ def dicom():
                                                      dicom_element(0x7FE1, 0x1101, b"OB", magic + b"".join(cartesian))]))
     write("dicom", "us-2d", dicom_file(us + image[:2] + image[3:] +
                                        [dicom_element(0x7FE0, 0x0010, b"OW", ramp(rows * cols * 2, 3))]))
+    ct = [dicom_element(0x0008, 0x0016, b"UI", b"1.2.840.10008.5.1.4.1.1.2"),
+          dicom_element(0x0008, 0x0060, b"CS", b"CT"), dicom_element(0x0020, 0x000E, b"UI", b"1.2.3.4")]
+    slices = []
+    for k in range(2):
+        geometry = [dicom_element(0x0020, 0x0032, b"DS", b"0\\0\\%d" % k),
+                    dicom_element(0x0020, 0x0037, b"DS", b"1\\0\\0\\0\\1\\0")]
+        pixel = [dicom_element(0x0028, 0x0030, b"DS", b"0.5\\0.5")]
+        slices.append(dicom_file(ct + geometry + image[:2] + image[3:5] + pixel + image[5:] +
+                                 [dicom_element(0x7FE0, 0x0010, b"OW", ramp(rows * cols * 2, 7 + k))]))
+    return {"enhanced": dicom_file(head + image + [shared, per_frame, pixels]), "slices": slices}
 
 
 if __name__ == "__main__":
     metaimage()
     nrrd()
     nifti()
-    zip_archives(kretz())
-    dicom()
+    four_d = kretz()
+    zip_archives(four_d, dicom())
     stl()

@@ -132,7 +132,8 @@ const char* usageText()
            "         the frames, series and volumes a file or folder holds, each with the index that chooses it.\n"
            "\n"
            "Inputs: .mha .mhd .nrrd .nhdr .nii .nii.gz .hdr/.img .vol (GE Kretz) .raw (needs --raw-dims),\n"
-           "        DICOM: a folder of slices, an enhanced multi-frame or Voluson 3D file (.dcm or DICM magic).\n"
+           "        DICOM: a folder of slices, an enhanced multi-frame or Voluson 3D file (.dcm or DICM magic),\n"
+           "        .3dv/.4dv/.zip: a ZIP holding a .vol or DICOM files (read in memory).\n"
            "Exit codes: 0 ok, 2 usage, 3 input error, 4 output error, 5 mesh check failed, 130 cancelled.\n";
 }
 

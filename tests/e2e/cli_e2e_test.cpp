@@ -392,8 +392,9 @@ TEST(CliEndToEnd, ZipContainersOpenTheirVolOrSayWhatTheyHold)
     std::vector<uint8_t> dicom(200, 0);
     std::copy_n("DICM", 4, dicom.begin() + 128);
     fp::test::writeZip(dir / "exam.3dv", {{"IM0001", dicom}});
+    // DICOM files inside are read as a folder of them (DicomEndToEnd); a broken one is named by its entry.
     expectRefused(run("convert " + quoted(dir / "exam.3dv") + " -q -o " + quoted(dir / "y.stl")), dir / "y.stl",
-                  "ZIP: a ZIP archive of DICOM files");
+                  "exam.3dv (IM0001): TransferSyntaxUID (0002,0010): is missing");
 }
 
 TEST(CliEndToEnd, FilterRunsBeforeThePipelineAndIsTimedAsItsOwnStage)

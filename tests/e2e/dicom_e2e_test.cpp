@@ -8,11 +8,13 @@
 #include <cstdio>
 #include <string>
 
+#include "core/io/stl.h"
 #include "core/io/volume_reader.h"
 #include "core/mesh/mesh_check.h"
 #include "core/pipeline.h"
 #include "support/dicom_writer.h"
 #include "support/test_support.h"
+#include "support/zip_writer.h"
 
 namespace {
 
@@ -144,6 +146,36 @@ TEST(DicomEndToEnd, InfoListsTheSeriesAndSeriesChoosesOne)
               std::string::npos)
         << bad.output;
     EXPECT_FALSE(std::filesystem::exists(dir / "out.stl"));
+}
+
+int16_t ball(int c, int r, int k)
+{
+    const int d = (c - 8) * (c - 8) + (r - 8) * (r - 8) + (k - 8) * (k - 8);
+    return static_cast<int16_t>(d < 30 ? 1000 : 0);
+}
+
+TEST(DicomEndToEnd, ZipOfASeriesConvertsLikeItsFolder)
+{
+    fp::test::TempDir dir;
+    fp::test::DicomTestImage image;
+    image.rows = 16;
+    image.columns = 16;
+    fp::test::writeDicomSeries(dir / "exam", image, axial(16, 0.5), ball);
+    std::vector<fp::test::ZipMember> members{{"DICOMDIR.txt", {'x'}}};
+    for (const auto& entry : std::filesystem::directory_iterator(dir / "exam"))
+        members.push_back({"DICOM/ST1/" + entry.path().filename().string(), fp::test::readFile(entry.path())});
+    fp::test::writeZip(dir / "exam.3dv", members);
+    const RunResult folder = run("convert " + quoted(dir / "exam") + " -t 128 -o " + quoted(dir / "folder.stl"));
+    ASSERT_EQ(folder.exit_code, 0) << folder.output;
+    const RunResult zip = run("convert " + quoted(dir / "exam.3dv") + " -t 128 -o " + quoted(dir / "zip.stl"));
+    ASSERT_EQ(zip.exit_code, 0) << zip.output;
+    EXPECT_NE(zip.output.find("reader: ZIP archive: 16 DICOM files read in memory"), std::string::npos) << zip.output;
+    EXPECT_NE(zip.output.find("reader: DICOM ZIP archive: series 1 (CT), 16 slices"), std::string::npos) << zip.output;
+    const fp::TriangleMesh a = fp::readStl(dir / "folder.stl");
+    const fp::TriangleMesh b = fp::readStl(dir / "zip.stl");
+    EXPECT_GT(a.triangles.size(), 100u);
+    EXPECT_EQ(a.vertices, b.vertices);
+    EXPECT_EQ(a.triangles, b.triangles);
 }
 
 }  // namespace

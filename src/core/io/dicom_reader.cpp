@@ -480,7 +480,7 @@ Volume readSet(const std::string& set_name, const std::vector<DicomSource>& sour
     if (chosen.multi_frame) {
         volume = !first.kretz.empty() ? readVolusonDicom(first, options, progress)
                                       : readEnhanced(first, source_of[chosen.files.front()]->load(), options, progress);
-        notes.push_back("read the multi-frame file " + first.name + " from " + set_name);
+        notes.push_back(kind + ": read the multi-frame file " + first.name);
     } else {
         checkSingleVolume(first.name, options);
         std::vector<SliceRef> slices;

@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/io/data_file.h"
+#include "core/io/dicom_reader.h"
 #include "core/io/header_text.h"
 #include "core/io/kretz_reader.h"
 
@@ -20,7 +21,6 @@ namespace {
 
 constexpr const char* kField = "ZIP";
 constexpr int64_t kMaxEntries = 100000;       // a directory longer than this is not a scanner export
-constexpr int64_t kDicomProbes = 64;          // entries whose first bytes are checked for the DICOM preamble
 constexpr size_t kReadPiece = size_t{1} << 20;  // inflate this much between progress reports
 
 constexpr uintmax_t kEmptyArchiveBytes = 22;   // just the end-of-directory record, which minizip will not open
@@ -106,7 +106,7 @@ public:
                  ", which cannot be read (only stored and deflate)");
         if (entry.size > limit)
             fail(what + " holds " + std::to_string(entry.size) + " bytes, more than the limit of " +
-                 std::to_string(limit) + "; extract it and open the .vol directly");
+                 std::to_string(limit) + "; extract it and open it directly");
         if (unzGoToFilePos64(m_zip, &entry.position) != UNZ_OK || unzOpenCurrentFile(m_zip) != UNZ_OK)
             fail("cannot open " + what + " in the archive (corrupt local header)");
         std::vector<uint8_t> bytes(static_cast<size_t>(entry.size));
@@ -142,11 +142,11 @@ private:
     unzFile m_zip = nullptr;
 };
 
-bool isDicom(Archive& archive, const Entry& entry, bool probe)
+// A ".dcm"/".dicom" name, a DICOMDIR, or the "DICM" preamble in the first bytes (as for files in a folder).
+bool isDicom(Archive& archive, const Entry& entry)
 {
     const std::string base = std::filesystem::path(entry.name).filename().string();
     if (endsWithNoCase(base, ".dcm") || endsWithNoCase(base, ".dicom") || toLowerAscii(base) == "dicomdir") return true;
-    if (!probe) return false;
     const std::vector<uint8_t> head = archive.head(entry, 132);
     return head.size() == 132 && std::memcmp(head.data() + 128, "DICM", 4) == 0;
 }
@@ -158,6 +158,28 @@ std::string someNames(const std::vector<const Entry*>& entries, const char* noun
     for (size_t n = 0; n < std::min<size_t>(entries.size(), 3); ++n)
         text += (n > 0 ? ", " : "") + quoteForMessage(entries[n]->name);
     return text + (entries.size() > 3 ? ", ..." : "");
+}
+
+// The archive's DICOM files read as a folder's are, each inflated in memory when the reader asks for it (its
+// header, then its pixels). The claimed sizes of all of them together are capped before any is inflated.
+Volume readDicomEntries(Archive& archive, const std::filesystem::path& path, const std::vector<const Entry*>& dicom,
+                        int64_t others, uint64_t dicom_bytes, const ReadOptions& options, const Progress& progress)
+{
+    const uint64_t limit = maxDicomFileBytes(options);
+    if (dicom_bytes > limit)
+        archive.fail("its " + std::to_string(dicom.size()) + " DICOM files hold " + std::to_string(dicom_bytes) +
+                     " bytes together, more than the limit of " + std::to_string(limit) +
+                     "; extract the archive and open the folder");
+    const Progress cancel_only{nullptr, progress.cancel};  // the DICOM reader reports the read stage itself
+    std::vector<DicomSource> sources;
+    for (const Entry* entry : dicom)
+        sources.push_back({path.string() + " (" + entry->name + ")",
+                           [&archive, entry, limit, cancel_only] { return archive.read(*entry, limit, cancel_only); }});
+    Volume volume = readDicomSet(path.string(), "ZIP archive", sources, others, options, progress);
+    volume.notes.insert(volume.notes.begin(), "ZIP archive: " + std::to_string(dicom.size()) +
+                                                  (dicom.size() == 1 ? " DICOM file" : " DICOM files") +
+                                                  " read in memory (nothing extracted to disk)");
+    return volume;
 }
 
 }  // namespace
@@ -185,12 +207,14 @@ Volume readZipArchive(const std::filesystem::path& path, const ReadOptions& opti
         return readKretzBytes(bytes, path.string() + " (" + entry.name + ")", options, progress);
     }
     std::vector<const Entry*> dicom;
-    for (size_t n = 0; n < entries.size(); ++n)
-        if (isDicom(archive, entries[n], static_cast<int64_t>(n) < kDicomProbes))
-            dicom.push_back(&entries[n]);
-    if (!dicom.empty())
-        archive.fail("a ZIP archive of DICOM files (" + someNames(dicom, "DICOM file") +
-                     "), not a Kretz .vol: extract it and open the DICOM files or their folder");
+    uint64_t dicom_bytes = 0;
+    for (const Entry& entry : entries) {
+        if (!isDicom(archive, entry)) continue;
+        dicom.push_back(&entry);
+        dicom_bytes += entry.size;
+    }
+    if (!dicom.empty()) return readDicomEntries(archive, path, dicom, static_cast<int64_t>(entries.size() - dicom.size()),
+                                                dicom_bytes, options, progress);
     std::vector<const Entry*> all;
     for (const Entry& entry : entries) all.push_back(&entry);
     archive.fail("a ZIP archive holding no Kretz .vol and no DICOM (" + someNames(all, "file") +
