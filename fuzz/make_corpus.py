@@ -177,7 +177,7 @@ def dicom_element(group, element, vr, value):
     """One explicit VR little endian element; value padded to even length."""
     if len(value) % 2:
         value += b"\0" if vr in (b"UI", b"OB") else b" "
-    if vr in (b"OB", b"OW", b"SQ", b"UN", b"UT"):
+    if vr in (b"OB", b"OW", b"OF", b"OD", b"SQ", b"UN", b"UT"):
         return struct.pack("<HH", group, element) + vr + b"\0\0" + struct.pack("<I", len(value)) + value
     return struct.pack("<HH", group, element) + vr + struct.pack("<H", len(value)) + value
 
@@ -217,6 +217,12 @@ def dicom():
     pixels = dicom_element(0x7FE0, 0x0010, b"OW", ramp(rows * cols * frames * 2, 5))
     # Elements in tag order: 0008, 0028, 5200, 7FE0.
     write("dicom", "enhanced-mr", dicom_file(head + image[:2] + image[2:] + [shared, per_frame, pixels]))
+    # Float Pixel Data (7FE0,0008) with a NaN, MONOCHROME1; BitsAllocated 32, no BitsStored.
+    float_image = [image[0], dicom_element(0x0028, 0x0004, b"CS", b"MONOCHROME1"), image[2], image[3], image[4],
+                   dicom_element(0x0028, 0x0100, b"US", struct.pack("<H", 32))]
+    float_pixels = dicom_element(0x7FE0, 0x0008, b"OF", floats([0.5 * i for i in range(rows * cols * frames - 1)] +
+                                                               [math.nan]))
+    write("dicom", "enhanced-float", dicom_file(head + float_image + [shared, per_frame, float_pixels]))
     magic = b"KRETZFILE 1.0   "
     cartesian = [kretz_item(0xC000, 1, struct.pack("<H", 4)), kretz_item(0xC000, 2, struct.pack("<H", 3)),
                  kretz_item(0xC000, 3, struct.pack("<H", 2)), kretz_item(0x0010, 0x0022, struct.pack("<d", 0.0006)),

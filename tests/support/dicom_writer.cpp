@@ -133,10 +133,15 @@ std::vector<uint8_t> encodeDicom(const DicomTestImage& image)
         putText(ds, 0x0028, 0x0004, gdcm::VR::CS, image.photometric);
         putU16(ds, 0x0028, 0x0010, image.rows);
         putU16(ds, 0x0028, 0x0011, image.columns);
-        putU16(ds, 0x0028, 0x0100, 16);
-        putU16(ds, 0x0028, 0x0101, 16);
-        putU16(ds, 0x0028, 0x0102, 15);
-        putU16(ds, 0x0028, 0x0103, 1);
+        const bool floats = !image.float_samples.empty() || !image.double_samples.empty();
+        if (floats) {
+            putU16(ds, 0x0028, 0x0100, image.float_samples.empty() ? 64 : 32);
+        } else {
+            putU16(ds, 0x0028, 0x0100, 16);
+            putU16(ds, 0x0028, 0x0101, 16);
+            putU16(ds, 0x0028, 0x0102, 15);
+            putU16(ds, 0x0028, 0x0103, 1);
+        }
         if (!image.frames.empty()) {
             putFunctionalGroups(ds, image);
         } else {
@@ -146,7 +151,12 @@ std::vector<uint8_t> encodeDicom(const DicomTestImage& image)
             putText(ds, 0x0028, 0x1052, gdcm::VR::DS, numbersText(&image.intercept, 1));
             putText(ds, 0x0028, 0x1053, gdcm::VR::DS, numbersText(&image.slope, 1));
         }
-        if (image.pixel_data)
+        if (image.pixel_data && !image.float_samples.empty())
+            putBytes(ds, 0x7FE0, 0x0008, gdcm::VR::OF, image.float_samples.data(), image.float_samples.size() * sizeof(float));
+        else if (image.pixel_data && !image.double_samples.empty())
+            putBytes(ds, 0x7FE0, 0x0009, gdcm::VR::OD, image.double_samples.data(),
+                     image.double_samples.size() * sizeof(double));
+        else if (image.pixel_data)
             putBytes(ds, 0x7FE0, 0x0010, gdcm::VR::OW, image.samples.data(), image.samples.size() * sizeof(int16_t));
     }
     if (!image.kretz.empty()) {

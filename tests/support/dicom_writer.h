@@ -35,6 +35,10 @@ struct DicomTestImage {
     std::vector<DicomTestFrame> frames;   ///< non-empty: an enhanced multi-frame file (geometry per frame)
     std::vector<uint8_t> kretz;           ///< non-empty: private creator (7FE1,0011) "KRETZ_US", data (7FE1,1101)
     std::string photometric = "MONOCHROME2";  ///< (0028,0004)
+    /// Non-empty: FloatPixelData (7FE0,0008) of these samples, BitsAllocated 32, instead of the int16 samples.
+    std::vector<float> float_samples;
+    /// Non-empty: DoubleFloatPixelData (7FE0,0009), BitsAllocated 64.
+    std::vector<double> double_samples;
     bool pixel_data = true;               ///< false: no (7FE0,0010)
     bool image_attributes = true;         ///< false: no Rows/Columns/pixel module (a non-image object)
 };

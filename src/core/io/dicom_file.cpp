@@ -283,6 +283,7 @@ DicomFile parseDicomFile(std::span<const uint8_t> bytes, const std::string& name
         file.has_pixel_data = structure.has_pixel_data;
         file.encapsulated = structure.encapsulated;
         file.pixel_data_bytes = structure.pixel_data_bytes;
+        if (structure.pixel_element != 0) file.pixel_element = structure.pixel_element;
         const gdcm::TransferSyntax& ts = reader.GetFile().GetHeader().GetDataSetTransferSyntax();
         file.transfer_syntax = structure.transfer_syntax.empty() ? std::string(ts.GetString() ? ts.GetString() : "")
                                                                  : structure.transfer_syntax;
@@ -339,10 +340,64 @@ void maskStoredBits(std::vector<uint8_t>& bytes, int64_t bits_stored, bool is_si
     }
 }
 
+// Float Pixel Data (OF) and Double Float Pixel Data (OD): native little-endian IEEE samples, never compressed.
+DicomPixels decodeFloatPixels(std::span<const uint8_t> bytes, const DicomFile& file)
+{
+    const std::string field = pixelDataField(file);
+    silenceToolkit();
+    const bool single = file.pixel_element == 0x0008;
+    const int64_t bits = single ? 32 : 64;
+    if (file.bits_allocated != 0 && file.bits_allocated != bits)
+        throw InputError(file.name, "BitsAllocated (0028,0100)",
+                         "is " + std::to_string(file.bits_allocated) + ", but " + field + " holds " +
+                             std::to_string(bits) + "-bit floats");
+    if (file.columns > 65535 || file.rows > 65535 || file.frames > 0xFFFFFF)
+        throw InputError(file.name, "Rows (0028,0010)", "the image is too large");
+    const uint64_t needed = static_cast<uint64_t>(file.rows) * static_cast<uint64_t>(file.columns) *
+                            static_cast<uint64_t>(file.frames) * static_cast<uint64_t>(bits / 8);
+    if (file.pixel_data_bytes < needed)
+        throw InputError(file.name, field,
+                         "holds " + std::to_string(file.pixel_data_bytes) + " bytes; " + std::to_string(file.columns) +
+                             " x " + std::to_string(file.rows) + " x " + std::to_string(file.frames) + " samples of " +
+                             std::to_string(bits) + " bits need " + std::to_string(needed));
+    try {
+        SpanBuffer buffer(bytes);
+        std::istream stream(&buffer);
+        gdcm::Reader reader;
+        reader.SetStream(stream);
+        if (!reader.Read()) throw InputError(file.name, field, "the toolkit could not read the file");
+        const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+        const gdcm::ByteValue* value = valueOf(ds, 0x7FE0, file.pixel_element);
+        if (value == nullptr || value->GetLength() < needed)
+            throw InputError(file.name, field, "is missing or shorter than the image");
+        DicomPixels pixels;
+        pixels.type = single ? SampleType::Float32 : SampleType::Float64;
+        const auto* p = reinterpret_cast<const uint8_t*>(value->GetPointer());
+        pixels.bytes.assign(p, p + needed);
+        return pixels;
+    } catch (const Error&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw;
+    } catch (const std::exception& error) {
+        rethrowToolkitError(error, file.name);
+    } catch (...) {  // GDCM also throws bare strings
+        throw InputError(file.name, field, "the DICOM toolkit could not read the pixel data");
+    }
+}
+
 }  // namespace
+
+std::string pixelDataField(const DicomFile& file)
+{
+    if (file.pixel_element == 0x0008) return "FloatPixelData (7FE0,0008)";
+    if (file.pixel_element == 0x0009) return "DoubleFloatPixelData (7FE0,0009)";
+    return "PixelData (7FE0,0010)";
+}
 
 DicomPixels decodeDicomPixels(std::span<const uint8_t> bytes, const DicomFile& file)
 {
+    if (file.pixel_element == 0x0008 || file.pixel_element == 0x0009) return decodeFloatPixels(bytes, file);
     const std::string field = "PixelData (7FE0,0010)";
     silenceToolkit();
     // GDCM's raw codec copies the size the image needs even from a shorter element: check first.

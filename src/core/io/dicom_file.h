@@ -48,6 +48,7 @@ struct DicomFile {
     bool has_pixel_data = false;
     bool encapsulated = false;          ///< compressed pixel data (fragments)
     uint64_t pixel_data_bytes = 0;      ///< native pixel data: the element's length
+    uint16_t pixel_element = 0x0010;    ///< (7FE0,eeee): 0x0010 PixelData, 0x0008 FloatPixelData, 0x0009 DoubleFloat
     bool enhanced = false;              ///< has per-frame functional groups
     bool dicomdir = false;              ///< a DICOMDIR index, not an image
     double gantry_tilt = 0.0;           ///< (0018,1120), degrees
@@ -64,6 +65,9 @@ std::vector<uint8_t> readDicomBytes(const std::filesystem::path& path, uint64_t 
 /// Throws InputError(name, field, ...) for a file the toolkit cannot parse or a malformed attribute it needs.
 DicomFile parseDicomFile(std::span<const uint8_t> bytes, const std::string& name);
 
+/// The field name of the file's pixel data element, e.g. "FloatPixelData (7FE0,0008)".
+std::string pixelDataField(const DicomFile& file);
+
 /// The decoded stored samples of every frame (frame after frame, rows of columns), and their type.
 struct DicomPixels {
     std::vector<uint8_t> bytes;
@@ -71,9 +75,11 @@ struct DicomPixels {
 };
 
 /// Decodes the pixel data (any transfer syntax GDCM has a codec for), masks unused high bits and sign-extends
-/// signed samples of BitsStored < BitsAllocated.
+/// signed samples of BitsStored < BitsAllocated. Float Pixel Data (7FE0,0008) and Double Float Pixel Data
+/// (7FE0,0009) are returned as Float32 / Float64 samples as stored (NaN and infinities included).
 /// Preconditions: file came from parseDicomFile(bytes) and has one sample per pixel.
-/// Throws InputError(file.name, "PixelData (7FE0,0010)", ...) if it cannot be decoded or its size is wrong.
+/// Throws InputError(file.name, "PixelData (7FE0,0010)" or the float element, ...) if it cannot be decoded or its
+/// size is wrong; InputError(file.name, "BitsAllocated (0028,0100)", ...) for float data not of 32 / 64 bits.
 DicomPixels decodeDicomPixels(std::span<const uint8_t> bytes, const DicomFile& file);
 
 }  // namespace fp

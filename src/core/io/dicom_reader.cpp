@@ -229,6 +229,14 @@ Volume buildVolume(std::vector<SliceRef> slices, const std::string& file, const 
     volume.notes.push_back(rescale ? "rescale: value = " + formatNumber(rescale->first) + " * stored + " +
                                          formatNumber(rescale->second) + " (RescaleSlope, RescaleIntercept)"
                                    : std::string("rescale: a different RescaleSlope/Intercept per slice, each applied"));
+    if (type == SampleType::Float32 || type == SampleType::Float64) {
+        std::string line = pixelDataField(first) + ": " + sampleTypeName(type) +
+                           " samples, their finite range mapped linearly to 0-255 as integer samples are";
+        if (volume.mapping.non_finite_samples > 0)
+            line += "; " + std::to_string(volume.mapping.non_finite_samples) +
+                    " NaN or infinite samples read as 0 (no data), e.g. in " + first.name;
+        volume.notes.push_back(line);
+    }
     if (monochrome1)
         volume.notes.push_back("MONOCHROME1 (the lowest value is white): the grey scale is inverted after the rescale, "
                                "over the range mapped to 0-255, so bright is high signal as in MONOCHROME2 (file value " +

@@ -69,6 +69,7 @@ public:
                 encoding.has_pixel_data = true;
                 encoding.encapsulated = header.length == kUndefined;
                 encoding.pixel_data_bytes = header.length == kUndefined ? 0 : header.length;
+                encoding.pixel_element = header.element;
             }
             if (header.length != kUndefined) {
                 if (header.is_sequence || looksLikeItems(header))

@@ -17,6 +17,7 @@ struct DicomStructure {
     bool has_pixel_data = false;  ///< a top-level (7FE0,0010), (7FE0,0008) or (7FE0,0009) element
     bool encapsulated = false;    ///< the top-level (7FE0,0010) has undefined length (compressed fragments)
     uint64_t pixel_data_bytes = 0;  ///< the top-level pixel data element's length when defined
+    uint16_t pixel_element = 0;     ///< that element: 0x0010 (integer), 0x0008 (float32) or 0x0009 (float64)
 };
 
 /// True when the bytes carry the "DICM" magic at offset 128.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.h"
 #include "core/io/kretz_reader.h"
@@ -56,6 +57,8 @@ DicomTestImage smallImage()
     image.samples.assign(size_t{image.rows} * image.columns, 0);
     return image;
 }
+
+DicomTestImage enhancedImage(const std::vector<DicomTestFrame>& frames);
 
 std::vector<Vec3> axialPositions(const std::vector<double>& z)
 {
@@ -189,6 +192,101 @@ TEST(DicomReader, SeriesSortedByPositionWithRescale)
     EXPECT_NEAR(value(4, 5, 1), 2.0 * (300 + 54) - 100, 2.0 / volume.mapping.scale);
     EXPECT_NEAR(value(4, 5, 3), 2.0 * (200 + 54) - 100, 2.0 / volume.mapping.scale);
     EXPECT_NE(volume.mapping.source_type.find("rescaled"), std::string::npos);
+}
+
+// A series of 3 slices whose samples are ramp(), stored as int16 or as float32 (FloatPixelData).
+void writeRampSeries(const std::filesystem::path& folder, bool as_float, double slope, double intercept)
+{
+    std::filesystem::create_directories(folder);
+    for (int k = 0; k < 3; ++k) {
+        DicomTestImage image = smallImage();
+        image.slope = slope;
+        image.intercept = intercept;
+        image.position = Vec3{0.0, 0.0, 2.0 * k};
+        image.sop_instance_uid = image.series_uid + "." + std::to_string(k + 1);
+        for (int r = 0; r < image.rows; ++r)
+            for (int c = 0; c < image.columns; ++c) {
+                image.samples[static_cast<size_t>(r) * image.columns + c] = ramp(c, r, k);
+                if (as_float) image.float_samples.push_back(static_cast<float>(ramp(c, r, k)));
+            }
+        fp::test::writeDicom(folder / ("slice" + std::to_string(k) + ".dcm"), image);
+    }
+}
+
+TEST(DicomReader, FloatPixelDataIsMappedAsIntegerDataAre)
+{
+    fp::test::TempDir dir;
+    writeRampSeries(dir / "int", false, 2.0, -100.0);
+    writeRampSeries(dir / "float", true, 2.0, -100.0);
+    const fp::Volume integer = fp::readVolume(dir / "int");
+    const fp::Volume floating = fp::readVolume(dir / "float");
+    EXPECT_EQ(floating.dims, integer.dims);
+    EXPECT_EQ(floating.voxels, integer.voxels);
+    EXPECT_DOUBLE_EQ(floating.mapping.offset, integer.mapping.offset);
+    EXPECT_DOUBLE_EQ(floating.mapping.scale, integer.mapping.scale);
+    EXPECT_EQ(floating.mapping.source_type, "float32 rescaled");
+    EXPECT_TRUE(anyNoteContains(floating, "FloatPixelData (7FE0,0008): float32 samples, their finite range mapped "
+                                          "linearly to 0-255 as integer samples are"));
+    // Double floats in an enhanced file give what int16 samples of the same values give.
+    DicomTestImage image = enhancedImage({{{0, 0, 0}}, {{-2, 0, 0}}, {{-4, 0, 0}}});
+    fp::test::writeDicom(dir / "int.dcm", image);
+    for (int16_t v : image.samples) image.double_samples.push_back(v);
+    fp::test::writeDicom(dir / "double.dcm", image);
+    const fp::Volume int_enhanced = fp::readVolume(dir / "int.dcm");
+    const fp::Volume double_enhanced = fp::readVolume(dir / "double.dcm");
+    EXPECT_EQ(double_enhanced.voxels, int_enhanced.voxels);
+    EXPECT_DOUBLE_EQ(double_enhanced.mapping.toSource(255), int_enhanced.mapping.toSource(255));
+    EXPECT_TRUE(anyNoteContains(double_enhanced, "DoubleFloatPixelData (7FE0,0009): float64 samples"));
+}
+
+TEST(DicomReader, NonFiniteFloatSamplesAreNoDataAndTheNoteNamesTheFileAndField)
+{
+    fp::test::TempDir dir;
+    DicomTestImage image = enhancedImage({{{0, 0, 0}}, {{-2, 0, 0}}});
+    for (int16_t v : image.samples) image.float_samples.push_back(v);
+    image.float_samples[3] = std::numeric_limits<float>::quiet_NaN();
+    image.float_samples[40] = std::numeric_limits<float>::infinity();
+    fp::test::writeDicom(dir / "nan.dcm", image);
+    const fp::Volume volume = fp::readVolume(dir / "nan.dcm");
+    EXPECT_EQ(volume.mapping.non_finite_samples, 2);
+    EXPECT_EQ(volume.voxels[3], 0);
+    EXPECT_TRUE(anyNoteContains(volume, "FloatPixelData (7FE0,0008): float32 samples, their finite range mapped "
+                                        "linearly to 0-255 as integer samples are; 2 NaN or infinite samples read as "
+                                        "0 (no data), e.g. in " + (dir / "nan.dcm").string()));
+    // Finite values keep the integer mapping: 10 (x 0.5 rescale) at the darkest voxels.
+    EXPECT_NEAR(volume.mapping.toSource(0), 5.0, 1e-6);
+}
+
+TEST(DicomReader, ShortOrMislabelledFloatPixelDataIsRefused)
+{
+    fp::test::TempDir dir;
+    DicomTestImage image = enhancedImage({{{0, 0, 0}}, {{-2, 0, 0}}});
+    for (int16_t v : image.samples) image.float_samples.push_back(v);
+    const auto whole = fp::test::encodeDicom(image);
+    image.float_samples.resize(image.float_samples.size() - 2);
+    fp::test::writeDicom(dir / "short.dcm", image);
+    EXPECT_NE(readError(dir / "short.dcm").find("FloatPixelData (7FE0,0008): holds 232 bytes; 5 x 6 x 2 samples of 32 "
+                                                "bits need 240"),
+              std::string::npos)
+        << readError(dir / "short.dcm");
+    // BitsAllocated 16 with float data.
+    std::vector<uint8_t> bytes = whole;
+    const uint8_t bits32[] = {0x28, 0x00, 0x00, 0x01, 'U', 'S', 0x02, 0x00, 0x20, 0x00};
+    const auto at = std::search(bytes.begin(), bytes.end(), std::begin(bits32), std::end(bits32));
+    ASSERT_NE(at, bytes.end());
+    *(at + 8) = 0x10;
+    fp::test::writeFile(dir / "bits.dcm", bytes);
+    EXPECT_NE(readError(dir / "bits.dcm").find("BitsAllocated (0028,0100): is 16, but FloatPixelData (7FE0,0008) holds "
+                                               "32-bit floats"),
+              std::string::npos)
+        << readError(dir / "bits.dcm");
+    // Every truncation is an InputError.
+    for (size_t size = 0; size < whole.size(); size += (size < 200 ? 1 : 5)) {
+        fp::test::writeFile(dir / "cut.dcm",
+                            std::vector<uint8_t>(whole.begin(), whole.begin() + static_cast<std::ptrdiff_t>(size)));
+        const std::string field = fp::test::inputErrorField([&] { fp::readVolume(dir / "cut.dcm"); });
+        EXPECT_TRUE(field != "<other exception>" && field != "<no error>") << size << ": " << field;
+    }
 }
 
 TEST(DicomReader, MonochromeOneIsInvertedAfterTheRescale)
