@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "core/error.h"
+
 namespace fp::cli {
 namespace {
 
@@ -69,6 +71,48 @@ CropBox parseCrop(const std::string& option, const std::string& text)
     return box;
 }
 
+std::vector<std::string> split(const std::string& text, char separator)
+{
+    std::vector<std::string> parts(1);
+    for (const char c : text) {
+        if (c == separator) parts.emplace_back();
+        else parts.back() += c;
+    }
+    return parts;
+}
+
+// "AXIS:U1,V1;U2,V2;...[:keep|:remove]": a polygon in the voxel indices (u, v) of the view along AXIS (x, y or z;
+// cutPlaneAxes(): along z (x, y), along y (x, z), along x (y, z)), extruded through the whole depth.
+ScissorsCut parseScissors(const std::string& option, const std::string& text)
+{
+    const std::string syntax = option + ": expected AXIS:U1,V1;U2,V2;U3,V3[;...][:keep] (AXIS x, y or z; at least "
+                                        "three voxel-index points), got \"" + text + "\"";
+    const std::vector<std::string> parts = split(text, ':');
+    if (parts.size() < 2 || parts.size() > 3 || parts[0].size() != 1 || parts[0].find_first_of("xyz") != 0)
+        throw UsageError(syntax);
+    ScissorsCut cut;
+    cut.axis = parts[0][0] - 'x';
+    if (parts.size() == 3) {
+        if (parts[2] != "keep" && parts[2] != "remove")
+            throw UsageError(option + ": the last part must be keep (keep what is inside, remove the rest) or remove "
+                                      "(the default), got \"" + parts[2] + "\"");
+        cut.remove_inside = parts[2] == "remove";
+    }
+    std::vector<std::string> points = split(parts[1], ';');
+    if (!points.empty() && points.back().empty()) points.pop_back();  // a trailing ';'
+    for (const std::string& point : points) {
+        const std::vector<std::string> uv = split(point, ',');
+        if (uv.size() != 2) throw UsageError(syntax);
+        cut.polygon.push_back({parseNumber(option, uv[0]), parseNumber(option, uv[1])});
+    }
+    try {
+        validateScissorsCut(cut);
+    } catch (const Error& error) {
+        throw UsageError(option + ": " + error.reason());
+    }
+    return cut;
+}
+
 class ArgumentCursor {
 public:
     explicit ArgumentCursor(const std::vector<std::string>& args) : m_args(args) {}
@@ -95,7 +139,8 @@ const char* usageText()
            "                      [--backend auto|cpu|gpu] [--threads N] [--filter median3|median5|gaussian:SIGMA]\n"
            "                      [--frame N] [--average-frames K] [--max-triangles N | --no-decimate] [--max-error-mm E]\n"
            "                      [--size-mm L] [--cut-plane PX,PY,PZ,NX,NY,NZ]\n"
-           "                      [--crop X0,X1,Y0,Y1,Z0,Z1] [--series N|UID] [--volume N]\n"
+           "                      [--crop X0,X1,Y0,Y1,Z0,Z1] [--scissors AXIS:U,V;U,V;U,V...[:keep]]...\n"
+           "                      [--series N|UID] [--volume N]\n"
            "       fetalprint-cli info INPUT [--raw-dims X Y Z] [--raw-spacing X Y Z] [--spacing MM] [--frame N]\n"
            "                      [--series N|UID] [--volume N]\n"
            "\n"
@@ -128,6 +173,12 @@ const char* usageText()
            "         at that size are reported.\n"
            "         --crop: keep only the voxels with X0 <= x <= X1, Y0 <= y <= Y1, Z0 <= z <= Z1 (voxel indices,\n"
            "         inclusive; see info for the dimensions), applied before the largest part is chosen.\n"
+           "         --scissors AXIS:U1,V1;U2,V2;U3,V3[;...][:keep]: the scissors of the app's slice views. A closed\n"
+           "         polygon in the slice view along AXIS (x, y or z), in its voxel indices (along z: U = x, V = y;\n"
+           "         along y: x, z; along x: y, z), cut through the whole depth along AXIS: the voxels inside are\n"
+           "         removed (:keep removes those outside instead). Repeat it for several cuts; quote the value\n"
+           "         (the shell reads ';'), e.g. --scissors 'z:10,10;60,10;60,50;10,50'. With --crop, before the\n"
+           "         largest part is chosen.\n"
            "info     print dimensions, spacing, intensity mapping, histogram percentiles, suggested threshold;\n"
            "         the frames, series and volumes a file or folder holds, each with the index that chooses it.\n"
            "\n"
@@ -245,6 +296,8 @@ CliOptions parseCommandLine(const std::vector<std::string>& args)
             options.pipeline.cut_plane = parseCutPlane(arg, cursor.value(arg));
         } else if (arg == "--crop") {
             options.pipeline.crop = parseCrop(arg, cursor.value(arg));
+        } else if (arg == "--scissors") {
+            options.pipeline.scissors.push_back(parseScissors(arg, cursor.value(arg)));
         } else if (arg == "-q" || arg == "--quiet") {
             options.quiet = true;
         } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
@@ -258,6 +311,8 @@ CliOptions parseCommandLine(const std::vector<std::string>& args)
     if (options.input.empty()) throw UsageError("no INPUT volume given");
     if (options.command == Command::Info && options.output) throw UsageError("info does not write a file (-o)");
     if (options.command == Command::Info && options.pipeline.crop) throw UsageError("--crop applies to convert only");
+    if (options.command == Command::Info && !options.pipeline.scissors.empty())
+        throw UsageError("--scissors applies to convert only");
     SmoothingOptions& smoothing = options.pipeline.smoothing;
     if ((iterations || lambda || mu) && smoothing_set && smoothing.method == SmoothingMethod::None)
         throw UsageError("--iterations/--lambda/--mu given with --smoothing none");

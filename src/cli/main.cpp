@@ -319,6 +319,14 @@ int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress,
                     static_cast<long long>(crop->first[1]), static_cast<long long>(crop->last[1]),
                     static_cast<long long>(crop->first[2]), static_cast<long long>(crop->last[2]),
                     static_cast<long long>(seg.region_removed_voxels));
+    if (const auto& cuts = options.pipeline.scissors; !cuts.empty()) {
+        std::printf("scissors: %zu cut%s (", cuts.size(), cuts.size() == 1 ? "" : "s");
+        for (size_t i = 0; i < cuts.size(); ++i)
+            std::printf("%salong %c, %zu points, %s", i > 0 ? "; " : "", static_cast<char>('x' + cuts[i].axis),
+                        cuts[i].polygon.size(), cuts[i].remove_inside ? "inside removed" : "outside removed");
+        std::printf("); %lld voxels at or above the threshold cut away%s\n",
+                    static_cast<long long>(seg.region_removed_voxels), options.pipeline.crop ? " with the crop" : "");
+    }
     std::printf("cavities: %s\n", options.pipeline.fill_cavities
                                       ? (std::to_string(seg.cavity_voxels_filled) + " enclosed voxels filled").c_str()
                                       : "not filled (--no-fill-cavities)");

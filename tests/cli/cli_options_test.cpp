@@ -107,6 +107,49 @@ TEST(CliOptions, BadCropsAreUsageErrorsNamingTheProblem)
     EXPECT_THROW(parseCommandLine({"info", "a.mha", "--crop", "0,1,0,1,0,1"}), UsageError);
 }
 
+TEST(CliOptions, ScissorsTakeAnAxisAPolygonAndAnOptionalKeep)
+{
+    EXPECT_TRUE(parseCommandLine({"convert", "a.mha"}).pipeline.scissors.empty());
+    const auto options = parseCommandLine({"convert", "a.mha", "--scissors", "z:10,10;60.5,10;60,50", "--scissors",
+                                           "x:0,0;5,0;5,5;0,5:keep", "--scissors", "y:1,1;9,1;9,9;:remove"});
+    ASSERT_EQ(options.pipeline.scissors.size(), 3u);
+    const fp::ScissorsCut& z = options.pipeline.scissors[0];
+    EXPECT_EQ(z.axis, 2);
+    EXPECT_TRUE(z.remove_inside);
+    EXPECT_EQ(z.polygon, (std::vector<std::array<double, 2>>{{10, 10}, {60.5, 10}, {60, 50}}));
+    EXPECT_EQ(options.pipeline.scissors[1].axis, 0);
+    EXPECT_FALSE(options.pipeline.scissors[1].remove_inside);
+    EXPECT_EQ(options.pipeline.scissors[1].polygon.size(), 4u);
+    EXPECT_EQ(options.pipeline.scissors[2].axis, 1);
+    EXPECT_TRUE(options.pipeline.scissors[2].remove_inside);
+    EXPECT_EQ(options.pipeline.scissors[2].polygon.size(), 3u);  // a trailing ';' is allowed
+}
+
+TEST(CliOptions, BadScissorsAreUsageErrorsNamingTheProblem)
+{
+    auto message = [](const std::string& value) -> std::string {
+        try {
+            parseCommandLine({"convert", "a.mha", "--scissors", value});
+        } catch (const UsageError& e) {
+            return e.what();
+        }
+        return "<no error>";
+    };
+    for (const char* bad : {"10,10;60,10;60,50", "w:10,10;60,10;60,50", "z:10,10;60;60,50", "z:10,10,3;6,1;6,5",
+                            "zz:1,1;5,1;5,5", "z:1,1;5,1;5,5:keep:x"})
+        EXPECT_EQ(message(bad).rfind("--scissors: expected AXIS:U1,V1;U2,V2;U3,V3[;...][:keep]", 0), 0u) << bad;
+    EXPECT_NE(message("z:1,1;5,1;5,5:inside").find("the last part must be keep"), std::string::npos);
+    EXPECT_NE(message("z:1,1;5,x;5,5").find("expected a number, got \"x\""), std::string::npos);
+    EXPECT_NE(message("z:1,1;5,1").find("--scissors: "), std::string::npos);
+    EXPECT_NE(message("z:1,1;5,1").find("3"), std::string::npos) << message("z:1,1;5,1");  // at least 3 vertices
+    EXPECT_NE(message("z:0,0;1,1;2,2").find("--scissors: "), std::string::npos);   // no area
+    EXPECT_NE(message("z:0,0;1e9,0;0,1").find("--scissors: "), std::string::npos);  // beyond ±1e7
+    EXPECT_NE(message("z:0,0;1e9,0;0,1"), "<no error>");
+    EXPECT_NE(message("z:0,0;1,1;2,2"), "<no error>");
+    EXPECT_THROW(parseCommandLine({"convert", "a.mha", "--scissors"}), UsageError);
+    EXPECT_THROW(parseCommandLine({"info", "a.mha", "--scissors", "z:1,1;5,1;5,5"}), UsageError);
+}
+
 TEST(CliOptions, BackendDefaultsToAutoAndParsesEachChoice)
 {
     EXPECT_EQ(parseCommandLine({"convert", "a.mha"}).backend, fp::cli::SurfaceBackend::Auto);

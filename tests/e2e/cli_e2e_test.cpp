@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/mesh/mesh_check.h"
+#include "core/pipeline.h"
 #include "core/io/metaimage_writer.h"
 #include "core/io/stl.h"
 #include "core/io/volume_reader.h"
@@ -217,6 +218,73 @@ TEST(CliEndToEnd, CropKeepsThePrintInsideTheBoxAndStillOneShell)
         crop_cut_something |= outside[a][0] < lo - volume.spacing[a] || outside[a][1] > hi + volume.spacing[a];
     }
     EXPECT_TRUE(crop_cut_something) << "the uncropped print must reach beyond the box, or this test proves nothing";
+}
+
+// Two balls that touch: a big one (radius 7) centred at x = 12 and a small one (radius 4) at x = 22, in 34 x 24 x 24.
+fp::Volume twoBalls()
+{
+    fp::Volume volume;
+    volume.dims = {34, 24, 24};
+    volume.spacing = {0.5, 0.5, 0.5};
+    volume.voxels.assign(static_cast<size_t>(volume.voxelCount()), 20);
+    for (int64_t z = 0; z < 24; ++z)
+        for (int64_t y = 0; y < 24; ++y)
+            for (int64_t x = 0; x < 34; ++x) {
+                const auto inside = [&](double cx, double r) {
+                    return (x - cx) * (x - cx) + (y - 12.0) * (y - 12.0) + (z - 12.0) * (z - 12.0) <= r * r;
+                };
+                if (inside(12.0, 7.0) || inside(22.0, 4.0)) volume.voxels[volume.index(x, y, z)] = 200;
+            }
+    return volume;
+}
+
+TEST(CliEndToEnd, ScissorsRemoveWhatTheCoreRemovesThroughTheWholeDepth)
+{
+    fp::test::TempDir dir;
+    const fp::Volume volume = twoBalls();
+    fp::writeMetaImage(dir / "balls.mha", volume, false);
+    // Along z, in (x, y): a box over x 18.5..40 (every y) holds the small ball and the big ball's x >= 19 cap.
+    const std::string polygon = "18.5,-5;40,-5;40,30;18.5,30";
+    const RunResult whole = run("convert " + quoted(dir / "balls.mha") + " -t 100 -o " + quoted(dir / "whole.stl"));
+    ASSERT_EQ(whole.exit_code, 0) << whole.output;
+    const RunResult cut = run("convert " + quoted(dir / "balls.mha") + " -t 100 --scissors 'z:" + polygon + "' -o " +
+                              quoted(dir / "cut.stl"));
+    ASSERT_EQ(cut.exit_code, 0) << cut.output;
+    EXPECT_TRUE(std::regex_search(cut.output, std::regex("scissors: 1 cut \\(along z, 4 points, inside removed\\); "
+                                                         "[1-9][0-9]* voxels at or above the threshold cut away")))
+        << cut.output;
+    const RunResult keep = run("convert " + quoted(dir / "balls.mha") + " -t 100 --scissors 'z:" + polygon +
+                               ":keep' -o " + quoted(dir / "keep.stl"));
+    ASSERT_EQ(keep.exit_code, 0) << keep.output;
+
+    // What the core gives with the same cut (the app's scissors make exactly this ScissorsCut).
+    fp::ScissorsCut scissors;
+    scissors.axis = 2;
+    scissors.polygon = {{18.5, -5}, {40, -5}, {40, 30}, {18.5, 30}};
+    for (const bool remove_inside : {true, false}) {
+        SCOPED_TRACE(remove_inside);
+        scissors.remove_inside = remove_inside;
+        fp::PipelineOptions options;
+        options.threshold = 100;
+        options.scissors = {scissors};
+        const fp::TriangleMesh core = fp::buildPrintMesh(volume, options).mesh;
+        const fp::TriangleMesh cli = fp::readStl(dir / (remove_inside ? "cut.stl" : "keep.stl"));
+        const fp::MeshCheck check = fp::checkMesh(fp::weldByPosition(cli));
+        EXPECT_TRUE(check.printable()) << check.problems();
+        EXPECT_EQ(check.shell_count, 1);
+        EXPECT_EQ(cli.triangles.size(), core.triangles.size());
+        const auto a = boundsOf(cli);
+        const auto b = boundsOf(core);
+        for (int axis = 0; axis < 3; ++axis)
+            for (int end = 0; end < 2; ++end) EXPECT_NEAR(a[axis][end], b[axis][end], 1e-4) << axis << " " << end;
+    }
+    // Voxel x spans [x - 0.5, x + 0.5] * 0.5 mm: removed from x = 19 on, kept only from there.
+    EXPECT_GT(boundsOf(fp::readStl(dir / "whole.stl"))[0][1], 25.0 * 0.5);
+    EXPECT_LE(boundsOf(fp::readStl(dir / "cut.stl"))[0][1], 18.5 * 0.5 + 1e-3);
+    EXPECT_GE(boundsOf(fp::readStl(dir / "keep.stl"))[0][0], 18.5 * 0.5 - 1e-3);
+    const RunResult bad = run("convert " + quoted(dir / "balls.mha") + " --scissors 'z:1,1;2,2;3,3'");
+    EXPECT_EQ(bad.exit_code, 2) << bad.output;
+    EXPECT_NE(bad.output.find("--scissors: "), std::string::npos) << bad.output;
 }
 
 TEST(CliEndToEnd, CropOutsideTheVolumeNamesTheAxisAndWritesNothing)
