@@ -139,6 +139,10 @@ private:
             // A parser that meets an unknown VR guesses a layout; refuse instead of letting it read a wrong length.
             if (!long_form && !known) fail(header, "has an unknown value representation " + quoteForMessage(std::string_view(vr, 2)));
             header.is_sequence = std::memcmp(vr, "SQ", 2) == 0;
+            // GDCM asserts on pixel data (7FE0,0008/0009/0010) read as a sequence (a fuzz finding).
+            if (header.is_sequence && header.group == 0x7FE0 &&
+                (header.element == 0x0010 || header.element == 0x0008 || header.element == 0x0009))
+                fail(header, "pixel data encoded as a sequence (VR SQ)");
             header.is_unknown = std::memcmp(vr, "UN", 2) == 0;
             if (long_form) {
                 if (pos + 12 > end) fail(header, "truncated element header");

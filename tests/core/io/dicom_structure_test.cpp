@@ -111,7 +111,7 @@ TEST(DicomStructure, FuzzFindingsReadCleanlyOrAreInputErrors)
 {
     for (const char* name :
          {"dicom-delimiter-in-defined-sequence.dcm", "dicom-pixel-data-short.dcm", "dicom-rescale-wrong-vr.dcm",
-          "dicom-no-data-set.dcm", "dicom-bare-data-set.dcm"}) {
+          "dicom-no-data-set.dcm", "dicom-bare-data-set.dcm", "dicom-pixel-data-as-sequence.dcm"}) {
         const auto path = fp::test::sourceDir() / "tests/data/regressions" / name;
         const std::string f = fp::test::inputErrorField([&] { fp::readVolume(path); });
         if (std::string(name) != "dicom-rescale-wrong-vr.dcm") {
