@@ -184,8 +184,13 @@ void printFrames(const fp::Volume& volume, bool list)
 
 // DICOM folders with several series and enhanced files with several volumes: all of them with the index that
 // chooses each (info), or which one this is (convert).
-void printChoices(const fp::Volume& volume, bool list)
+void printChoices(const fp::Volume& volume, bool list, const fp::ReadOptions& read)
 {
+    // The reader refuses a choice beyond index 0 where there is nothing to choose; say that 0 changed nothing.
+    if ((read.series || !read.series_uid.empty()) && volume.series.options.empty())
+        std::printf("note: --series: the input holds one series; nothing to choose\n");
+    if (read.volume && volume.volumes.options.empty())
+        std::printf("note: --volume: the input holds one volume; nothing to choose\n");
     const struct {
         const fp::ChoiceList& choices;
         const char* what;
@@ -211,7 +216,7 @@ int runInfo(const fp::cli::CliOptions& options, const fp::Progress& progress)
     const fp::Volume volume = fp::readVolume(options.input, options.read, progress);
     std::printf("file: %s\n", options.input.c_str());
     printFrames(volume, true);
-    printChoices(volume, true);
+    printChoices(volume, true, options.read);
     printReaderNotes(volume);
     printGeometry(volume);
     printMapping(volume);
@@ -281,7 +286,7 @@ int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress,
     clock.finish(fp::Stage::Read);
     printer.finish();
     printFrames(volume, false);
-    printChoices(volume, false);
+    printChoices(volume, false, options.read);
     if (!options.quiet) {
         printReaderNotes(volume);
         printGeometry(volume);

@@ -146,6 +146,12 @@ TEST(DicomEndToEnd, InfoListsTheSeriesAndSeriesChoosesOne)
               std::string::npos)
         << bad.output;
     EXPECT_FALSE(std::filesystem::exists(dir / "out.stl"));
+    const RunResult single = run("info " + quoted(other.path()) + " --series 0 --volume 0");
+    ASSERT_EQ(single.exit_code, 0) << single.output;
+    EXPECT_NE(single.output.find("note: --series: the input holds one series; nothing to choose"), std::string::npos)
+        << single.output;
+    EXPECT_NE(single.output.find("note: --volume: the input holds one volume; nothing to choose"), std::string::npos)
+        << single.output;
 }
 
 int16_t ball(int c, int r, int k)

@@ -33,7 +33,7 @@ constexpr Format kFormats[] = {
     {".4dv", readZipArchive}, {".zip", readZipArchive}, {".dcm", readDicom},
 };
 
-constexpr const char* kSupported = ".mha, .mhd, .nrrd, .nhdr, .nii, .nii.gz, .hdr/.img, .raw, .vol, .3dv/.4dv, .dcm (or DICOM files without extension, and folders of DICOM slices)";
+constexpr const char* kSupported = ".mha, .mhd, .nrrd, .nhdr, .nii, .nii.gz, .hdr/.img, .raw, .vol, .3dv/.4dv/.zip, .dcm (or DICOM files without extension, and folders of DICOM slices)";
 
 // Formats recognisable by their first bytes, for files with an unknown extension.
 Reader readerFromMagic(const std::filesystem::path& path)
