@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <future>
 
 #include "core/error.h"
 #include "core/mesh/marching_tetrahedra.h"
@@ -256,7 +257,7 @@ void finishPrintMesh(const PipelineOptions& options, const Progress& progress, P
         clock.finish(Stage::Decimate);
     }
     progress.report(Stage::Check, 0.0);
-    result.check = checkMesh(result.mesh);
+    result.check = checkMesh(result.mesh, progress);
     progress.report(Stage::Check, 1.0);
     clock.finish(Stage::Check);
 }
@@ -275,22 +276,40 @@ PrintMesh meshPrintMask(const Volume& volume, const SegmentationResult& segmenta
     return result;
 }
 
-PrintMesh buildPrintMesh(const Volume& volume, const PipelineOptions& options, const Progress& progress,
-                         const SurfaceExtractor& extractor)
+namespace {
+
+// buildPrintMesh(); with release_voxels (the volume's own), those are freed as soon as the mask is made.
+PrintMesh buildPrintMeshFrom(const Volume& volume, std::vector<uint8_t>* release_voxels, const PipelineOptions& options,
+                             const Progress& progress, const SurfaceExtractor& extractor)
 {
     checkShape(volume);
     checkGeometry(volume);  // before segmenting: a bad spacing is refused at once
     PrintMesh result;
     result.segmentation = segmentCheckedVolume(volume, options, progress, nullptr);
     result.timings = result.segmentation.timings;
+    if (release_voxels != nullptr) std::vector<uint8_t>().swap(*release_voxels);  // only geometry is read from here on
     extractSurface(volume, result.segmentation.mask, progress, extractor, result);
     result.segmentation.mask = {};  // released before smoothing: the peak is the mask or the mesh, not both
     finishPrintMesh(options, progress, result);
     return result;
 }
 
+}  // namespace
+
+PrintMesh buildPrintMesh(const Volume& volume, const PipelineOptions& options, const Progress& progress,
+                         const SurfaceExtractor& extractor)
+{
+    return buildPrintMeshFrom(volume, nullptr, options, progress, extractor);
+}
+
+PrintMesh buildPrintMeshFreeingVoxels(Volume& volume, const PipelineOptions& options, const Progress& progress,
+                                      const SurfaceExtractor& extractor)
+{
+    return buildPrintMeshFrom(volume, &volume.voxels, options, progress, extractor);
+}
+
 ExportReport exportPrintableStl(const std::filesystem::path& path, const TriangleMesh& mesh,
-                                const std::string& description, const Progress& progress)
+                                const std::string& description, const Progress& progress, const MeshCheck* mesh_check)
 {
     if (mesh.empty()) throw MeshCheckError(path.string(), "mesh check", "the mesh is empty; nothing to print");
     ExportReport report;
@@ -299,6 +318,9 @@ ExportReport exportPrintableStl(const std::filesystem::path& path, const Triangl
     writeStl(file, mesh, stlHeader(description), progress);
     file.finishWriting();
     clock.finish(Stage::Write);
+    // The fsync (waiting on the disk, ~50 ms for 60 MB here) runs while the file is verified from the page
+    // cache; the file is renamed into place only after both. The future joins on every path out of here.
+    std::future<void> synced = std::async(std::launch::async, [&file] { file.sync(); });
     // The file as written is checked as a slicer reads it: welded by float32 position. When its facets are the
     // mesh's triangles vertex for vertex and no two mesh vertices share a position, that weld is the mesh
     // itself, so the mesh is checked without a second copy; otherwise the file is read back and welded.
@@ -306,13 +328,16 @@ ExportReport exportPrintableStl(const std::filesystem::path& path, const Triangl
     std::vector<char> coincident;
     const bool weld_is_the_mesh =
         stlMatchesMesh(file.tempPath(), mesh, progress) && markCoincidentVertices(mesh.vertices, coincident) == 0;
-    coincident = {};
+    coincident = std::vector<char>();  // freed before the check
     progress.report(Stage::Verify, 0.5);
-    report.check = weld_is_the_mesh ? checkMesh(mesh) : checkMesh(weldByPosition(readStl(file.tempPath())));
+    if (!weld_is_the_mesh) report.check = checkMesh(weldByPosition(readStl(file.tempPath())), progress);
+    else if (mesh_check != nullptr && mesh_check->mesh_fingerprint == meshFingerprint(mesh)) report.check = *mesh_check;
+    else report.check = checkMesh(mesh, progress);
     progress.report(Stage::Verify, 1.0);
     if (!report.check.printable())
         throw MeshCheckError(path.string(), "mesh check", "refusing to write a mesh a slicer cannot print: " +
                                                               report.check.problems());
+    synced.get();  // rethrows the fsync's OutputError
     file.commit();
     clock.finish(Stage::Verify);
     return report;
@@ -334,16 +359,18 @@ ExportReport exportPrintable3mf(const std::filesystem::path& path, const Triangl
     writeThreemf(file, mesh, name, progress);
     file.finishWriting();
     clock.finish(Stage::Write);
+    std::future<void> synced = std::async(std::launch::async, [&file] { file.sync(); });  // as for the STL
     progress.report(Stage::Verify, 0.0);
     const ThreemfModel written = readThreemf(file.tempPath());
     progress.report(Stage::Verify, 0.5);
-    report.check = checkMesh(written.mesh);
+    report.check = checkMesh(written.mesh, progress);
     progress.report(Stage::Verify, 1.0);
     if (written.unit != "millimeter")
         throw MeshCheckError(path.string(), "unit", "the written 3MF says unit \"" + written.unit + "\"");
     if (!report.check.printable())
         throw MeshCheckError(path.string(), "mesh check", "refusing to write a mesh a slicer cannot print: " +
                                                               report.check.problems());
+    synced.get();
     file.commit();
     clock.finish(Stage::Verify);
     return report;
