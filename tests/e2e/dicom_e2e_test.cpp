@@ -18,26 +18,12 @@
 
 namespace {
 
-struct RunResult {
-    int exit_code = -1;
-    std::string output;  // stdout and stderr together
-};
+using RunResult = fp::test::CommandResult;
 
-RunResult run(const std::string& arguments)
-{
-    const std::string command = std::string(FETALPRINT_CLI_PATH) + " " + arguments + " 2>&1";
-    RunResult result;
-    std::FILE* pipe = ::popen(command.c_str(), "r");
-    if (pipe == nullptr) return result;
-    std::array<char, 4096> buffer{};
-    size_t n = 0;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-    const int status = ::pclose(pipe);
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return result;
-}
+// The command-line program with these arguments.
+RunResult run(const std::string& arguments) { return fp::test::runCommand(std::string(FETALPRINT_CLI_PATH) + " " + arguments); }
 
-std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+std::string quoted(const std::filesystem::path& path) { return fp::test::shellQuoted(path); }
 
 int16_t ramp(int c, int r, int k) { return static_cast<int16_t>(100 * k + 10 * r + c); }
 
@@ -98,14 +84,9 @@ TEST(DicomEndToEnd, CtPhantomSkullConvertsToOneCleanShell)
 TEST(DicomEndToEnd, InfoOnAFolderSaysWhatTheReaderDid)
 {
     FP_REQUIRE_SHARED_DATA();
-    const std::string command = std::string(FETALPRINT_CLI_PATH) + " info '" + ctSeries().string() + "' -q 2>&1";
-    std::string output;
-    std::FILE* pipe = ::popen(command.c_str(), "r");
-    ASSERT_NE(pipe, nullptr);
-    std::array<char, 4096> buffer{};
-    size_t n = 0;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) output.append(buffer.data(), n);
-    EXPECT_EQ(::pclose(pipe), 0) << output;
+    const RunResult info = run("info " + quoted(ctSeries()) + " -q");
+    EXPECT_EQ(info.exit_code, 0) << info.output;
+    const std::string& output = info.output;
     for (const char* line : {"reader: DICOM folder: series 201 \"STD BRAIN 5MM\" (CT), 28 slices",
                              "reader: transfer syntax: Explicit VR Little Endian (1.2.840.10008.1.2.1)",
                              "reader: slice spacing 5 mm, from ImagePositionPatient",
