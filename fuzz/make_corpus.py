@@ -151,6 +151,7 @@ def zip_archives(four_d_vol, dicom_files):
     write("zip", "dicom-enhanced", archive([("DICOM/IM0001", dicom_files["enhanced"])]))
     write("zip", "dicom-series", archive([("exam/readme.txt", b"exported")] +
                                          [("exam/S1/IM%d.dcm" % k, f) for k, f in enumerate(dicom_files["slices"])]))
+    write("zip", "dicom-voluson", archive([("DICOM/IM0001", dicom_files["voluson"])]))
 
 
 def stl_file(triangles):
@@ -229,8 +230,9 @@ def dicom():
                  kretz_item(0xD000, 1, ramp(24, 10))]
     us = [dicom_element(0x0008, 0x0016, b"UI", b"1.2.840.10008.5.1.4.1.1.6.1"),
           dicom_element(0x0008, 0x0060, b"CS", b"US")]
-    write("dicom", "voluson-kretz", dicom_file(us + [dicom_element(0x7FE1, 0x0011, b"LO", b"KRETZ_US"),
-                                                     dicom_element(0x7FE1, 0x1101, b"OB", magic + b"".join(cartesian))]))
+    voluson = dicom_file(us + [dicom_element(0x7FE1, 0x0011, b"LO", b"KRETZ_US"),
+                               dicom_element(0x7FE1, 0x1101, b"OB", magic + b"".join(cartesian))])
+    write("dicom", "voluson-kretz", voluson)
     write("dicom", "us-2d", dicom_file(us + image[:2] + image[3:] +
                                        [dicom_element(0x7FE0, 0x0010, b"OW", ramp(rows * cols * 2, 3))]))
     ct = [dicom_element(0x0008, 0x0016, b"UI", b"1.2.840.10008.5.1.4.1.1.2"),
@@ -242,7 +244,7 @@ def dicom():
         pixel = [dicom_element(0x0028, 0x0030, b"DS", b"0.5\\0.5")]
         slices.append(dicom_file(ct + geometry + image[:2] + image[3:5] + pixel + image[5:] +
                                  [dicom_element(0x7FE0, 0x0010, b"OW", ramp(rows * cols * 2, 7 + k))]))
-    return {"enhanced": dicom_file(head + image + [shared, per_frame, pixels]), "slices": slices}
+    return {"enhanced": dicom_file(head + image + [shared, per_frame, pixels]), "slices": slices, "voluson": voluson}
 
 
 if __name__ == "__main__":

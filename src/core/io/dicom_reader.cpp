@@ -412,7 +412,7 @@ std::string candidateLabel(const Candidate& candidate, const std::vector<DicomFi
 size_t chooseCandidate(const std::vector<std::string>& labels, const std::vector<Candidate>& candidates,
                        const std::string& set_name, const ReadOptions& options)
 {
-    const std::string count = std::to_string(candidates.size()) + (candidates.size() == 1 ? " series: " : " series: ");
+    const std::string count = std::to_string(candidates.size()) + " series: ";
     if (!options.series_uid.empty()) {
         for (size_t i = 0; i < candidates.size(); ++i)
             if (candidates[i].uid == options.series_uid) return i;
@@ -439,7 +439,8 @@ Volume readSet(const std::string& set_name, const std::vector<DicomSource>& sour
         progress.report("read", 0.25 * static_cast<double>(i) / static_cast<double>(sources.size()));
         DicomFile file = parseDicomFile(sources[i].load(), sources[i].name);
         if (!only_series.empty() && file.series_uid != only_series) continue;
-        if (auto why = refusal(file)) {
+        // A Voluson file also carries a 2D screenshot, which refusal() would refuse: its Kretz volume is read.
+        if (auto why = file.kretz.empty() ? refusal(file) : std::nullopt) {
             refused.push_back(*why);
             continue;
         }
@@ -488,7 +489,8 @@ Volume readSet(const std::string& set_name, const std::vector<DicomSource>& sour
     if (chosen.multi_frame) {
         volume = !first.kretz.empty() ? readVolusonDicom(first, options, progress)
                                       : readEnhanced(first, source_of[chosen.files.front()]->load(), options, progress);
-        notes.push_back(kind + ": read the multi-frame file " + first.name);
+        notes.push_back(kind + ": read the " + (first.kretz.empty() ? "multi-frame file " : "Voluson 3D DICOM ") +
+                        first.name);
     } else {
         checkSingleVolume(first.name, options);
         std::vector<SliceRef> slices;

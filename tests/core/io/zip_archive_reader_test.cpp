@@ -140,6 +140,24 @@ TEST(ZipArchiveReader, OneDicomFileInsideIsReadInMemory)
     }
 }
 
+TEST(ZipArchiveReader, AVolusonDicomInsideReadsItsKretzVolume)
+{
+    fp::test::TempDir dir;
+    const std::vector<uint8_t> vol = kretzBytes();
+    fp::test::DicomTestImage image;
+    image.modality = "US";
+    image.sop_class_uid = "1.2.840.10008.5.1.4.1.1.6.1";  // the 2D screenshot a Voluson file also carries
+    image.samples.assign(size_t{image.rows} * image.columns, 0);
+    image.kretz = vol;
+    fp::test::writeZip(dir / "voluson.3dv", {{"DICOM/IM0001", fp::test::encodeDicom(image)}, {"report.pdf", text("%PDF")}});
+    const fp::Volume volume = fp::readVolume(dir / "voluson.3dv");
+    const fp::Volume expected = fp::readKretzBytes(vol, "scan.vol");
+    EXPECT_EQ(volume.dims, expected.dims);
+    EXPECT_EQ(volume.voxels, expected.voxels);
+    EXPECT_TRUE(std::any_of(volume.notes.begin(), volume.notes.end(),
+                            [](const std::string& n) { return n.find("Voluson 3D DICOM") != std::string::npos; }));
+}
+
 TEST(ZipArchiveReader, FolderOfSlicesInsideReadsTheLargestSeriesOrTheChosenOne)
 {
     fp::test::TempDir dir;
