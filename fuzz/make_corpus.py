@@ -135,7 +135,7 @@ def kretz():
     return magic + b"".join(four_d)
 
 
-def zip_archives(four_d_vol):
+def zip_archives(four_d_vol, dicom_files):
     def archive(members, method=zipfile.ZIP_DEFLATED):
         out = io.BytesIO()
         with zipfile.ZipFile(out, "w", method) as z:
@@ -147,6 +147,11 @@ def zip_archives(four_d_vol):
     write("zip", "4dv-deflated", archive([("readme.txt", b"exported"), ("scan.vol", four_d_vol)]))
     write("zip", "3dv-stored", archive([("scan.vol", four_d_vol)], zipfile.ZIP_STORED))
     write("zip", "dicom-inside", archive([("IM0001", b"\0" * 128 + b"DICM" + b"\0" * 16)]))
+    # Real DICOM inside: one enhanced file; a folder of two classic slices of one series with a text file.
+    write("zip", "dicom-enhanced", archive([("DICOM/IM0001", dicom_files["enhanced"])]))
+    write("zip", "dicom-series", archive([("exam/readme.txt", b"exported")] +
+                                         [("exam/S1/IM%d.dcm" % k, f) for k, f in enumerate(dicom_files["slices"])]))
+    write("zip", "dicom-voluson", archive([("DICOM/IM0001", dicom_files["voluson"])]))
 
 
 def stl_file(triangles):
@@ -173,7 +178,7 @@ def dicom_element(group, element, vr, value):
     """One explicit VR little endian element; value padded to even length."""
     if len(value) % 2:
         value += b"\0" if vr in (b"UI", b"OB") else b" "
-    if vr in (b"OB", b"OW", b"SQ", b"UN", b"UT"):
+    if vr in (b"OB", b"OW", b"OF", b"OD", b"SQ", b"UN", b"UT"):
         return struct.pack("<HH", group, element) + vr + b"\0\0" + struct.pack("<I", len(value)) + value
     return struct.pack("<HH", group, element) + vr + struct.pack("<H", len(value)) + value
 
@@ -213,22 +218,39 @@ def dicom():
     pixels = dicom_element(0x7FE0, 0x0010, b"OW", ramp(rows * cols * frames * 2, 5))
     # Elements in tag order: 0008, 0028, 5200, 7FE0.
     write("dicom", "enhanced-mr", dicom_file(head + image[:2] + image[2:] + [shared, per_frame, pixels]))
+    # Float Pixel Data (7FE0,0008) with a NaN, MONOCHROME1; BitsAllocated 32, no BitsStored.
+    float_image = [image[0], dicom_element(0x0028, 0x0004, b"CS", b"MONOCHROME1"), image[2], image[3], image[4],
+                   dicom_element(0x0028, 0x0100, b"US", struct.pack("<H", 32))]
+    float_pixels = dicom_element(0x7FE0, 0x0008, b"OF", floats([0.5 * i for i in range(rows * cols * frames - 1)] +
+                                                               [math.nan]))
+    write("dicom", "enhanced-float", dicom_file(head + float_image + [shared, per_frame, float_pixels]))
     magic = b"KRETZFILE 1.0   "
     cartesian = [kretz_item(0xC000, 1, struct.pack("<H", 4)), kretz_item(0xC000, 2, struct.pack("<H", 3)),
                  kretz_item(0xC000, 3, struct.pack("<H", 2)), kretz_item(0x0010, 0x0022, struct.pack("<d", 0.0006)),
                  kretz_item(0xD000, 1, ramp(24, 10))]
     us = [dicom_element(0x0008, 0x0016, b"UI", b"1.2.840.10008.5.1.4.1.1.6.1"),
           dicom_element(0x0008, 0x0060, b"CS", b"US")]
-    write("dicom", "voluson-kretz", dicom_file(us + [dicom_element(0x7FE1, 0x0011, b"LO", b"KRETZ_US"),
-                                                     dicom_element(0x7FE1, 0x1101, b"OB", magic + b"".join(cartesian))]))
+    voluson = dicom_file(us + [dicom_element(0x7FE1, 0x0011, b"LO", b"KRETZ_US"),
+                               dicom_element(0x7FE1, 0x1101, b"OB", magic + b"".join(cartesian))])
+    write("dicom", "voluson-kretz", voluson)
     write("dicom", "us-2d", dicom_file(us + image[:2] + image[3:] +
                                        [dicom_element(0x7FE0, 0x0010, b"OW", ramp(rows * cols * 2, 3))]))
+    ct = [dicom_element(0x0008, 0x0016, b"UI", b"1.2.840.10008.5.1.4.1.1.2"),
+          dicom_element(0x0008, 0x0060, b"CS", b"CT"), dicom_element(0x0020, 0x000E, b"UI", b"1.2.3.4")]
+    slices = []
+    for k in range(2):
+        geometry = [dicom_element(0x0020, 0x0032, b"DS", b"0\\0\\%d" % k),
+                    dicom_element(0x0020, 0x0037, b"DS", b"1\\0\\0\\0\\1\\0")]
+        pixel = [dicom_element(0x0028, 0x0030, b"DS", b"0.5\\0.5")]
+        slices.append(dicom_file(ct + geometry + image[:2] + image[3:5] + pixel + image[5:] +
+                                 [dicom_element(0x7FE0, 0x0010, b"OW", ramp(rows * cols * 2, 7 + k))]))
+    return {"enhanced": dicom_file(head + image + [shared, per_frame, pixels]), "slices": slices, "voluson": voluson}
 
 
 if __name__ == "__main__":
     metaimage()
     nrrd()
     nifti()
-    zip_archives(kretz())
-    dicom()
+    four_d = kretz()
+    zip_archives(four_d, dicom())
     stl()

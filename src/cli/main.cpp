@@ -182,11 +182,41 @@ void printFrames(const fp::Volume& volume, bool list)
                     static_cast<long long>(f.count - 1));
 }
 
+// DICOM folders with several series and enhanced files with several volumes: all of them with the index that
+// chooses each (info), or which one this is (convert).
+void printChoices(const fp::Volume& volume, bool list, const fp::ReadOptions& read)
+{
+    // The reader refuses a choice beyond index 0 where there is nothing to choose; say that 0 changed nothing.
+    if ((read.series || !read.series_uid.empty()) && volume.series.options.empty())
+        std::printf("note: --series: the input holds one series; nothing to choose\n");
+    if (read.volume && volume.volumes.options.empty())
+        std::printf("note: --volume: the input holds one volume; nothing to choose\n");
+    const struct {
+        const fp::ChoiceList& choices;
+        const char* what;
+        const char* option;
+    } kinds[] = {{volume.series, "series", "--series N (or --series UID)"}, {volume.volumes, "volumes", "--volume N"}};
+    for (const auto& kind : kinds) {
+        const auto& options = kind.choices.options;
+        if (options.empty()) continue;
+        if (list) {
+            std::printf("%s: %zu to choose from with %s:\n", kind.what, options.size(), kind.option);
+            for (size_t i = 0; i < options.size(); ++i)
+                std::printf("  [%zu]%s %s\n", i, static_cast<int64_t>(i) == kind.choices.chosen ? " (read)" : "",
+                            options[i].c_str());
+        } else {
+            std::printf("note: using %s [%lld] of %zu (choose with %s; info lists them)\n", kind.what,
+                        static_cast<long long>(kind.choices.chosen), options.size(), kind.option);
+        }
+    }
+}
+
 int runInfo(const fp::cli::CliOptions& options, const fp::Progress& progress)
 {
     const fp::Volume volume = fp::readVolume(options.input, options.read, progress);
     std::printf("file: %s\n", options.input.c_str());
     printFrames(volume, true);
+    printChoices(volume, true, options.read);
     printReaderNotes(volume);
     printGeometry(volume);
     printMapping(volume);
@@ -256,6 +286,7 @@ int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress,
     clock.finish(fp::Stage::Read);
     printer.finish();
     printFrames(volume, false);
+    printChoices(volume, false, options.read);
     if (!options.quiet) {
         printReaderNotes(volume);
         printGeometry(volume);
@@ -294,6 +325,14 @@ int runConvert(const fp::cli::CliOptions& options, const fp::Progress& progress,
                     static_cast<long long>(crop->first[1]), static_cast<long long>(crop->last[1]),
                     static_cast<long long>(crop->first[2]), static_cast<long long>(crop->last[2]),
                     static_cast<long long>(seg.region_removed_voxels));
+    if (const auto& cuts = options.pipeline.scissors; !cuts.empty()) {
+        std::printf("scissors: %zu cut%s (", cuts.size(), cuts.size() == 1 ? "" : "s");
+        for (size_t i = 0; i < cuts.size(); ++i)
+            std::printf("%salong %c, %zu points, %s", i > 0 ? "; " : "", static_cast<char>('x' + cuts[i].axis),
+                        cuts[i].polygon.size(), cuts[i].remove_inside ? "inside removed" : "outside removed");
+        std::printf("); %lld voxels at or above the threshold cut away%s\n",
+                    static_cast<long long>(seg.region_removed_voxels), options.pipeline.crop ? " with the crop" : "");
+    }
     std::printf("cavities: %s\n", options.pipeline.fill_cavities
                                       ? (std::to_string(seg.cavity_voxels_filled) + " enclosed voxels filled").c_str()
                                       : "not filled (--no-fill-cavities)");

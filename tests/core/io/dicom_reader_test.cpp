@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.h"
 #include "core/io/kretz_reader.h"
@@ -56,6 +57,8 @@ DicomTestImage smallImage()
     image.samples.assign(size_t{image.rows} * image.columns, 0);
     return image;
 }
+
+DicomTestImage enhancedImage(const std::vector<DicomTestFrame>& frames);
 
 std::vector<Vec3> axialPositions(const std::vector<double>& z)
 {
@@ -191,6 +194,130 @@ TEST(DicomReader, SeriesSortedByPositionWithRescale)
     EXPECT_NE(volume.mapping.source_type.find("rescaled"), std::string::npos);
 }
 
+// A series of 3 slices whose samples are ramp(), stored as int16 or as float32 (FloatPixelData).
+void writeRampSeries(const std::filesystem::path& folder, bool as_float, double slope, double intercept)
+{
+    std::filesystem::create_directories(folder);
+    for (int k = 0; k < 3; ++k) {
+        DicomTestImage image = smallImage();
+        image.slope = slope;
+        image.intercept = intercept;
+        image.position = Vec3{0.0, 0.0, 2.0 * k};
+        image.sop_instance_uid = image.series_uid + "." + std::to_string(k + 1);
+        for (int r = 0; r < image.rows; ++r)
+            for (int c = 0; c < image.columns; ++c) {
+                image.samples[static_cast<size_t>(r) * image.columns + c] = ramp(c, r, k);
+                if (as_float) image.float_samples.push_back(static_cast<float>(ramp(c, r, k)));
+            }
+        fp::test::writeDicom(folder / ("slice" + std::to_string(k) + ".dcm"), image);
+    }
+}
+
+TEST(DicomReader, FloatPixelDataIsMappedAsIntegerDataAre)
+{
+    fp::test::TempDir dir;
+    writeRampSeries(dir / "int", false, 2.0, -100.0);
+    writeRampSeries(dir / "float", true, 2.0, -100.0);
+    const fp::Volume integer = fp::readVolume(dir / "int");
+    const fp::Volume floating = fp::readVolume(dir / "float");
+    EXPECT_EQ(floating.dims, integer.dims);
+    EXPECT_EQ(floating.voxels, integer.voxels);
+    EXPECT_DOUBLE_EQ(floating.mapping.offset, integer.mapping.offset);
+    EXPECT_DOUBLE_EQ(floating.mapping.scale, integer.mapping.scale);
+    EXPECT_EQ(floating.mapping.source_type, "float32 rescaled");
+    EXPECT_TRUE(anyNoteContains(floating, "FloatPixelData (7FE0,0008): float32 samples, their finite range mapped "
+                                          "linearly to 0-255 as integer samples are"));
+    // Double floats in an enhanced file give what int16 samples of the same values give.
+    DicomTestImage image = enhancedImage({{{0, 0, 0}}, {{-2, 0, 0}}, {{-4, 0, 0}}});
+    fp::test::writeDicom(dir / "int.dcm", image);
+    for (int16_t v : image.samples) image.double_samples.push_back(v);
+    fp::test::writeDicom(dir / "double.dcm", image);
+    const fp::Volume int_enhanced = fp::readVolume(dir / "int.dcm");
+    const fp::Volume double_enhanced = fp::readVolume(dir / "double.dcm");
+    EXPECT_EQ(double_enhanced.voxels, int_enhanced.voxels);
+    EXPECT_DOUBLE_EQ(double_enhanced.mapping.toSource(255), int_enhanced.mapping.toSource(255));
+    EXPECT_TRUE(anyNoteContains(double_enhanced, "DoubleFloatPixelData (7FE0,0009): float64 samples"));
+}
+
+TEST(DicomReader, NonFiniteFloatSamplesAreNoDataAndTheNoteNamesTheFileAndField)
+{
+    fp::test::TempDir dir;
+    DicomTestImage image = enhancedImage({{{0, 0, 0}}, {{-2, 0, 0}}});
+    for (int16_t v : image.samples) image.float_samples.push_back(v);
+    image.float_samples[3] = std::numeric_limits<float>::quiet_NaN();
+    image.float_samples[40] = std::numeric_limits<float>::infinity();
+    fp::test::writeDicom(dir / "nan.dcm", image);
+    const fp::Volume volume = fp::readVolume(dir / "nan.dcm");
+    EXPECT_EQ(volume.mapping.non_finite_samples, 2);
+    EXPECT_EQ(volume.voxels[3], 0);
+    EXPECT_TRUE(anyNoteContains(volume, "FloatPixelData (7FE0,0008): float32 samples, their finite range mapped "
+                                        "linearly to 0-255 as integer samples are; 2 NaN or infinite samples read as "
+                                        "0 (no data), e.g. in " + (dir / "nan.dcm").string()));
+    // Finite values keep the integer mapping: 10 (x 0.5 rescale) at the darkest voxels.
+    EXPECT_NEAR(volume.mapping.toSource(0), 5.0, 1e-6);
+}
+
+TEST(DicomReader, ShortOrMislabelledFloatPixelDataIsRefused)
+{
+    fp::test::TempDir dir;
+    DicomTestImage image = enhancedImage({{{0, 0, 0}}, {{-2, 0, 0}}});
+    for (int16_t v : image.samples) image.float_samples.push_back(v);
+    const auto whole = fp::test::encodeDicom(image);
+    image.float_samples.resize(image.float_samples.size() - 2);
+    fp::test::writeDicom(dir / "short.dcm", image);
+    EXPECT_NE(readError(dir / "short.dcm").find("FloatPixelData (7FE0,0008): holds 232 bytes; 5 x 6 x 2 samples of 32 "
+                                                "bits need 240"),
+              std::string::npos)
+        << readError(dir / "short.dcm");
+    // BitsAllocated 16 with float data.
+    std::vector<uint8_t> bytes = whole;
+    const uint8_t bits32[] = {0x28, 0x00, 0x00, 0x01, 'U', 'S', 0x02, 0x00, 0x20, 0x00};
+    const auto at = std::search(bytes.begin(), bytes.end(), std::begin(bits32), std::end(bits32));
+    ASSERT_NE(at, bytes.end());
+    *(at + 8) = 0x10;
+    fp::test::writeFile(dir / "bits.dcm", bytes);
+    EXPECT_NE(readError(dir / "bits.dcm").find("BitsAllocated (0028,0100): is 16, but FloatPixelData (7FE0,0008) holds "
+                                               "32-bit floats"),
+              std::string::npos)
+        << readError(dir / "bits.dcm");
+    // Every truncation is an InputError.
+    for (size_t size = 0; size < whole.size(); size += (size < 200 ? 1 : 5)) {
+        fp::test::writeFile(dir / "cut.dcm",
+                            std::vector<uint8_t>(whole.begin(), whole.begin() + static_cast<std::ptrdiff_t>(size)));
+        const std::string field = fp::test::inputErrorField([&] { fp::readVolume(dir / "cut.dcm"); });
+        EXPECT_TRUE(field != "<other exception>" && field != "<no error>") << size << ": " << field;
+    }
+}
+
+TEST(DicomReader, MonochromeOneIsInvertedAfterTheRescale)
+{
+    fp::test::TempDir dir;
+    DicomTestImage base = smallImage();
+    base.slope = 2.0;
+    base.intercept = -100.0;
+    fp::test::writeDicomSeries(dir / "m2", base, axialPositions({0, 1, 2}), ramp);
+    base.photometric = "MONOCHROME1";
+    fp::test::writeDicomSeries(dir / "m1", base, axialPositions({0, 1, 2}), ramp);
+    const fp::Volume m2 = fp::readVolume(dir / "m2");
+    const fp::Volume m1 = fp::readVolume(dir / "m1");
+    ASSERT_EQ(m1.voxels.size(), m2.voxels.size());
+    for (size_t i = 0; i < m1.voxels.size(); ++i) ASSERT_EQ(m1.voxels[i], 255 - m2.voxels[i]) << i;
+    // The lowest stored value (slice 0, row 0, column 0: 2 * 0 - 100) is white; toSource still gives file values.
+    EXPECT_EQ(m1.at(0, 0, 0), 255);
+    EXPECT_NEAR(m1.mapping.toSource(255), -100.0, 1e-9);
+    EXPECT_NEAR(m1.mapping.toSource(0), 2.0 * (200 + 54) - 100, 1e-9);
+    EXPECT_NEAR(m1.mapping.toSource(m1.at(4, 5, 1)), 2.0 * (100 + 54) - 100, 1.0 / std::abs(m1.mapping.scale));
+    EXPECT_TRUE(anyNoteContains(m1, "MONOCHROME1 (the lowest value is white): the grey scale is inverted after the "
+                                    "rescale"));
+    EXPECT_FALSE(anyNoteContains(m2, "MONOCHROME1"));
+    // A series mixing both is refused, naming both slices.
+    std::filesystem::copy_file(dir / "m2" / "slice001.dcm", dir / "m1" / "slice001.dcm",
+                               std::filesystem::copy_options::overwrite_existing);
+    const std::string error = readError(dir / "m1");
+    EXPECT_NE(error.find("PhotometricInterpretation (0028,0004): "), std::string::npos) << error;
+    EXPECT_NE(error.find("one grey scale is inverted and the other not"), std::string::npos) << error;
+}
+
 TEST(DicomReader, SeveralSeriesReadsTheLargestAndSaysSo)
 {
     fp::test::TempDir dir;
@@ -208,7 +335,65 @@ TEST(DicomReader, SeveralSeriesReadsTheLargestAndSaysSo)
     EXPECT_EQ(volume.dims[2], 5);
     EXPECT_DOUBLE_EQ(volume.spacing[2], 2.0);
     EXPECT_TRUE(anyNoteContains(volume, "series 2 (CT), 5 slices"));
-    EXPECT_TRUE(anyNoteContains(volume, "other series in the folder, not read: series 1 (CT), 3 slices"));
+    EXPECT_TRUE(anyNoteContains(volume, "other series in the folder, not read: [1] series 1 (CT), 3 slices"));
+    ASSERT_EQ(volume.series.options.size(), 2u);
+    EXPECT_EQ(volume.series.chosen, 0);
+    EXPECT_EQ(volume.series.options[1], "series 1 (CT), 3 slices, UID 1.2.826.0.1.3680043.9.7777.1");
+}
+
+// A folder with a 3-slice series (UID ...1) and a 5-slice one (UID ...2).
+void writeTwoSeries(const std::filesystem::path& folder)
+{
+    DicomTestImage base = smallImage();
+    fp::test::writeDicomSeries(folder, base, axialPositions({0, 1, 2}), ramp);
+    base.series_uid = "1.2.826.0.1.3680043.9.7777.2";
+    base.series_number = 2;
+    fp::test::TempDir other;
+    fp::test::writeDicomSeries(other.path(), base, axialPositions({0, 2, 4, 6, 8}), ramp);
+    for (const auto& entry : std::filesystem::directory_iterator(other.path()))
+        std::filesystem::copy_file(entry.path(), folder / ("b-" + entry.path().filename().string()));
+}
+
+TEST(DicomReader, SeriesIsChosenByIndexOrUid)
+{
+    fp::test::TempDir dir;
+    writeTwoSeries(dir.path());
+    fp::ReadOptions options;
+    options.series = 1;
+    const fp::Volume by_index = fp::readVolume(dir.path(), options);
+    EXPECT_EQ(by_index.dims[2], 3);
+    EXPECT_EQ(by_index.series.chosen, 1);
+    EXPECT_TRUE(anyNoteContains(by_index, "(series [1] was chosen)"));
+    options = {};
+    options.series_uid = "1.2.826.0.1.3680043.9.7777.1";
+    EXPECT_EQ(fp::readVolume(dir.path(), options).dims[2], 3);
+    // One slice opened with a choice reads the folder's choice.
+    options = {};
+    options.series = 0;
+    EXPECT_EQ(fp::readVolume(dir / "slice000.dcm", options).dims[2], 5);
+    EXPECT_EQ(fp::readVolume(dir / "slice000.dcm").dims[2], 3);
+}
+
+TEST(DicomReader, ABadSeriesChoiceListsTheSeriesThatExist)
+{
+    fp::test::TempDir dir;
+    writeTwoSeries(dir.path());
+    fp::ReadOptions options;
+    options.series = 2;
+    const std::string error = readError(dir.path(), options);
+    EXPECT_NE(error.find(": series: there is no series 2; there are 2 series: [0] series 2 (CT), 5 slices, UID "
+                         "1.2.826.0.1.3680043.9.7777.2; [1] series 1 (CT), 3 slices, UID 1.2.826.0.1.3680043.9.7777.1"),
+              std::string::npos)
+        << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos);
+    options = {};
+    options.series_uid = "1.2.3";
+    EXPECT_NE(readError(dir.path(), options).find("no series has the UID \"1.2.3\"; there are 2 series: [0]"),
+              std::string::npos);
+    options = {};
+    options.volume = 1;
+    EXPECT_NE(readError(dir.path(), options).find("volume: there is no volume 1: this holds one volume"),
+              std::string::npos);
 }
 
 TEST(DicomReader, UnevenSpacingIsRefused)
@@ -285,7 +470,27 @@ TEST(DicomReader, SeveralVolumesInOneFileReadsOneAndListsThem)
     const fp::Volume volume = fp::readVolume(dir / "4d.dcm");
     EXPECT_EQ(volume.dims[2], 4);
     EXPECT_TRUE(anyNoteContains(volume, "7 frames in 2 volumes"));
-    EXPECT_TRUE(anyNoteContains(volume, "read volume 2 (4 frames, stack \"1\", time point 2); the others: 1 (3 frames)"));
+    EXPECT_TRUE(anyNoteContains(volume, "read volume [1] (4 frames, stack \"1\", time point 2), the one with the most "
+                                        "frames; the others: [0] (3 frames, stack \"1\", time point 1)"));
+    EXPECT_EQ(volume.volumes.options, (std::vector<std::string>{"3 frames, stack \"1\", time point 1",
+                                                                "4 frames, stack \"1\", time point 2"}));
+    EXPECT_EQ(volume.volumes.chosen, 1);
+    fp::ReadOptions options;
+    options.volume = 0;
+    const fp::Volume chosen = fp::readVolume(dir / "4d.dcm", options);
+    EXPECT_EQ(chosen.dims[2], 3);
+    EXPECT_EQ(chosen.volumes.chosen, 0);
+    EXPECT_TRUE(anyNoteContains(chosen, "read volume [0] (3 frames, stack \"1\", time point 1) as chosen"));
+    options.volume = 2;
+    const std::string error = readError(dir / "4d.dcm", options);
+    EXPECT_NE(error.find("volume: there is no volume 2; the file holds 2 volumes: [0] 3 frames, stack \"1\", time "
+                         "point 1; [1] 4 frames, stack \"1\", time point 2"),
+              std::string::npos)
+        << error;
+    options = {};
+    options.series = 1;
+    EXPECT_NE(readError(dir / "4d.dcm", options).find("series: there is no series 1: this file holds one"),
+              std::string::npos);
     // Repeated positions without time indices split by repeat.
     std::vector<DicomTestFrame> repeats;
     for (int rep = 0; rep < 2; ++rep) {
