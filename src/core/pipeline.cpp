@@ -239,17 +239,20 @@ void extractSurface(const Volume& volume, const BinaryMask& mask, const Progress
 void finishPrintMesh(const PipelineOptions& options, const Progress& progress, PrintMesh& result)
 {
     StageClock clock(result.timings);
-    result.smoothing = smoothMesh(result.mesh, options.smoothing, progress);
+    VertexRings rings;  // smoothing's, for the check while the topology stays as it is
+    result.smoothing = smoothMesh(result.mesh, options.smoothing, progress, &rings);
     clock.finish(Stage::Smoothing);
     PrintOptions print_options;
     print_options.cut_plane = options.cut_plane;
     print_options.size_mm = options.print_size_mm;
+    if (print_options.cut_plane) rings = VertexRings();  // the cut changes the topology; frees the memory too
     const std::optional<BaseReport> base = cutBase(result.mesh, print_options, progress);
     if (base) clock.finish(Stage::Cut);
     result.print = framePrint(result.mesh, print_options, base, progress);
     if (result.print.frame.printer_frame) clock.finish(Stage::Frame);
     const int64_t target = decimationTarget(options.max_triangles);
     if (target > 0 && static_cast<int64_t>(result.mesh.triangles.size()) > target) {
+        rings = VertexRings();
         const DecimationOptions decimation{target, options.max_decimation_error, DecimationMethod::Quadric};
         result.mesh = decimateMesh(result.mesh, decimation, result.decimation, progress);
         result.print.summary.triangles = static_cast<int64_t>(result.mesh.triangles.size());
@@ -260,7 +263,9 @@ void finishPrintMesh(const PipelineOptions& options, const Progress& progress, P
     // Decimation checked the mesh it returned; the fingerprint proves that it is this mesh.
     const MeshCheck& decimated = result.decimation.check;
     const bool reuse = decimated.triangle_count > 0 && decimated.mesh_fingerprint == meshFingerprint(result.mesh);
-    result.check = reuse ? decimated : checkMesh(result.mesh, progress);
+    const bool rings_apply = rings.start.size() == result.mesh.vertices.size() + 1 &&
+                             rings.corners.size() == 3 * result.mesh.triangles.size();
+    result.check = reuse ? decimated : checkMesh(result.mesh, progress, rings_apply ? &rings : nullptr);
     progress.report(Stage::Check, 1.0);
     clock.finish(Stage::Check);
 }

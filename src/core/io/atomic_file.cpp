@@ -71,6 +71,12 @@ void AtomicFile::write(const void* data, size_t size)
     if (std::fwrite(data, 1, size, m_stream) != size) fail("write failed", errno);
 }
 
+void AtomicFile::startWriteback()
+{
+    if (m_stream == nullptr || std::fflush(m_stream) != 0) return;  // a failed flush shows again in finishWriting()
+    ::sync_file_range(::fileno(m_stream), 0, 0, SYNC_FILE_RANGE_WRITE);
+}
+
 void AtomicFile::finishWriting()
 {
     if (m_stream == nullptr) return;

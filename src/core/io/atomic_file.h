@@ -22,6 +22,9 @@ public:
 
     /// Writes bytes; throws OutputError (e.g. disk full) naming the target.
     void write(const void* data, size_t size);
+    /// Asks the kernel to start writing what was written so far to disk without waiting (sync_file_range), so
+    /// that sync() later waits only for the rest. A hint: failures show in sync().
+    void startWriteback();
     /// Flushes and closes the temporary file's stream, keeping it readable at tempPath(); throws OutputError on
     /// any failure (a full disk shows here or in sync()).
     void finishWriting();

@@ -124,6 +124,7 @@ void writeStl(AtomicFile& file, const TriangleMesh& mesh, const std::string& hea
                             buffer.data() + static_cast<size_t>(begin) * kFacetBytes);
         });
         file.write(buffer.data(), (last - first) * kFacetBytes);
+        file.startWriteback();  // the disk writes while the next group is serialised
     }
     progress.report(Stage::Write, 1.0);
 }

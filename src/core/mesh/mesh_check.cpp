@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cassert>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -302,7 +303,7 @@ uint64_t meshFingerprint(const TriangleMesh& mesh)
     return hashBytes(reinterpret_cast<const unsigned char*>(&vertices), 8, triangles);
 }
 
-MeshCheck checkMesh(const TriangleMesh& mesh, const Progress& progress)
+MeshCheck checkMesh(const TriangleMesh& mesh, const Progress& progress, const VertexRings* known_rings)
 {
     const auto stopIfCancelled = [&progress] {
         if (progress.cancelled()) throw CancelledError{};
@@ -328,7 +329,10 @@ MeshCheck checkMesh(const TriangleMesh& mesh, const Progress& progress)
     check.volume_mm3 = volume6 / 6.0;
     stopIfCancelled();
 
-    const VertexRings rings = buildVertexRings(mesh);
+    VertexRings built;
+    if (known_rings == nullptr) built = buildVertexRings(mesh);
+    const VertexRings& rings = known_rings != nullptr ? *known_rings : built;
+    assert(rings.start.size() == mesh.vertices.size() + 1 && rings.corners.size() == 3 * mesh.triangles.size());
     stopIfCancelled();
     VertexCounts counts;
     std::mutex merge;

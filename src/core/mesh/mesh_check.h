@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/mesh/triangle_mesh.h"
+#include "core/mesh/vertex_rings.h"
 #include "core/progress.h"
 
 namespace fp {
@@ -41,8 +42,9 @@ struct MeshCheck {
 /// printable. The result is the same for any thread count (area and volume are summed in fixed blocks of
 /// triangles, in order). Precondition: every index < mesh.vertices.size(); 3 * triangle count < 2^32.
 /// Reports no progress (it runs inside the check and verify stages) but throws CancelledError between its
-/// phases, each a few tens of ms for a million triangles, once progress is cancelled.
-MeshCheck checkMesh(const TriangleMesh& mesh, const Progress& progress = {});
+/// phases, each a few tens of ms for a million triangles, once progress is cancelled. rings, when given, must be
+/// buildVertexRings(mesh) (smoothing's, kept for this); otherwise they are built here.
+MeshCheck checkMesh(const TriangleMesh& mesh, const Progress& progress = {}, const VertexRings* rings = nullptr);
 
 /// A 64-bit hash of the mesh's vertex coordinates (bits) and triangle indices, in order, on all cores (~2 ms
 /// for 1 M triangles): equal for meshes that are equal, and the same for any thread count.

@@ -317,7 +317,8 @@ const char* smoothingMethodName(SmoothingMethod method)
     return "none";
 }
 
-SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, const Progress& progress)
+SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, const Progress& progress,
+                           VertexRings* rings_out)
 {
     assert(options.iterations >= 0);
     assert(options.lambda > 0.0 && options.lambda <= 1.0);
@@ -349,7 +350,9 @@ SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, 
         for (int k = 0; k < 3; ++k) mesh.vertices[v][k] = a[v][k];
     a = LargeVector<Float4>();
     state.computeAll();
-    return makePrintSafe(mesh, original, rings, state, progress);
+    const SmoothingReport report = makePrintSafe(mesh, original, rings, state, progress);
+    if (rings_out != nullptr) *rings_out = std::move(rings);
+    return report;
 }
 
 }  // namespace fp

@@ -5,6 +5,7 @@
 
 #include "core/progress.h"
 #include "core/mesh/triangle_mesh.h"
+#include "core/mesh/vertex_rings.h"
 
 namespace fp {
 
@@ -39,7 +40,10 @@ struct SmoothingReport {
 /// always ends). After the first round only triangles near moved vertices
 /// are re-examined, with the same arithmetic as a full pass.
 /// Preconditions: mesh is welded and closed; options.iterations >= 0; 0 < lambda <= 1; mu < 0 for Taubin.
+/// rings, when given, receives the mesh's vertex rings (buildVertexRings(); smoothing keeps the topology), which
+/// smoothing builds anyway, for the check that follows; left empty when nothing was smoothed.
 /// Throws CancelledError if progress is cancelled.
-SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, const Progress& progress = {});
+SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, const Progress& progress = {},
+                           VertexRings* rings = nullptr);
 
 }  // namespace fp

@@ -324,4 +324,17 @@ TEST(MeshCheck, StopsWhenCancelled)
     EXPECT_TRUE(fp::checkMesh(mesh, progress).printable());
 }
 
+// The check with the rings smoothing kept gives the same result as with its own.
+TEST(MeshCheck, GivenRingsGiveTheSameCheck)
+{
+    const fp::TriangleMesh mesh = fp::extractMarchingTetrahedra(fp::test::sphereMask(40, 15.0));
+    const fp::VertexRings rings = fp::buildVertexRings(mesh);
+    const fp::MeshCheck own = fp::checkMesh(mesh);
+    const fp::MeshCheck given = fp::checkMesh(mesh, {}, &rings);
+    EXPECT_EQ(given.summary(), own.summary());
+    EXPECT_EQ(given.edge_count, own.edge_count);
+    EXPECT_EQ(given.shell_count, own.shell_count);
+    EXPECT_EQ(given.nonmanifold_vertices, own.nonmanifold_vertices);
+}
+
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -217,6 +218,20 @@ TEST(Smoothing, TaubinGivesTheSameBytesForOneAndThreeThreads)
     ASSERT_EQ(first.vertices.size(), second.vertices.size());
     EXPECT_EQ(std::memcmp(first.vertices.data(), second.vertices.data(), first.vertices.size() * 12), 0);
     EXPECT_NE(first.vertices, input.vertices);
+}
+
+// Smoothing hands over the rings it built, which are the smoothed mesh's (the topology is unchanged).
+TEST(Smoothing, HandsOverTheRingsOfTheSmoothedMesh)
+{
+    fp::TriangleMesh mesh = fp::extractMarchingTetrahedra(fp::test::sphereMask(30, 11.0));
+    fp::VertexRings rings;
+    fp::smoothMesh(mesh, fp::defaultSmoothing(fp::SmoothingMethod::Laplacian), {}, &rings);
+    const fp::VertexRings fresh = fp::buildVertexRings(mesh);
+    EXPECT_TRUE(std::equal(rings.start.begin(), rings.start.end(), fresh.start.begin(), fresh.start.end()));
+    EXPECT_TRUE(std::equal(rings.corners.begin(), rings.corners.end(), fresh.corners.begin(), fresh.corners.end()));
+    fp::VertexRings none;
+    fp::smoothMesh(mesh, fp::defaultSmoothing(fp::SmoothingMethod::None), {}, &none);
+    EXPECT_TRUE(none.start.empty());
 }
 
 }  // namespace
