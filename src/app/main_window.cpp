@@ -281,6 +281,10 @@ void MainWindow::fitSidePanel()
                        ui.sidePanelScroll->verticalScrollBar()->sizeHint().width() + 2 * ui.sidePanelScroll->frameWidth();
     ui.sidePanelScroll->setMinimumWidth(std::max(ui.sidePanelScroll->minimumWidth(), needed));
     ui.sidePanelScroll->setMaximumWidth(std::max(ui.sidePanelScroll->maximumWidth(), needed));
+    if (auto* column = findChild<QWidget*>(QStringLiteral("sideColumn"))) {  // the panel with Export under it
+        column->setMinimumWidth(ui.sidePanelScroll->minimumWidth());
+        column->setMaximumWidth(ui.sidePanelScroll->maximumWidth());
+    }
 }
 
 // The crop box and scissors: the panel under the surface settings, the views' overlay, Edit → Undo / Redo.
@@ -321,12 +325,22 @@ void MainWindow::setUpPrintPreparation()
     auto* format = new ExportFormatCombo(m_exporter, this);
     format->setMinimumHeight(m_ui->exportButton->minimumHeight());
     connect(format, &ExportFormatCombo::formatChosen, this, &MainWindow::updateBusy);
-    auto* row = new QHBoxLayout;
-    const int at = side->indexOf(m_ui->exportButton);
+    // The format and Export (and why Export is off) stay in view under the scrolling side panel: at 1024×700 the
+    // panel is taller than the window, and Export must not be below the fold.
     side->removeWidget(m_ui->exportButton);
+    side->removeWidget(m_ui->exportReasonLabel);
+    auto* column = new QWidget(m_ui->sidePanelScroll->parentWidget());
+    column->setObjectName(QStringLiteral("sideColumn"));
+    auto* column_layout = new QVBoxLayout(column);
+    column_layout->setContentsMargins(0, 0, 0, 0);
+    if (QLayout* outer = m_ui->sidePanelScroll->parentWidget()->layout())
+        delete outer->replaceWidget(m_ui->sidePanelScroll, column);
+    column_layout->addWidget(m_ui->sidePanelScroll, 1);
+    auto* row = new QHBoxLayout;
     row->addWidget(format);
     row->addWidget(m_ui->exportButton, 1);
-    side->insertLayout(at, row);
+    column_layout->addLayout(row);
+    column_layout->addWidget(m_ui->exportReasonLabel);
     auto* export_3mf = new QAction(tr("Export &3MF"), this);
     export_3mf->setObjectName(QStringLiteral("export3mfAction"));
     m_ui->fileMenu->insertAction(m_ui->exportFolderAction, export_3mf);
@@ -636,6 +650,7 @@ QString MainWindow::exportBlockedReason() const
 void MainWindow::startExport()
 {
     if (!exportBlockedReason().isEmpty()) return;
+    m_ui->sidePanelScroll->ensureWidgetVisible(m_ui->progressGroup, 0, 0);  // the stages and Cancel in view
     m_ui->stageProgress->reset();
     m_ui->resultLabel->clear();
     m_ui->openFolderButton->hide();

@@ -272,7 +272,7 @@ uint64_t hashBytes(const unsigned char* bytes, size_t n, uint64_t seed)
         h ^= h >> 31;
     }
     uint64_t tail = 0;
-    std::memcpy(&tail, bytes + i, n - i);
+    if (n > i) std::memcpy(&tail, bytes + i, n - i);  // bytes may be null when n is 0
     h = (h ^ tail) * 0x94D049BB133111EBull;
     return h ^ (h >> 29);
 }
@@ -287,7 +287,8 @@ uint64_t hashArray(const void* data, size_t n, uint64_t seed)
     parallelFor(static_cast<int64_t>(blocks), [&](int64_t begin, int64_t end) {
         for (int64_t b = begin; b < end; ++b) {
             const size_t first = static_cast<size_t>(b) * kBlock;
-            hashes[static_cast<size_t>(b)] = hashBytes(bytes + first, std::min(kBlock, n - first), seed + static_cast<uint64_t>(b));
+            hashes[static_cast<size_t>(b)] =
+                hashBytes(bytes + first, std::min(kBlock, n - first), seed + static_cast<uint64_t>(b));
         }
     }, 1);
     return hashBytes(reinterpret_cast<const unsigned char*>(hashes.data()), hashes.size() * sizeof(uint64_t), seed ^ n);
