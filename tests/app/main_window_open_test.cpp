@@ -30,6 +30,7 @@ private slots:
         QTemporaryDir dir;
         const QString good = writeSmallPhantom(dir.path());
         QVERIFY(openAndWait(w, good));
+        QVERIFY(waitForPrintMask(w));  // the tint is drawn before the picture to compare is taken
         const quint64 generation = w.document()->volumeGeneration();
         const QImage before = w.sliceView(SliceAxis::Axial)->grabFramebuffer();
 
