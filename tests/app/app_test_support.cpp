@@ -6,6 +6,8 @@
 #include <QFontMetrics>
 #include <QLabel>
 #include <QLayout>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSignalSpy>
 #include <QTest>
 #include <QTextDocument>
@@ -245,6 +247,18 @@ std::optional<Voxel> findVoxelOnSlice(const MainWindow& window, SliceAxis axis, 
         }
     }
     return std::nullopt;
+}
+
+void shootWindow(MainWindow& w, const QString& name, QWidget* focus)
+{
+    const QString folder = qEnvironmentVariable("FETALPRINT_TEST_SCREENSHOTS");
+    if (folder.isEmpty()) return;
+    w.resize(1024, 700);
+    QTest::qWait(300);
+    if (auto* scroll = w.findChild<QScrollArea*>(QStringLiteral("sidePanelScroll"))) scroll->ensureWidgetVisible(focus, 0, 0);
+    QTest::qWait(300);
+    QDir().mkpath(folder);
+    w.screen()->grabWindow(0).copy(w.frameGeometry()).save(QDir(folder).filePath(name + QStringLiteral(".png")));
 }
 
 }  // namespace fp::app::test

@@ -80,6 +80,9 @@ struct TestWindow {
 bool openAndWait(MainWindow& window, const QString& path, int timeout_ms = 30000);
 /// Waits until the print-mask preview has installed a mask in the document.
 bool waitForPrintMask(MainWindow& window, int timeout_ms = 30000);
+/// With $FETALPRINT_TEST_SCREENSHOTS set: the window at 1024×700 with focus scrolled into view, saved there as
+/// name.png (taken from the screen: the slice views' painted overlays are not in QWidget::grab()). Else nothing.
+void shootWindow(MainWindow& window, const QString& name, QWidget* focus);
 
 /// The view's framebuffer (device pixels) and the colour drawn at a voxel's centre.
 QColor pixelAt(const QImage& frame, const SliceView& view, const Voxel& voxel);

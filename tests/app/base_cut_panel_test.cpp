@@ -5,10 +5,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QDir>
 #include <QPushButton>
-#include <QScreen>
-#include <QScrollArea>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
@@ -29,20 +26,6 @@
 
 namespace fp::app::test {
 namespace {
-
-// With $FETALPRINT_TEST_SCREENSHOTS set: the window at 1024×700 with focus scrolled into view, saved as name.png.
-void shoot(MainWindow& w, const QString& name, QWidget* focus)
-{
-    const QString folder = qEnvironmentVariable("FETALPRINT_TEST_SCREENSHOTS");
-    if (folder.isEmpty()) return;
-    w.resize(1024, 700);
-    QTest::qWait(300);
-    if (auto* scroll = w.findChild<QScrollArea*>(QStringLiteral("sidePanelScroll"))) scroll->ensureWidgetVisible(focus, 0, 0);
-    QTest::qWait(300);
-    QDir().mkpath(folder);
-    // The screen, not QWidget::grab(): the slice views' painted overlays are only in what the screen shows.
-    w.screen()->grabWindow(0).copy(w.frameGeometry()).save(QDir(folder).filePath(name + QStringLiteral(".png")));
-}
 
 ExportOutcome exportAndWait(MainWindow& w)
 {
@@ -157,7 +140,7 @@ private slots:
         QVERIFY(std::abs((check.max[0] + check.min[0]) / 2) < 1e-3);  // centred on x = y = 0
         const QString details = m_window->dialogs->results.back();
         QVERIFY2(details.contains(QStringLiteral("Stands on a flat base")), qPrintable(details));
-        shoot(w, QStringLiteral("flat-base-exported"), w.printPrepPanel()->baseCutPanel());
+        shootWindow(w, QStringLiteral("flat-base-exported"), w.printPrepPanel()->baseCutPanel());
     }
 
     void theViewsHatchTheRemovedSide()
@@ -191,7 +174,7 @@ private slots:
         };
         const double removed = changed(5.0, 65.0), kept = changed(90.0, 145.0);
         QVERIFY2(removed > 0.7 && kept < 0.02, qPrintable(QStringLiteral("%1 %2").arg(removed).arg(kept)));
-        shoot(w, QStringLiteral("flat-base"), w.printPrepPanel()->baseCutPanel());
+        shootWindow(w, QStringLiteral("flat-base"), w.printPrepPanel()->baseCutPanel());
     }
 
     void rememberedWhenTheScanIsOpenedAgain()

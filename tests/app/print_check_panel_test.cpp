@@ -5,8 +5,6 @@
 #include <QLabel>
 #include <QDir>
 #include <QPushButton>
-#include <QScreen>
-#include <QScrollArea>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -24,20 +22,6 @@
 
 namespace fp::app::test {
 namespace {
-
-// With $FETALPRINT_TEST_SCREENSHOTS set: the window at 1024×700 with focus scrolled into view, saved as name.png.
-void shoot(MainWindow& w, const QString& name, QWidget* focus)
-{
-    const QString folder = qEnvironmentVariable("FETALPRINT_TEST_SCREENSHOTS");
-    if (folder.isEmpty()) return;
-    w.resize(1024, 700);
-    QTest::qWait(300);
-    if (auto* scroll = w.findChild<QScrollArea*>(QStringLiteral("sidePanelScroll"))) scroll->ensureWidgetVisible(focus, 0, 0);
-    QTest::qWait(300);
-    QDir().mkpath(folder);
-    // The screen, not QWidget::grab(): the slice views' painted overlays are only in what the screen shows.
-    w.screen()->grabWindow(0).copy(w.frameGeometry()).save(QDir(folder).filePath(name + QStringLiteral(".png")));
-}
 
 // The panel's rounding: one more decimal under 10.
 QString rounded(double value, int decimals) { return QString::number(value, 'f', value < 10.0 ? decimals + 1 : decimals); }
@@ -68,7 +52,7 @@ private slots:
         QSignalSpy finished(m_check, &PrintCheck::finished);
         QTest::mouseClick(m_panel->checkButton(), Qt::LeftButton);
         QVERIFY(m_panel->cancelButton()->isVisible());
-        shoot(*m_window->window, QStringLiteral("print-check-running"), m_panel);
+        shootWindow(*m_window->window, QStringLiteral("print-check-running"), m_panel);
         QVERIFY(!finished.isEmpty() || finished.wait(60000));
         QVERIFY(!m_panel->cancelButton()->isVisible());
         QCOMPARE(QDir(m_out.path()).entryList(QDir::Files).size(), 0);  // nothing saved
@@ -94,7 +78,7 @@ private slots:
             QVERIFY2(text.contains(number), qPrintable(number + QStringLiteral(" not in: ") + text));
         QVERIFY2(text.contains(QStringLiteral("15 % infill")), qPrintable(text));
         QVERIFY(m_panel->stateLabel()->text().contains(QStringLiteral("If you export now")));
-        shoot(*m_window->window, QStringLiteral("print-check"), m_panel);
+        shootWindow(*m_window->window, QStringLiteral("print-check"), m_panel);
 
         doc.setThreshold(doc.threshold() + 2);
         QVERIFY(m_panel->stateLabel()->text().contains(QStringLiteral("check again")));
@@ -151,7 +135,7 @@ private slots:
         QVERIFY2(text.contains(QString::number(first.part.median_thickness_mm, 'f', 2) + QStringLiteral(" mm thick")),
                  qPrintable(text));
         QVERIFY(m_panel->reportLabel()->text().contains(QStringLiteral("href='thin:0'")));
-        shoot(*m_window->window, QStringLiteral("print-check-thin-parts"), m_panel);
+        shootWindow(*m_window->window, QStringLiteral("print-check-thin-parts"), m_panel);
         emit m_panel->reportLabel()->linkActivated(QStringLiteral("thin:0"));
         const Voxel at = nearestVoxel(*doc.volume(), first.scan_centroid_mm);
         QCOMPARE(doc.cursor(), at);

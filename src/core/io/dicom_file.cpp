@@ -242,9 +242,22 @@ DicomFile readAttributes(const gdcm::File& gdcm_file, const std::string& file)
     return out;
 }
 
-[[noreturn]] void rethrowToolkitError(const std::exception& error, const std::string& file)
+// Runs body, which calls GDCM: our own errors and bad_alloc pass through; GDCM's exceptions (and the bare
+// strings it also throws) become one InputError naming the file (`unknown`: the message for the latter).
+template <typename Body>
+auto withToolkitErrors(const std::string& file, const std::string& field, const char* unknown, Body&& body)
 {
-    throw InputError(file, "", std::string("the DICOM toolkit could not parse the file: ") + error.what());
+    try {
+        return body();
+    } catch (const Error&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw;
+    } catch (const std::exception& error) {
+        throw InputError(file, "", std::string("the DICOM toolkit could not parse the file: ") + error.what());
+    } catch (...) {
+        throw InputError(file, field, unknown);
+    }
 }
 
 }  // namespace
@@ -273,7 +286,7 @@ DicomFile parseDicomFile(std::span<const uint8_t> bytes, const std::string& name
     if (structure.big_endian)
         throw InputError(name, "TransferSyntaxUID (0002,0010)",
                          "explicit VR big endian (1.2.840.10008.1.2.2, retired) is not supported");
-    try {
+    return withToolkitErrors(name, "", "the DICOM toolkit could not parse the file", [&] {
         SpanBuffer buffer(bytes);
         std::istream stream(&buffer);
         gdcm::Reader reader;
@@ -293,15 +306,7 @@ DicomFile parseDicomFile(std::span<const uint8_t> bytes, const std::string& name
                                         ? uid.GetName()
                                         : file.transfer_syntax;
         return file;
-    } catch (const Error&) {
-        throw;
-    } catch (const std::bad_alloc&) {
-        throw;
-    } catch (const std::exception& error) {
-        rethrowToolkitError(error, name);
-    } catch (...) {  // GDCM also throws bare strings
-        throw InputError(name, "", "the DICOM toolkit could not parse the file");
-    }
+    });
 }
 
 namespace {
@@ -360,7 +365,7 @@ DicomPixels decodeFloatPixels(std::span<const uint8_t> bytes, const DicomFile& f
                          "holds " + std::to_string(file.pixel_data_bytes) + " bytes; " + std::to_string(file.columns) +
                              " x " + std::to_string(file.rows) + " x " + std::to_string(file.frames) + " samples of " +
                              std::to_string(bits) + " bits need " + std::to_string(needed));
-    try {
+    return withToolkitErrors(file.name, field, "the DICOM toolkit could not read the pixel data", [&] {
         SpanBuffer buffer(bytes);
         std::istream stream(&buffer);
         gdcm::Reader reader;
@@ -375,15 +380,7 @@ DicomPixels decodeFloatPixels(std::span<const uint8_t> bytes, const DicomFile& f
         const auto* p = reinterpret_cast<const uint8_t*>(value->GetPointer());
         pixels.bytes.assign(p, p + needed);
         return pixels;
-    } catch (const Error&) {
-        throw;
-    } catch (const std::bad_alloc&) {
-        throw;
-    } catch (const std::exception& error) {
-        rethrowToolkitError(error, file.name);
-    } catch (...) {  // GDCM also throws bare strings
-        throw InputError(file.name, field, "the DICOM toolkit could not read the pixel data");
-    }
+    });
 }
 
 }  // namespace
@@ -418,7 +415,7 @@ DicomPixels decodeDicomPixels(std::span<const uint8_t> bytes, const DicomFile& f
                              std::to_string(file.bits_allocated) + ")");
     if (file.columns > 65535 || file.rows > 65535 || file.frames > 0xFFFFFF)
         throw InputError(file.name, "Rows (0028,0010)", "the image is too large");
-    try {
+    return withToolkitErrors(file.name, field, "the DICOM toolkit could not decode the pixel data", [&] {
         SpanBuffer buffer(bytes);
         std::istream stream(&buffer);
         gdcm::Reader reader;
@@ -463,15 +460,7 @@ DicomPixels decodeDicomPixels(std::span<const uint8_t> bytes, const DicomFile& f
             if (allocated == 8) maskStoredBits<int8_t>(pixels.bytes, file.bits_stored, is_signed);
         }
         return pixels;
-    } catch (const Error&) {
-        throw;
-    } catch (const std::bad_alloc&) {
-        throw;
-    } catch (const std::exception& error) {
-        rethrowToolkitError(error, file.name);
-    } catch (...) {  // GDCM also throws bare strings
-        throw InputError(file.name, field, "the DICOM toolkit could not decode the pixel data");
-    }
+    });
 }
 
 }  // namespace fp
