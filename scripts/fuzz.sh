@@ -3,7 +3,9 @@
 # SECONDS (default 20), one after another, from its seed corpus in fuzz/corpus/<target>/. New inputs go to
 # build-fuzz/corpus/<target>/ (the checked-in seeds are never changed); a crash, leak, timeout or out-of-memory
 # input goes to build-fuzz/findings/<target>/. Prints executions and findings per target; exits 1 on any finding.
-#   scripts/fuzz.sh [SECONDS]        FUZZ_TARGETS="nrrd stl" scripts/fuzz.sh 600
+# FUZZ_SEED fixes libFuzzer's seed (the test command uses 1, so that its short runs repeat from machine to machine);
+# unset, every run explores from a new random seed.
+#   scripts/fuzz.sh [SECONDS]        FUZZ_TARGETS="nrrd stl" scripts/fuzz.sh 600        FUZZ_SEED=1 scripts/fuzz.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-20}
@@ -35,10 +37,12 @@ for target in "${targets[@]}"; do
   mkdir -p "$work" "$findings"
   dict=()
   if [ -f "fuzz/dict/$target.dict" ]; then dict=(-dict="fuzz/dict/$target.dict"); fi
+  seed=()
+  if [ -n "${FUZZ_SEED:-}" ]; then seed=(-seed="$FUZZ_SEED"); fi
   echo "== fuzz $target for ${seconds}s (log: $log)"
   status=0
   # -max_len: seeds are a few hundred bytes; 64 KiB leaves room for long headers and data without slowing down.
-  FETALPRINT_FUZZ_SCRATCH="$scratch" timeout $((seconds + 120)) "$binary" "${dict[@]}" \
+  FETALPRINT_FUZZ_SCRATCH="$scratch" timeout $((seconds + 120)) "$binary" "${dict[@]}" "${seed[@]}" \
     -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -max_len=65536 -print_final_stats=1 \
     -artifact_prefix="$findings/" "$work" "fuzz/corpus/$target" >"$log" 2>&1 || status=$?
   executions=$(grep -a -o 'stat::number_of_executed_units: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || true)

@@ -19,6 +19,7 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
 
 if [ -x scripts/fuzz.sh ]; then
   echo "== short fuzz runs"
-  scripts/fuzz.sh "${FUZZ_SECONDS:-20}"
+  # A fixed seed: the same mutations here and in CI (exploring is scripts/fuzz.sh with a long time and no seed).
+  FUZZ_SEED=${FUZZ_SEED:-1} scripts/fuzz.sh "${FUZZ_SECONDS:-20}"
 fi
 echo "== all tests passed"

@@ -81,6 +81,36 @@ void putSequence(gdcm::DataSet& ds, uint16_t group, uint16_t element, const std:
     ds.Replace(de);
 }
 
+void appendU16(std::string& out, uint16_t value)
+{
+    out += static_cast<char>(value & 0xFF);
+    out += static_cast<char>(value >> 8);
+}
+
+void appendU32(std::string& out, uint32_t value)
+{
+    appendU16(out, static_cast<uint16_t>(value & 0xFFFF));
+    appendU16(out, static_cast<uint16_t>(value >> 16));
+}
+
+// A sequence of one item holding one text element, as VR UN: the item's bytes in implicit VR little endian.
+void putUnSequenceOfText(gdcm::DataSet& ds, uint16_t group, uint16_t element, uint16_t text_group,
+                         uint16_t text_element, std::string value)
+{
+    if (value.size() % 2) value += ' ';
+    std::string nested;
+    appendU16(nested, text_group);
+    appendU16(nested, text_element);
+    appendU32(nested, static_cast<uint32_t>(value.size()));
+    nested += value;
+    std::string bytes;
+    appendU16(bytes, 0xFFFE);
+    appendU16(bytes, 0xE000);
+    appendU32(bytes, static_cast<uint32_t>(nested.size()));
+    bytes += nested;
+    putBytes(ds, group, element, gdcm::VR::UN, bytes.data(), bytes.size());
+}
+
 gdcm::DataSet single(uint16_t group, uint16_t element, gdcm::VR vr, const std::string& value)
 {
     gdcm::DataSet ds;
@@ -104,7 +134,11 @@ void putFunctionalGroups(gdcm::DataSet& ds, const DicomTestImage& image)
     std::vector<gdcm::DataSet> per_frame;
     for (const DicomTestFrame& frame : image.frames) {
         gdcm::DataSet item;
-        putSequence(item, 0x0020, 0x9113, {single(0x0020, 0x0032, gdcm::VR::DS, numbersText(frame.position.data(), 3))});
+        const std::string position = numbersText(frame.position.data(), 3);
+        if (image.un_plane_position)
+            putUnSequenceOfText(item, 0x0020, 0x9113, 0x0020, 0x0032, position);
+        else
+            putSequence(item, 0x0020, 0x9113, {single(0x0020, 0x0032, gdcm::VR::DS, position)});
         gdcm::DataSet content;
         putText(content, 0x0020, 0x9056, gdcm::VR::SH, frame.stack_id);
         if (frame.temporal_index > 0) putU32(content, 0x0020, 0x9128, frame.temporal_index);

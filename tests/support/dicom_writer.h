@@ -41,6 +41,9 @@ struct DicomTestImage {
     std::vector<double> double_samples;
     bool pixel_data = true;               ///< false: no (7FE0,0010)
     bool image_attributes = true;         ///< false: no Rows/Columns/pixel module (a non-image object)
+    /// true: each frame's PlanePositionSequence (0020,9113) has VR UN and a defined length, its item encoded in
+    /// implicit VR little endian (PS3.5 6.2.2), as converters and anonymisers that do not know the tag leave it.
+    bool un_plane_position = false;
 };
 
 /// The file's bytes: preamble, "DICM", meta information, explicit VR little endian data set.

@@ -135,33 +135,42 @@ int64_t unsignedValue(const gdcm::DataSet& ds, uint16_t group, uint16_t element,
                      "has " + std::to_string(value->GetLength()) + " bytes, expected a 2- or 4-byte binary number");
 }
 
-// The first item of a sequence, or nullptr.
-const gdcm::DataSet* firstItem(const gdcm::DataSet& ds, uint16_t group, uint16_t element)
-{
-    const gdcm::Tag tag(group, element);
-    if (!ds.FindDataElement(tag)) return nullptr;
-    const gdcm::SmartPointer<gdcm::SequenceOfItems> sq = ds.GetDataElement(tag).GetValueAsSQ();
-    if (!sq || sq->GetNumberOfItems() == 0) return nullptr;
-    return &sq->GetItem(1).GetNestedDataSet();
-}
+// The first item of a sequence. It holds the sequence: for a value GDCM has kept as bytes (VR UN, or a tag its
+// dictionary lacks), GetValueAsSQ() parses a new sequence that lives only as long as the pointer it returns.
+class FirstItem {
+public:
+    FirstItem(const gdcm::DataSet& ds, uint16_t group, uint16_t element)
+    {
+        const gdcm::Tag tag(group, element);
+        if (!ds.FindDataElement(tag)) return;
+        sequence_ = ds.GetDataElement(tag).GetValueAsSQ();
+        if (sequence_ && sequence_->GetNumberOfItems() > 0) item_ = &sequence_->GetItem(1).GetNestedDataSet();
+    }
+    explicit operator bool() const { return item_ != nullptr; }
+    const gdcm::DataSet& operator*() const { return *item_; }
+
+private:
+    gdcm::SmartPointer<gdcm::SequenceOfItems> sequence_;
+    const gdcm::DataSet* item_ = nullptr;
+};
 
 // Fills a frame's attributes from the functional groups of one item (shared or per-frame); absent ones stay.
 void readFunctionalGroups(const gdcm::DataSet& groups, const std::string& file, DicomFrame& frame)
 {
-    if (const gdcm::DataSet* g = firstItem(groups, 0x0020, 0x9113)) {
+    if (const FirstItem g{groups, 0x0020, 0x9113}) {
         if (auto v = numbers<3>(*g, 0x0020, 0x0032, "ImagePositionPatient", file)) frame.position = v;
     }
-    if (const gdcm::DataSet* g = firstItem(groups, 0x0020, 0x9116)) {
+    if (const FirstItem g{groups, 0x0020, 0x9116}) {
         if (auto v = numbers<6>(*g, 0x0020, 0x0037, "ImageOrientationPatient", file)) frame.orientation = v;
     }
-    if (const gdcm::DataSet* g = firstItem(groups, 0x0028, 0x9110)) {
+    if (const FirstItem g{groups, 0x0028, 0x9110}) {
         if (auto v = numbers<2>(*g, 0x0028, 0x0030, "PixelSpacing", file)) frame.pixel_spacing = v;
     }
-    if (const gdcm::DataSet* g = firstItem(groups, 0x0028, 0x9145)) {
+    if (const FirstItem g{groups, 0x0028, 0x9145}) {
         frame.slope = number(*g, 0x0028, 0x1053, "RescaleSlope", file, frame.slope);
         frame.intercept = number(*g, 0x0028, 0x1052, "RescaleIntercept", file, frame.intercept);
     }
-    if (const gdcm::DataSet* g = firstItem(groups, 0x0020, 0x9111)) {
+    if (const FirstItem g{groups, 0x0020, 0x9111}) {
         const std::string stack = text(*g, 0x0020, 0x9056);
         if (!stack.empty()) frame.stack_id = stack;
         frame.temporal_index = unsignedValue(*g, 0x0020, 0x9128, "TemporalPositionIndex", file, frame.temporal_index);
@@ -176,7 +185,7 @@ void readEnhancedFrames(const gdcm::DataSet& ds, const std::string& file, DicomF
     if (!per_frame) return;
     out.enhanced = true;
     DicomFrame shared = out.frame;
-    if (const gdcm::DataSet* g = firstItem(ds, 0x5200, 0x9229)) readFunctionalGroups(*g, file, shared);
+    if (const FirstItem g{ds, 0x5200, 0x9229}) readFunctionalGroups(*g, file, shared);
     const auto items = static_cast<int64_t>(per_frame->GetNumberOfItems());
     if (items != out.frames)
         throw InputError(file, "PerFrameFunctionalGroupsSequence (5200,9230)",

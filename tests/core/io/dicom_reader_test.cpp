@@ -459,6 +459,21 @@ TEST(DicomReader, EnhancedMultiFrameVolumeIsStackedFromItsFrames)
     EXPECT_TRUE(anyNoteContains(volume, "3 frames, one volume"));
 }
 
+TEST(DicomReader, FunctionalGroupsWithVrUnAreParsedAsSequences)
+{
+    // GDCM keeps a UN value as bytes and parses a new sequence from them on request; the positions read from
+    // it must come from that sequence while it is alive (the ASan build catches a dangling item).
+    fp::test::TempDir dir;
+    DicomTestImage image = enhancedImage({{{0, 0, 0}}, {{4, 0, 0}}, {{2, 0, 0}}});
+    image.un_plane_position = true;
+    fp::test::writeDicom(dir / "un.dcm", image);
+    const fp::Volume volume = fp::readVolume(dir / "un.dcm");
+    EXPECT_EQ(volume.dims, (std::array<int64_t, 3>{5, 6, 3}));
+    EXPECT_DOUBLE_EQ(volume.spacing[2], 2.0);
+    expectNear(volume.origin, {4, 0, 0}, 1e-9);
+    EXPECT_NEAR(volume.mapping.toSource(volume.at(0, 0, 0)), 10.0, 0.1);
+}
+
 TEST(DicomReader, SeveralVolumesInOneFileReadsOneAndListsThem)
 {
     fp::test::TempDir dir;

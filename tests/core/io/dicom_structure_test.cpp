@@ -106,17 +106,22 @@ namespace {
 // Fuzz findings that reached GDCM: a sequence delimiter inside a defined-length sequence (a GDCM assertion), native
 // pixel data shorter than the image (its raw codec read past it), a rescale value of the wrong VR (an assertion in
 // its ImageReader, no longer used), a file ending after its meta group and a bare data set without preamble (both
-// GDCM assertions). All but the rescale file are InputErrors now; that one reads.
+// GDCM assertions), and an enhanced file whose functional group sequence GDCM kept as bytes (its item was read
+// after the sequence parsed from them was freed). All but the rescale and sequence files are InputErrors now.
 TEST(DicomStructure, FuzzFindingsReadCleanlyOrAreInputErrors)
 {
     for (const char* name :
          {"dicom-delimiter-in-defined-sequence.dcm", "dicom-pixel-data-short.dcm", "dicom-rescale-wrong-vr.dcm",
-          "dicom-no-data-set.dcm", "dicom-bare-data-set.dcm", "dicom-pixel-data-as-sequence.dcm"}) {
+          "dicom-no-data-set.dcm", "dicom-bare-data-set.dcm", "dicom-pixel-data-as-sequence.dcm",
+          "dicom-un-sequence-item.dcm"}) {
         const auto path = fp::test::sourceDir() / "tests/data/regressions" / name;
         const std::string f = fp::test::inputErrorField([&] { fp::readVolume(path); });
-        if (std::string(name) != "dicom-rescale-wrong-vr.dcm") {
+        // These two are readable volumes: the reader reads them.
+        const std::string file = name;
+        if (file == "dicom-rescale-wrong-vr.dcm" || file == "dicom-un-sequence-item.dcm")
+            EXPECT_EQ(f, "<no error>") << name;
+        else
             EXPECT_NE(f, "<no error>") << name;
-        }
         EXPECT_NE(f, "<other exception>") << name;
     }
 }
