@@ -81,6 +81,10 @@ struct Quadric {
     }
 };
 
+using Point = std::array<float, 3>;
+Vec3 toDouble(const Point& p) { return {p[0], p[1], p[2]}; }
+Point toFloat(const Vec3& p) { return {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])}; }
+
 // Storage that the set-up fills on all cores: elements are default-initialised (left as they are for plain
 // data), so each page is first touched by the thread that writes it, once.
 template <typename T>
@@ -164,7 +168,7 @@ public:
         const auto vertex_count = static_cast<int64_t>(mesh.vertices.size());
         parallelFor(vertex_count, [&](int64_t first, int64_t last) {
             for (int64_t v = first; v < last; ++v)
-                for (int k = 0; k < 3; ++k) m_positions[size_t(v)][k] = mesh.vertices[size_t(v)][k];
+                m_positions[size_t(v)] = mesh.vertices[size_t(v)];
         });
         parallelFor(static_cast<int64_t>(m_triangles.size()), [&](int64_t first, int64_t last) {
             std::copy(mesh.triangles.begin() + first, mesh.triangles.begin() + last, m_triangles.begin() + first);
@@ -217,8 +221,7 @@ public:
         for (size_t v = 0; v < remap.size(); ++v) {
             if (remap[v] == UINT32_MAX) continue;
             remap[v] = static_cast<uint32_t>(out.vertices.size());
-            const Vec3& p = m_positions[v];
-            out.vertices.push_back({static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
+            out.vertices.push_back(m_positions[v]);
         }
         out.triangles.reserve(static_cast<size_t>(m_alive_count));
         for (size_t t = 0; t < m_triangles.size(); ++t)
@@ -261,17 +264,20 @@ private:
         Vec3 normal{0, 0, 0};
         for (const uint32_t* f = fanBegin(v); f != fanEnd(v); ++f) {
             const auto& t = m_triangles[*f];
-            Vec3 n = cross(sub(m_positions[t[1]], m_positions[t[0]]), sub(m_positions[t[2]], m_positions[t[0]]));
+            const Vec3 p0 = position(t[0]);
+            Vec3 n = cross(sub(position(t[1]), p0), sub(position(t[2]), p0));
             const double length = std::sqrt(dot(n, n));
             if (!(length > 0.0)) continue;
             for (int k = 0; k < 3; ++k) normal[k] += n[k];  // area-weighted: n is not yet unit
             const double inverse = 1.0 / length;
             for (double& c : n) c *= inverse;
-            sum.addPlane(n, -dot(n, m_positions[t[0]]));
+            sum.addPlane(n, -dot(n, p0));
         }
         m_quadrics[v] = sum;
-        m_normals[v] = normal;
+        m_normals[v] = toFloat(normal);
     }
+
+    Vec3 position(uint32_t v) const { return toDouble(m_positions[v]); }
 
     // Every edge once (from the triangle that runs it from the lower index up), costed in fixed blocks of
     // triangles on all cores and counting-sorted by bucket, blocks in order: the same for any thread count.
@@ -340,8 +346,8 @@ private:
     {
         Quadric q = m_quadrics[a];
         q.add(m_quadrics[b]);
-        const Vec3& pa = m_positions[a];
-        const Vec3& pb = m_positions[b];
+        const Vec3 pa = position(a);
+        const Vec3 pb = position(b);
         const Vec3 mid = lerp(pa, pb, 0.5);
         const double edge2 = dot(sub(pb, pa), sub(pb, pa));
         Vec3 best{};
@@ -360,7 +366,8 @@ private:
         }
         best_cost = std::max(0.0, best_cost);
         if (!(best_cost <= m_max_cost)) return false;
-        candidate = {best_cost, best, best_cost + kLengthWeight * edge2};
+        // Where the vertex will be kept (float32, as written), so that the checks see the collapse as it will be.
+        candidate = {best_cost, toDouble(toFloat(best)), best_cost + kLengthWeight * edge2};
         return true;
     }
 
@@ -406,15 +413,15 @@ private:
     // No surviving triangle around a or b may flip, degenerate or turn into a sliver when both move to p.
     bool shapesHold(uint32_t a, uint32_t b, const Vec3& p) const
     {
-        const Vec3 merged{m_normals[a][0] + m_normals[b][0], m_normals[a][1] + m_normals[b][1],
-                          m_normals[a][2] + m_normals[b][2]};
+        const Vec3 merged{double(m_normals[a][0]) + m_normals[b][0], double(m_normals[a][1]) + m_normals[b][1],
+                          double(m_normals[a][2]) + m_normals[b][2]};
         for (const uint32_t centre : {a, b}) {
             for (const uint32_t* f = fanBegin(centre); f != fanEnd(centre); ++f) {
                 const auto& t = m_triangles[*f];
                 if (hasVertex(t, a) && hasVertex(t, b)) continue;  // removed by the collapse
                 std::array<Vec3, 3> before{}, after{};
                 for (int k = 0; k < 3; ++k) {
-                    before[k] = m_positions[t[k]];
+                    before[k] = position(t[k]);
                     after[k] = t[k] == centre ? p : before[k];
                 }
                 const Vec3 n0 = cross(sub(before[1], before[0]), sub(before[2], before[0]));
@@ -428,7 +435,7 @@ private:
                 // Small turns add up over many collapses: each corner's original surface normal (summed over
                 // every input vertex merged into it) must still see the triangle's front, at the same angle.
                 for (int k = 0; k < 3; ++k) {
-                    const Vec3& original = t[k] == centre ? merged : m_normals[t[k]];
+                    const Vec3 original = t[k] == centre ? merged : toDouble(m_normals[t[k]]);
                     if (!(dot(n1, original) > kMinNormalCosine * area1 * std::sqrt(dot(original, original)))) return false;
                 }
             }
@@ -501,7 +508,7 @@ private:
         m_fan_begin[a] = start;
         m_fan_size[a] = static_cast<uint32_t>(m_pool.size()) - start;
         m_fan_size[b] = 0;
-        m_positions[a] = c.position;
+        m_positions[a] = toFloat(c.position);
         m_quadrics[a].add(m_quadrics[b]);
         for (int k = 0; k < 3; ++k) m_normals[a][k] += m_normals[b][k];
         m_worst_cost = std::max(m_worst_cost, c.cost);
@@ -551,9 +558,11 @@ private:
         }
     }
 
-    FillLaterVector<Vec3> m_positions;
+    // Positions and normals in float32, as the mesh holds them (the arithmetic is in double): 15 MB less at 1.26 M
+    // triangles. Quadrics in float32 about each vertex (26 MB less again) cost ~10 % more time and were not kept.
+    FillLaterVector<Point> m_positions;
     FillLaterVector<Quadric> m_quadrics;
-    FillLaterVector<Vec3> m_normals;  ///< sum of the original area-weighted normals of the vertices merged into each
+    FillLaterVector<Point> m_normals;  ///< sum of the original area-weighted normals of the vertices merged into each
     FillLaterVector<std::array<uint32_t, 3>> m_triangles;
     LargeVector<uint8_t> m_alive;
     int64_t m_alive_count;
