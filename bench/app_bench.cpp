@@ -2,7 +2,9 @@
 //  - the "will print" preview, from a threshold change to the mask installed in the document (the 40 ms settle
 //    included; the budget is 150 ms after it);
 //  - an export that meshes the preview's mask (no second segmentation), to the file written and verified, with
-//    the app's options (Laplacian 40; a surface whose STL would pass 50 MB is decimated to fit).
+//    the app's options (Laplacian 40; a surface whose STL would pass 50 MB is decimated to fit);
+//  - an export once the automatic print check has run on the current inputs (what the user who reads the
+//    summary before pressing Export waits for): the checked mesh written and verified.
 #include <benchmark/benchmark.h>
 
 #include <QCoreApplication>
@@ -12,7 +14,9 @@
 
 #include <memory>
 
+#include "app/automatic_print_check.h"
 #include "app/export_controller.h"
+#include "app/print_check.h"
 #include "app/print_mask_preview.h"
 #include "app/scan_document.h"
 #include "phantom/fetal_phantom.h"
@@ -23,6 +27,8 @@ struct App {
     fp::app::ScanDocument document;
     fp::app::PrintMaskPreview preview{&document};
     fp::app::ExportController exporter{&document};
+    fp::app::PrintCheck check{&document, exporter.extractors()};
+    fp::app::AutomaticPrintCheck automatic{&document, &check, &exporter};  // on only in its own benchmark
     QTemporaryDir folder;
     int threshold = 0;
 
@@ -34,6 +40,8 @@ struct App {
         document.setThreshold(threshold);
         waitForPreview();
         exporter.setFolder(folder.path());
+        automatic.setEnabled(false);
+        exporter.setPrintCheck(&check);
     }
 
     // Runs the event loop until the preview is idle with a mask for the document's current inputs.
@@ -101,10 +109,52 @@ void BM_AppExportReusingThePreview(benchmark::State& state)
     state.counters["triangles"] = static_cast<double>(triangles);
 }
 
+void BM_AppExportAfterTheAutomaticCheck(benchmark::State& state)
+{
+    App& a = app();
+    a.automatic.setEnabled(true);
+    int step = 0;
+    bool reused = true;
+    for (auto _ : state) {
+        state.PauseTiming();
+        a.document.setThreshold(a.threshold + (++step % 2));  // new inputs: the preview, then the check, run
+        a.waitForPreview();
+        {
+            QEventLoop loop;
+            QTimer poll;
+            QObject::connect(&poll, &QTimer::timeout, &loop, [&] {
+                if (a.check.currentResult()) loop.quit();
+            });
+            poll.start(5);
+            loop.exec();
+        }
+        state.ResumeTiming();
+        QEventLoop loop;
+        const auto finished = QObject::connect(&a.exporter, &fp::app::ExportController::finished, &loop,
+                                               [&](const fp::app::ExportOutcome& outcome) {
+                                                   reused = reused && outcome.reused_check;
+                                                   loop.quit();
+                                               });
+        const auto failed = QObject::connect(&a.exporter, &fp::app::ExportController::failed, &loop, [&] {
+            state.SkipWithError("the export failed");
+            loop.quit();
+        });
+        a.exporter.start(a.folder.filePath(QStringLiteral("checked.stl")));
+        loop.exec();
+        QObject::disconnect(finished);
+        QObject::disconnect(failed);
+    }
+    a.automatic.setEnabled(false);
+    a.document.setThreshold(a.threshold);
+    a.waitForPreview();
+    if (!reused) state.SkipWithError("the export built the mesh instead of writing the checked one");
+}
+
 }  // namespace
 
 BENCHMARK(BM_AppPreviewAfterThresholdChange)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_AppExportReusingThePreview)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_AppExportAfterTheAutomaticCheck)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 int main(int argc, char** argv)
 {

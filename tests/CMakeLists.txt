@@ -119,13 +119,14 @@ if(TARGET fetalprint_app_lib)
   # One ctest per QTest class; the executable runs every class when given none.
   find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
   set(FETALPRINT_APP_TEST_CLASSES
-    BackgroundTaskTest BaseCutPanelTest BaseCutTest ExportControllerTest ExportNamingTest HelpDialogsTest
+    AutomaticPrintCheckTest BackgroundTaskTest BaseCutPanelTest BaseCutTest ExportControllerTest ExportNamingTest HelpDialogsTest
     HistogramWidgetTest MainWindowKeyboardTest MainWindowLayoutTest MainWindowOpenTest MainWindowStateTest MeshViewTest
     PrintCheckPanelTest PrintPrepPanelTest PrintSizeTest RegionEditorTest ScanPanelTest SliceGeometryTest
     SliceRegionToolTest SliceViewTest TranslationsTest UserMessagesTest VoxelSourceTest)
   add_executable(fetalprint_app_tests
     app/app_test_main.cpp
     app/app_test_support.cpp
+    app/automatic_print_check_test.cpp
     app/background_task_test.cpp
     app/base_cut_panel_test.cpp
     app/base_cut_test.cpp

@@ -21,6 +21,7 @@ add_library(fetalprint_app_lib STATIC
   main_window.cpp
   mesh_view.cpp
   placeholder_label.cpp
+  automatic_print_check.cpp
   print_check.cpp
   print_check_panel.cpp
   print_mask_preview.cpp

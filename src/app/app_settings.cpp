@@ -22,6 +22,7 @@ AppSettings AppSettings::load()
     s.last_folder = q.value("files/last_folder").toString();
     s.export_folder = q.value("files/export_folder").toString();
     s.recent_files = q.value("files/recent").toStringList();
+    s.automatic_check = q.value("print/automatic_check", true).toBool();
     while (s.recent_files.size() > kMaxRecentFiles) s.recent_files.removeLast();
     return s;
 }
@@ -35,6 +36,7 @@ void AppSettings::save() const
     q.setValue("files/last_folder", last_folder);
     q.setValue("files/export_folder", export_folder);
     q.setValue("files/recent", recent_files);
+    q.setValue("print/automatic_check", automatic_check);
 }
 
 void AppSettings::addRecentFile(const QString& path)

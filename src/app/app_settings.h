@@ -18,6 +18,7 @@ struct AppSettings {
     QString last_folder;
     QString export_folder;     ///< chosen by the user, or when the program's folder is not writable; empty: none
     QStringList recent_files;  ///< most recent first, at most kMaxRecentFiles
+    bool automatic_check = true;  ///< "Check print" runs by itself when the settings rest (AutomaticPrintCheck)
 
     /// Reads the settings; values that are missing or out of range fall back to the thesis defaults.
     static AppSettings load();

@@ -132,10 +132,58 @@ QString ExportController::nextPath() const
     return uniqueExportPath(m_folder, exportFileBase(m_document->path()), exportExtension(m_format));
 }
 
+void ExportController::setPrintCheck(const PrintCheck* check)
+{
+    Q_ASSERT(!m_check);
+    m_check = check;
+    connect(check, &PrintCheck::progressed, this, [this](const QString& stage, double fraction) {
+        if (m_after_check) emit progressed(stage, fraction);
+    });
+    connect(check, &PrintCheck::finished, this, &ExportController::onCheckEnded);
+    connect(check, &PrintCheck::cancelled, this, &ExportController::onCheckEnded);
+    connect(check, &PrintCheck::failed, this, [this](const QString& message) {
+        if (!m_after_check) return;
+        m_after_check.reset();
+        emit failed(message);  // the same inputs: the export would fail the same way
+    });
+}
+
+void ExportController::onCheckEnded()
+{
+    if (!m_after_check) return;
+    const QString path = *std::exchange(m_after_check, std::nullopt);
+    if (!m_document->hasVolume()) {
+        emit cancelled();
+        return;
+    }
+    // Finished: its mesh is current and is written. Cancelled (from its panel, or for inputs that changed): the
+    // export builds the mesh for the inputs as they are now.
+    startNow(path);
+}
+
+void ExportController::cancel()
+{
+    if (m_after_check) {
+        m_after_check.reset();
+        emit cancelled();
+        return;
+    }
+    m_task.cancel();
+}
+
 void ExportController::start(const QString& explicit_path)
 {
     Q_ASSERT(!running() && m_document->hasVolume());
     m_pending.reset();
+    if (m_check && m_check->runningForCurrentInputs()) {
+        m_after_check = explicit_path;  // the check is building this very mesh
+        return;
+    }
+    startNow(explicit_path);
+}
+
+void ExportController::startNow(const QString& explicit_path)
+{
     auto job = std::make_shared<Job>();
     job->volume = m_document->volume();
     job->options = m_document->pipelineOptions();

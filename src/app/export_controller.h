@@ -1,6 +1,7 @@
 #pragma once
 // The export: fp::buildPrintMesh then fp::exportPrintableStl (or fp::exportPrintable3mf) on a worker thread, with
-// per-stage progress and Cancel; the mesh of a current "Check print" is written without building it again.
+// per-stage progress and Cancel; the mesh of a current "Check print" is written without building it again, and
+// an export asked for while a check of the same inputs runs waits for that check (its progress shown) instead.
 // The file goes into folder() under a name from the volume that is not taken yet (scan.stl, scan-2.stl);
 // a cancelled export leaves no file. When writing fails (folder not writable, disk full) the mesh is kept so
 // the front end can offer Save As and write it elsewhere without recomputing.
@@ -8,6 +9,7 @@
 #include <QString>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "app/background_task.h"
@@ -58,10 +60,14 @@ public:
     /// The format exports into folder() are written in (a Save As path's extension decides for itself).
     ExportFormat format() const { return m_format; }
     void setFormat(ExportFormat format) { m_format = format; }
-    /// Where a checked print comes from: an export whose inputs match its current result writes that mesh.
-    void setPrintCheck(const PrintCheck* check) { m_check = check; }
+    /// Where a checked print comes from: an export whose inputs match its current result writes that mesh, and
+    /// one started while it checks the current inputs waits for it. check must outlive this object.
+    void setPrintCheck(const PrintCheck* check);
 
-    bool running() const { return m_task.running(); }
+    /// Exporting, or waiting for the print check to end.
+    bool running() const { return m_task.running() || m_after_check.has_value(); }
+    /// Waiting for the print check of the current inputs (the export then writes its mesh).
+    bool waitingForCheck() const { return m_after_check.has_value(); }
     /// Exports the document's volume with its current options: into folder() under a new name, or, given
     /// explicit_path (a Save As choice), exactly there. Meshes the preview's segmentation when the document has
     /// one for these options, else segments first. Precondition: !running() and a volume is loaded.
@@ -69,7 +75,8 @@ public:
     /// Writes the mesh kept from the last failed write to path. Precondition: canRetryWrite().
     void retryWrite(const QString& path);
     bool canRetryWrite() const { return m_pending != nullptr; }
-    void cancel() { m_task.cancel(); }
+    /// Stops the export (an export waiting for the check stops waiting; the check itself goes on).
+    void cancel();
     /// The extractor choice (tests force the CPU path through $FETALPRINT_EXTRACTOR before construction).
     const SurfaceExtractorFactory& extractors() const { return m_extractors; }
 
@@ -87,6 +94,8 @@ public:
 
 private:
     void onSucceeded();
+    void startNow(const QString& explicit_path);
+    void onCheckEnded();
 
     ScanDocument* m_document;
     QString m_folder;
@@ -95,6 +104,7 @@ private:
     SurfaceExtractorFactory m_extractors;
     std::shared_ptr<Job> m_job;      // the running job
     std::shared_ptr<Job> m_pending;  // a built mesh whose write failed
+    std::optional<QString> m_after_check;  // start()'s explicit path, while waiting for the print check
     BackgroundTask m_task;           // last: destroyed first, so the worker never outlives what it uses
 };
 

@@ -18,6 +18,7 @@
 #include <QTimer>
 #include <QUrl>
 
+#include "app/automatic_print_check.h"
 #include "app/elided_label.h"
 #include "app/export_controller.h"
 #include "app/export_format_combo.h"
@@ -313,6 +314,13 @@ void MainWindow::setUpPrintPreparation()
     auto* check = new PrintCheck(m_document, m_exporter->extractors(), this);
     m_exporter->setPrintCheck(check);
     auto* check_panel = new PrintCheckPanel(m_document, check, m_exporter, this);
+    m_automatic_check = new AutomaticPrintCheck(m_document, check, m_exporter, this);
+    m_automatic_check->setEnabled(m_settings.automatic_check);
+    check_panel->setAutomatic(m_automatic_check);
+    connect(m_automatic_check, &AutomaticPrintCheck::enabledChanged, this, [this](bool enabled) {
+        m_settings.automatic_check = enabled;
+        m_settings.save();
+    });
     auto* side = static_cast<QBoxLayout*>(m_ui->sidePanel->layout());
     side->insertWidget(side->indexOf(m_prep_panel) + 1, check_panel);
     connect(check, &PrintCheck::finished, this, [this, check] {  // the checked print in the 3D preview

@@ -23,6 +23,7 @@ class MainWindow;
 namespace fp::app {
 
 class ElidedLabel;
+class AutomaticPrintCheck;
 class ExportController;
 struct ExportOutcome;
 class MeshView;
@@ -59,6 +60,7 @@ public:
     SliceView* sliceView(SliceAxis axis) const;
     MeshView* meshView() const;
     ExportController* exporter() const { return m_exporter; }
+    AutomaticPrintCheck* automaticPrintCheck() const { return m_automatic_check; }
     PrintMaskPreview* printMaskPreview() const { return m_preview; }
     RegionEditor* regionEditor() const { return m_region_editor; }
     PrintPrepPanel* printPrepPanel() const { return m_prep_panel; }
@@ -113,6 +115,7 @@ private:
     std::shared_ptr<VolumeTextures> m_textures;
     PrintMaskPreview* m_preview;
     ExportController* m_exporter;
+    AutomaticPrintCheck* m_automatic_check = nullptr;
     BackgroundTask* m_load_task;
     struct LoadResult;  // filled on the pool thread
     std::shared_ptr<LoadResult> m_load_result;

@@ -72,6 +72,14 @@ void PrintCheck::start()
         job->segmentation.reset();
         findScanSizeThinParts(job->result->print, progress);
     });
+    emit started();
+}
+
+bool PrintCheck::runningForCurrentInputs() const
+{
+    return running() && m_job && m_document->hasVolume() &&
+           m_job->result->volume_generation == m_document->volumeGeneration() &&
+           samePrint(m_job->result->options, m_document->pipelineOptions());
 }
 
 std::shared_ptr<const CheckedPrint> PrintCheck::currentResult() const

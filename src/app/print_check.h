@@ -38,7 +38,10 @@ public:
     PrintCheck(ScanDocument* document, const SurfaceExtractorFactory& extractors, QObject* parent = nullptr);
 
     bool running() const { return m_task.running(); }
-    /// Checks the document's print with its current options. Precondition: !running() and a volume is loaded.
+    /// Running, for the document's current volume and options (its result will be current when it ends).
+    bool runningForCurrentInputs() const;
+    /// Checks the document's print with its current options (emits started()). Precondition: !running() and a
+    /// volume is loaded.
     void start();
     void cancel() { m_task.cancel(); }
     /// The last check, or null before one (and after another scan is opened).
@@ -47,6 +50,8 @@ public:
     std::shared_ptr<const CheckedPrint> currentResult() const;
 
 signals:
+    /// A check began (asked for, or by AutomaticPrintCheck).
+    void started();
     void progressed(const QString& stage, double fraction);
     void finished();
     /// The pipeline refused (nothing to print, the cut plane misses the model) or a worker error.

@@ -1,5 +1,6 @@
 #include "app/print_check_panel.h"
 
+#include <QCheckBox>
 #include <QCoreApplication>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -7,6 +8,7 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include "app/automatic_print_check.h"
 #include "app/export_controller.h"
 #include "app/print_check.h"
 #include "app/print_report_text.h"
@@ -30,8 +32,14 @@ PrintCheckPanel::PrintCheckPanel(ScanDocument* document, PrintCheck* check, Expo
     m_cancel->setObjectName(QStringLiteral("cancelCheckButton"));
     m_cancel->setAccessibleName(tr("Cancel the print check"));
     m_cancel->hide();
+    m_automatic_box = new QCheckBox(tr("Automatically"), this);
+    m_automatic_box->setObjectName(QStringLiteral("automaticCheckBox"));
+    m_automatic_box->setToolTip(tr("Check the print by itself whenever the settings rest, so that Export only "
+                                   "has to save it"));
+    m_automatic_box->hide();
     row->addWidget(m_check_button, 1);
     row->addWidget(m_cancel);
+    row->addWidget(m_automatic_box);
     layout->addLayout(row);
     m_progress = new QProgressBar(this);
     m_progress->setObjectName(QStringLiteral("checkProgress"));
@@ -52,6 +60,7 @@ PrintCheckPanel::PrintCheckPanel(ScanDocument* document, PrintCheck* check, Expo
     connect(m_check_button, &QPushButton::clicked, this, &PrintCheckPanel::startCheck);
     connect(m_cancel, &QPushButton::clicked, m_print_check, &PrintCheck::cancel);
     connect(m_report, &QLabel::linkActivated, this, &PrintCheckPanel::showThinPart);
+    connect(m_print_check, &PrintCheck::started, this, &PrintCheckPanel::onStarted);
     connect(m_print_check, &PrintCheck::progressed, this, [this](const QString& stage, double fraction) {
         m_progress->setValue(static_cast<int>(fraction * 100.0));
         m_progress->setFormat(StageProgressWidget::stageTitle(stage) + QStringLiteral(" %p %"));
@@ -91,10 +100,27 @@ PrintCheckPanel::PrintCheckPanel(ScanDocument* document, PrintCheck* check, Expo
     refresh();
 }
 
+void PrintCheckPanel::setAutomatic(AutomaticPrintCheck* automatic)
+{
+    m_automatic = automatic;
+    m_automatic_box->setChecked(automatic->enabled());
+    m_automatic_box->show();
+    connect(m_automatic_box, &QCheckBox::toggled, automatic, &AutomaticPrintCheck::setEnabled);
+    connect(automatic, &AutomaticPrintCheck::enabledChanged, this, [this](bool enabled) {
+        m_automatic_box->setChecked(enabled);
+        refresh();
+    });
+    refresh();
+}
+
 void PrintCheckPanel::startCheck()
 {
     if (m_print_check->running() || !m_document->hasVolume()) return;
     m_print_check->start();
+}
+
+void PrintCheckPanel::onStarted()
+{
     m_progress->setValue(0);
     m_progress->setFormat(tr("Starting…"));
     setRunning(true);
@@ -121,8 +147,11 @@ void PrintCheckPanel::refresh()
         return;
     }
     if (!m_shown) {
-        m_state->setText(tr("Check print shows the size, the filament, the file size and any parts too thin to "
-                            "print, before you save."));
+        m_state->setText(m_automatic && m_automatic->enabled()
+                             ? tr("The print is checked by itself when the settings rest: the size, the filament, "
+                                  "the file size and any parts too thin to print, before you save.")
+                             : tr("Check print shows the size, the filament, the file size and any parts too thin "
+                                  "to print, before you save."));
         m_report->clear();
         settleLayout();
         return;

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <map>
 
+#include "app/automatic_print_check.h"
 #include "app/main_window.h"
 #include "app/print_mask_preview.h"
 #include "app/slice_geometry.h"
@@ -179,6 +180,9 @@ TestWindow::TestWindow()
     : window(std::make_unique<MainWindow>()), dialogs(std::make_shared<RecordingDialogs::Shared>())
 {
     window->setDialogs(std::make_unique<RecordingDialogs>(dialogs));
+    // Off unless a test turns it on: the tests drive Check print and exports themselves, and a check running by
+    // itself would take over their work (automatic_print_check_test covers it).
+    window->automaticPrintCheck()->setEnabled(false);
     window->resize(1200, 800);
     window->show();
     if (!QTest::qWaitForWindowExposed(window.get())) qWarning("test window was not exposed");

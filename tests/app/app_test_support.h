@@ -69,6 +69,7 @@ QString samplePath();
 QString writeSmallPhantom(const QString& folder, const QString& name = QStringLiteral("phantom.mha"), int size = 40);
 
 /// A main window with recording dialogs, shown and exposed, 1200×800.
+/// A shown MainWindow (1200×800) with recording dialogs and the automatic print check off.
 struct TestWindow {
     TestWindow();
     ~TestWindow();

@@ -499,16 +499,16 @@
       <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-      <source>The scan could not be filtered or read again: %1</source>
-      <translation>Der Scan konnte nicht gefiltert oder neu gelesen werden: %1</translation>
-    </message>
-    <message>
       <source>Checked, not saved yet</source>
       <translation>Geprüft, noch nicht gespeichert</translation>
     </message>
     <message>
       <source>Export &amp;3MF</source>
       <translation>Als &amp;3MF exportieren</translation>
+    </message>
+    <message>
+      <source>The scan could not be filtered or read again: %1</source>
+      <translation>Der Scan konnte nicht gefiltert oder neu gelesen werden: %1</translation>
     </message>
     <message>
       <source>Volumes (%1);;All files (*)</source>
@@ -713,6 +713,14 @@ Druckprüfung bestanden.</translation>
       <translation>Die Druckprüfung abbrechen</translation>
     </message>
     <message>
+      <source>Automatically</source>
+      <translation>Automatisch</translation>
+    </message>
+    <message>
+      <source>Check the print by itself whenever the settings rest, so that Export only has to save it</source>
+      <translation>Den Druck selbsttätig prüfen, sobald die Einstellungen ruhen, damit Exportieren ihn nur noch speichern muss</translation>
+    </message>
+    <message>
       <source>The check failed: %1</source>
       <translation>Die Prüfung ist fehlgeschlagen: %1</translation>
     </message>
@@ -727,6 +735,10 @@ Druckprüfung bestanden.</translation>
     <message>
       <source>Checking…</source>
       <translation>Prüft…</translation>
+    </message>
+    <message>
+      <source>The print is checked by itself when the settings rest: the size, the filament, the file size and any parts too thin to print, before you save.</source>
+      <translation>Der Druck wird selbsttätig geprüft, sobald die Einstellungen ruhen: Größe, Filament, Dateigröße und zu dünne Teile, noch vor dem Speichern.</translation>
     </message>
     <message>
       <source>Check print shows the size, the filament, the file size and any parts too thin to print, before you save.</source>
