@@ -372,6 +372,12 @@ void MainWindow::setUpScanPanel()
         showMessage(m_scan_panel->shownText());
         m_remember_timer->start();
     });
+    connect(m_voxel_source, &VoxelSource::aboutToReplaceScan, this, [this] {
+        if (m_remember_timer->isActive()) rememberChoices();  // the last choice for the series opened
+        m_remember_timer->stop();
+        m_scan_key.clear();  // what is remembered is for the series opened (the one shown when it is opened again)
+    });
+    connect(m_voxel_source, &VoxelSource::scanReplaced, this, [this] { showMessage(m_scan_panel->shownText()); });
     connect(m_voxel_source, &VoxelSource::busyChanged, this, &MainWindow::updateBusy);
     connect(m_voxel_source, &VoxelSource::failed, this, [this](const QString& message) {
         showMessage(tr("The scan could not be filtered or read again: %1").arg(message));

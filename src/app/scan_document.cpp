@@ -29,7 +29,7 @@ int ScanDocument::sliceCount(SliceAxis axis) const
     return m_volume ? static_cast<int>(m_volume->dims[static_cast<int>(axis)]) : 0;
 }
 
-void ScanDocument::setVolume(const QString& path, std::shared_ptr<const fp::Volume> volume)
+void ScanDocument::setVolume(const QString& path, std::shared_ptr<const fp::Volume> volume, const fp::SpeckleFilter& filter)
 {
     Q_ASSERT(volume && volume->voxelCount() > 0);
     m_volume = std::move(volume);
@@ -38,7 +38,7 @@ void ScanDocument::setVolume(const QString& path, std::shared_ptr<const fp::Volu
     m_histogram = fp::computeHistogram(*m_volume);
     m_suggested_threshold = fp::suggestThreshold(m_histogram);
     m_threshold = m_suggested_threshold;
-    m_speckle_filter = {};
+    m_speckle_filter = filter;
     for (int a = 0; a < 3; ++a) m_cursor[a] = static_cast<int>(m_volume->dims[a] / 2);
     m_options.crop.reset();
     m_options.scissors.clear();

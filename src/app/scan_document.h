@@ -96,8 +96,9 @@ public:
 
 public slots:
     /// Replaces the volume: resets the threshold to the suggested one, the cursor to the centre, drops mask and mesh.
+    /// filter: the speckle filter the voxels were made with (None: as read).
     /// Precondition: volume is non-null with every dimension > 0.
-    void setVolume(const QString& path, std::shared_ptr<const fp::Volume> volume);
+    void setVolume(const QString& path, std::shared_ptr<const fp::Volume> volume, const fp::SpeckleFilter& filter = {});
     /// Replaces the voxels of the open scan with others on the same grid (another 4D frame, a speckle filter):
     /// keeps the path, threshold, cursor, crop and cuts; recomputes the histogram; drops the print mask; keeps the
     /// mesh (an export made before is then out of date). Precondition: a volume is loaded and voxels is non-null

@@ -22,6 +22,45 @@ namespace {
 // read and the others in the folder first.
 constexpr int kNotesShown = 2;
 
+// Wide enough for "Series 12 (US), 240 slices" without widening the side panel; the list shows the whole lines.
+constexpr int kChoiceCharacters = 18;
+
+// The rows of the panel's grid, top down.
+constexpr int kSeriesRow = 0;
+constexpr int kVolumeRow = 1;
+constexpr int kFrameRow = 2;
+constexpr int kFilterRow = 3;
+constexpr int kSigmaRow = 4;
+
+// A reader's line for a choice as the combo shows it: capitalised, without the trailing ", UID …" (in the tooltip).
+QString choiceText(const QString& line)
+{
+    QString text = line;
+    if (const qsizetype uid = text.lastIndexOf(QLatin1String(", UID ")); uid > 0) text.truncate(uid);
+    if (!text.isEmpty()) text[0] = text[0].toUpper();
+    return text;
+}
+
+// Lists choices in combo (whole lines in the tooltips) with the one asked for, `wanted`, selected; the combo's
+// tooltip is its line and the hint.
+void fillChoices(QComboBox* combo, const fp::ChoiceList& choices, int64_t wanted, const QString& hint)
+{
+    const QSignalBlocker block(combo);
+    QStringList lines;
+    for (const std::string& line : choices.options) lines << QString::fromStdString(line);
+    QStringList listed;
+    for (int i = 0; i < combo->count(); ++i) listed << combo->itemData(i, Qt::ToolTipRole).toString();
+    if (listed != lines) {
+        combo->clear();
+        for (const QString& line : lines) {
+            combo->addItem(choiceText(line));
+            combo->setItemData(combo->count() - 1, line, Qt::ToolTipRole);
+        }
+    }
+    combo->setCurrentIndex(static_cast<int>(wanted));  // -1 (the reader's default, being read): none selected
+    combo->setToolTip(combo->currentIndex() >= 0 ? lines[combo->currentIndex()] + QLatin1Char('\n') + hint : hint);
+}
+
 QLabel* makeBuddyLabel(const QString& text, QWidget* buddy, QWidget* parent)
 {
     auto* label = new QLabel(text, parent);
@@ -36,6 +75,12 @@ ScanPanel::ScanPanel(VoxelSource* source, QWidget* parent) : QGroupBox(tr("Scan"
     setObjectName(QStringLiteral("scanPanel"));
     auto* layout = new QVBoxLayout(this);
     layout->setSpacing(4);
+    m_grid = new QGridLayout;  // the combos line up under one another
+    m_grid->setHorizontalSpacing(6);
+    m_grid->setVerticalSpacing(2);
+    m_grid->setColumnStretch(1, 1);
+    layout->addLayout(m_grid);
+    buildChoiceRows();
     buildFrameRows();
     buildFilterRow();
     buildBusyRow();
@@ -51,6 +96,30 @@ ScanPanel::ScanPanel(VoxelSource* source, QWidget* parent) : QGroupBox(tr("Scan"
         m_progress->setValue(static_cast<int>(fraction * 1000));
     });
     syncFromSource();
+}
+
+void ScanPanel::buildChoiceRows()
+{
+    m_series = new QComboBox(this);
+    m_series->setObjectName(QStringLiteral("seriesCombo"));
+    m_series->setAccessibleName(tr("Series shown of the DICOM folder"));
+    m_series_label = addChoiceRow(kSeriesRow, tr("Se&ries"), m_series);
+    m_volume = new QComboBox(this);
+    m_volume->setObjectName(QStringLiteral("dicomVolumeCombo"));
+    m_volume->setAccessibleName(tr("Volume shown of the DICOM file"));
+    m_volume_label = addChoiceRow(kVolumeRow, tr("Vo&lume"), m_volume);
+    connect(m_series, &QComboBox::currentIndexChanged, this, [this](int index) { m_source->setSeries(index); });
+    connect(m_volume, &QComboBox::currentIndexChanged, this, [this](int index) { m_source->setVolume(index); });
+}
+
+QLabel* ScanPanel::addChoiceRow(int row, const QString& label, QComboBox* combo)
+{
+    combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    combo->setMinimumContentsLength(kChoiceCharacters);
+    QLabel* buddy = makeBuddyLabel(label, combo, this);
+    m_grid->addWidget(buddy, row, 0);
+    m_grid->addWidget(combo, row, 1);
+    return buddy;
 }
 
 void ScanPanel::buildFrameRows()
@@ -84,7 +153,7 @@ void ScanPanel::buildFrameRows()
     grid->addWidget(makeBuddyLabel(tr("Avera&ge"), m_average, m_frame_rows), 1, 0);
     grid->addWidget(m_average, 1, 1, 1, 2);
     grid->setColumnStretch(2, 1);
-    static_cast<QVBoxLayout*>(layout())->addWidget(m_frame_rows);
+    m_grid->addWidget(m_frame_rows, kFrameRow, 0, 1, 2);
     auto choose = [this] { m_source->setFrame(m_frame->value() - 1, m_average->value()); };
     connect(m_frame, &QSpinBox::valueChanged, this, choose);
     connect(m_average, &QSpinBox::valueChanged, this, choose);
@@ -92,9 +161,6 @@ void ScanPanel::buildFrameRows()
 
 void ScanPanel::buildFilterRow()
 {
-    auto* grid = new QGridLayout;
-    grid->setHorizontalSpacing(6);
-    grid->setVerticalSpacing(2);
     m_filter = new QComboBox(this);
     m_filter->setObjectName(QStringLiteral("speckleFilterCombo"));
     m_filter->addItem(tr("Off"), static_cast<int>(fp::SpeckleFilterKind::None));
@@ -115,11 +181,9 @@ void ScanPanel::buildFilterRow()
     m_sigma->setSuffix(tr(" mm"));
     m_sigma->setToolTip(tr("How far the Gaussian blurs, in millimetres"));
     m_sigma->setAccessibleName(tr("Gaussian filter width σ in millimetres"));
-    grid->addWidget(makeBuddyLabel(tr("Speckle fil&ter"), m_filter, this), 0, 0);
-    grid->addWidget(m_filter, 0, 1);
-    grid->addWidget(m_sigma, 1, 1);  // under the kind, so the panel is no wider with it
-    grid->setColumnStretch(1, 1);
-    static_cast<QVBoxLayout*>(layout())->addLayout(grid);
+    m_grid->addWidget(makeBuddyLabel(tr("Speckle fil&ter"), m_filter, this), kFilterRow, 0);
+    m_grid->addWidget(m_filter, kFilterRow, 1);
+    m_grid->addWidget(m_sigma, kSigmaRow, 1);  // under the kind, so the panel is no wider with it
     connect(m_filter, &QComboBox::currentIndexChanged, this, &ScanPanel::onFilterChosen);
     connect(m_sigma, &QDoubleSpinBox::valueChanged, this, &ScanPanel::onFilterChosen);
 }
@@ -154,6 +218,7 @@ void ScanPanel::onFilterChosen()
 void ScanPanel::syncFromSource()
 {
     setEnabled(m_source->original() != nullptr);  // nothing to filter before a scan is open
+    syncChoices();
     const int64_t count = m_source->frameCount();
     m_frame_rows->setVisible(count > 1);
     {
@@ -179,6 +244,23 @@ void ScanPanel::syncFromSource()
     showNotes();
 }
 
+void ScanPanel::syncChoices()
+{
+    const fp::ChoiceList& series = m_source->seriesChoices();
+    const bool several_series = series.options.size() > 1;
+    m_series_label->setVisible(several_series);
+    m_series->setVisible(several_series);
+    fillChoices(m_series, series, m_source->series(), tr("This folder holds several series (scans); choose the one to print."));
+    // The volumes listed belong to the series shown: hidden while another series is read.
+    const fp::ChoiceList& volumes = m_source->volumeChoices();
+    const bool other_series = m_source->series() != series.chosen;
+    const bool several_volumes = volumes.options.size() > 1 && !other_series;
+    m_volume_label->setVisible(several_volumes);
+    m_volume->setVisible(several_volumes);
+    fillChoices(m_volume, volumes, other_series ? -1 : m_source->volume(),
+                tr("This file holds several volumes (stacks, time points or repeats); choose the one to print."));
+}
+
 QString ScanPanel::shownText() const
 {
     const fp::SpeckleFilter filter = m_source->shownFilter();
@@ -189,12 +271,31 @@ QString ScanPanel::shownText() const
     case fp::SpeckleFilterKind::Median5: name = tr("median 5×5×5"); break;
     case fp::SpeckleFilterKind::Gaussian: name = tr("Gaussian, σ %1 mm").arg(QLocale().toString(filter.sigma_mm, 'f', 1)); break;
     }
+    QStringList shown;  // which series and volume of the file, outermost first
+    const fp::ChoiceList& series = m_source->seriesChoices();
+    if (series.options.size() > 1)
+        shown << tr("%1 (%2 of %3 series)")
+                     .arg(choiceText(QString::fromStdString(series.options[static_cast<size_t>(series.chosen)])))
+                     .arg(series.chosen + 1)
+                     .arg(series.options.size());
+    const fp::ChoiceList& volumes = m_source->volumeChoices();
+    if (volumes.options.size() > 1)
+        shown << tr("volume %1 of %2: %3")
+                     .arg(volumes.chosen + 1)
+                     .arg(volumes.options.size())
+                     .arg(choiceText(QString::fromStdString(volumes.options[static_cast<size_t>(volumes.chosen)])));
+    if (!shown.isEmpty()) shown[0][0] = shown[0][0].toUpper();
+    const QString where = shown.join(QStringLiteral("; "));
     const fp::FrameSelection& frames = m_source->shownFrames();
-    if (frames.count <= 1) return tr("Speckle filter: %1").arg(name);
-    if (frames.averaged > 1)
-        return tr("Volumes %1 to %2 of %3 averaged; speckle filter: %4")
-            .arg(frames.first + 1).arg(frames.first + frames.averaged).arg(frames.count).arg(name);
-    return tr("Volume %1 of %2; speckle filter: %3").arg(frames.first + 1).arg(frames.count).arg(name);
+    QString text;
+    if (frames.count <= 1)
+        text = where.isEmpty() ? tr("Speckle filter: %1").arg(name) : tr("%1; speckle filter: %2").arg(where, name);
+    else if (frames.averaged > 1)
+        text = tr("Volumes %1 to %2 of %3 averaged; speckle filter: %4")
+                   .arg(frames.first + 1).arg(frames.first + frames.averaged).arg(frames.count).arg(name);
+    else
+        text = tr("Volume %1 of %2; speckle filter: %3").arg(frames.first + 1).arg(frames.count).arg(name);
+    return where.isEmpty() || frames.count <= 1 ? text : where + QStringLiteral("; ") + text;
 }
 
 void ScanPanel::showNotes()

@@ -162,6 +162,7 @@ std::vector<uint8_t> encodeDicom(const DicomTestImage& image)
     putText(ds, 0x0020, 0x000D, gdcm::VR::UI, "1.2.826.0.1.3680043.9.7777");
     putText(ds, 0x0020, 0x000E, gdcm::VR::UI, image.series_uid);
     putText(ds, 0x0020, 0x0011, gdcm::VR::IS, std::to_string(image.series_number));
+    if (!image.series_description.empty()) putText(ds, 0x0008, 0x103E, gdcm::VR::LO, image.series_description);
     if (image.image_attributes) {
         putU16(ds, 0x0028, 0x0002, 1);
         putText(ds, 0x0028, 0x0004, gdcm::VR::CS, image.photometric);

@@ -24,6 +24,7 @@ struct DicomTestImage {
     std::string series_uid = "1.2.826.0.1.3680043.9.7777.1";
     std::string sop_instance_uid = "1.2.826.0.1.3680043.9.7777.1.1";
     int64_t series_number = 1;
+    std::string series_description;  ///< (0008,103E); empty: not written
     uint16_t rows = 6;
     uint16_t columns = 5;
     std::vector<int16_t> samples;                     ///< rows·columns·max(1, frames.size()) values

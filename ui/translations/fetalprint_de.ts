@@ -499,16 +499,16 @@
       <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-      <source>The scan could not be filtered or read again: %1</source>
-      <translation>Der Scan konnte nicht gefiltert oder neu gelesen werden: %1</translation>
-    </message>
-    <message>
       <source>Checked, not saved yet</source>
       <translation>Geprüft, noch nicht gespeichert</translation>
     </message>
     <message>
       <source>Export &amp;3MF</source>
       <translation>Als &amp;3MF exportieren</translation>
+    </message>
+    <message>
+      <source>The scan could not be filtered or read again: %1</source>
+      <translation>Der Scan konnte nicht gefiltert oder neu gelesen werden: %1</translation>
     </message>
     <message>
       <source>Volumes (%1);;All files (*)</source>
@@ -1140,6 +1140,22 @@ Dieser Computer bietet OpenGL %1.%2%3 (%4). Bitte den Grafiktreiber aktualisiere
       <translation>Lesen %p%</translation>
     </message>
     <message>
+      <source>Series shown of the DICOM folder</source>
+      <translation>Angezeigte Serie des DICOM-Ordners</translation>
+    </message>
+    <message>
+      <source>Se&amp;ries</source>
+      <translation>Se&amp;rie</translation>
+    </message>
+    <message>
+      <source>Volume shown of the DICOM file</source>
+      <translation>Angezeigtes Volumen der DICOM-Datei</translation>
+    </message>
+    <message>
+      <source>Vo&amp;lume</source>
+      <translation>Vo&amp;lumen</translation>
+    </message>
+    <message>
       <source>This file holds a 4D scan: several volumes, one after another in time. Choose the one where the face is clearest.</source>
       <translation>Diese Datei enthält einen 4D-Scan: mehrere Volumen, zeitlich nacheinander. Wählen Sie das, in dem das Gesicht am klarsten ist.</translation>
     </message>
@@ -1232,6 +1248,14 @@ Dieser Computer bietet OpenGL %1.%2%3 (%4). Bitte den Grafiktreiber aktualisiere
       <translation>von %1</translation>
     </message>
     <message>
+      <source>This folder holds several series (scans); choose the one to print.</source>
+      <translation>Dieser Ordner enthält mehrere Serien (Scans); wählen Sie die zu druckende.</translation>
+    </message>
+    <message>
+      <source>This file holds several volumes (stacks, time points or repeats); choose the one to print.</source>
+      <translation>Diese Datei enthält mehrere Volumen (Stapel, Zeitpunkte oder Wiederholungen); wählen Sie das zu druckende.</translation>
+    </message>
+    <message>
       <source>off (the scan as read)</source>
       <translation>aus (der Scan, wie gelesen)</translation>
     </message>
@@ -1248,8 +1272,20 @@ Dieser Computer bietet OpenGL %1.%2%3 (%4). Bitte den Grafiktreiber aktualisiere
       <translation>Gauß, σ %1 mm</translation>
     </message>
     <message>
+      <source>%1 (%2 of %3 series)</source>
+      <translation>%1 (%2 von %3 Serien)</translation>
+    </message>
+    <message>
+      <source>volume %1 of %2: %3</source>
+      <translation>Volumen %1 von %2: %3</translation>
+    </message>
+    <message>
       <source>Speckle filter: %1</source>
       <translation>Speckle-Filter: %1</translation>
+    </message>
+    <message>
+      <source>%1; speckle filter: %2</source>
+      <translation>%1; Speckle-Filter: %2</translation>
     </message>
     <message>
       <source>Volumes %1 to %2 of %3 averaged; speckle filter: %4</source>
@@ -1493,6 +1529,10 @@ Datei → Scan öffnen oder eine Scandatei auf dieses Fenster ziehen</translatio
   </context>
   <context>
     <name>fp::app::VoxelSource</name>
+    <message>
+      <source>The folder or file has changed since it was opened; open it again to choose from what it holds now.</source>
+      <translation>Der Ordner oder die Datei hat sich seit dem Öffnen geändert; bitte erneut öffnen, um aus dem aktuellen Inhalt zu wählen.</translation>
+    </message>
     <message>
       <source>That volume has another size than the one shown, so it cannot replace it.</source>
       <translation>Dieses Volumen hat eine andere Größe als das angezeigte und kann es daher nicht ersetzen.</translation>
