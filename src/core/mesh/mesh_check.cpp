@@ -130,6 +130,46 @@ bool formsOneFan(const TriangleMesh& mesh, const VertexRings& rings, uint32_t v,
     return visited == link.size();
 }
 
+// The common case in one pass, without sorting: around v, each corner's next and previous vertex (w, u). v is a
+// closed manifold vertex whose edges are consistently oriented exactly when each w is the u of one corner only
+// (each edge v–w then has two triangles, run opposite ways) and stepping from a corner to the one whose u is its
+// w visits every corner in one cycle (one fan). Then v's edges to higher vertices are counted, as classifyEdges()
+// and formsOneFan() would count them. False (nothing counted): those decide, with the full classification.
+bool countPerfectVertex(const TriangleMesh& mesh, const VertexRings& rings, uint32_t v, VertexCounts& counts)
+{
+    constexpr uint32_t kMaxCorners = 32;
+    const uint32_t first = rings.start[v];
+    const uint32_t d = rings.start[v + 1] - first;
+    if (d < 3 || d > kMaxCorners) return false;
+    uint32_t w[kMaxCorners], u[kMaxCorners];
+    for (uint32_t k = 0; k < d; ++k) {
+        const uint32_t c = rings.corners[first + k];
+        const auto& t = mesh.triangles[c / 3];
+        w[k] = t[(c % 3 + 1) % 3];
+        u[k] = t[(c % 3 + 2) % 3];
+        if (w[k] == v || u[k] == v || w[k] == u[k]) return false;  // a degenerate triangle
+    }
+    uint8_t following[kMaxCorners];
+    for (uint32_t i = 0; i < d; ++i) {
+        uint32_t found = kMaxCorners;
+        for (uint32_t j = 0; j < d; ++j) {
+            if (u[j] != w[i]) continue;
+            if (found != kMaxCorners) return false;  // edge v–w[i] in more than two triangles
+            found = j;
+        }
+        if (found == kMaxCorners) return false;  // a boundary or a misoriented edge
+        following[i] = static_cast<uint8_t>(found);
+    }
+    uint32_t at = 0;
+    for (uint32_t step = 1; step < d; ++step) {
+        at = following[at];
+        if (at == 0) return false;  // a cycle shorter than the fan: several fans meet at v
+    }
+    if (following[at] != 0) return false;
+    for (uint32_t k = 0; k < d; ++k) counts.edges += w[k] > v ? 1 : 0;
+    return true;
+}
+
 void examineVertex(const TriangleMesh& mesh, const VertexRings& rings, uint32_t v, VertexScratch& scratch,
                    VertexCounts& counts)
 {
@@ -143,6 +183,7 @@ void examineVertex(const TriangleMesh& mesh, const VertexRings& rings, uint32_t 
         counts.max[a] = counts.any ? std::max(counts.max[a], c) : c;
     }
     counts.any = true;
+    if (countPerfectVertex(mesh, rings, v, counts)) return;
     classifyEdges(mesh, rings, v, scratch, counts);
     if (!formsOneFan(mesh, rings, v, scratch)) ++counts.nonmanifold_vertices;
 }
