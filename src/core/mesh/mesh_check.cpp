@@ -408,26 +408,37 @@ int64_t markCoincidentVertices(const std::vector<std::array<float, 3>>& position
         for (int64_t v = begin; v < end; ++v) hashes[v] = positionHash(positions[v]);
     });
     // The hash's top bits split the positions into partitions, each searched on its own (open addressing):
-    // equal positions share a partition, so the marks do not depend on which thread took which.
+    // equal positions share a partition, so the marks do not depend on which thread took which. The members of
+    // each partition are listed first (a counting sort, ascending within each), so no partition scans them all.
     constexpr int kPartitionBits = 3;
+    constexpr size_t kPartitions = size_t{1} << kPartitionBits;
+    const auto partitionOf = [&](int64_t v) { return static_cast<size_t>(hashes[v] >> (64 - kPartitionBits)); };
+    std::array<size_t, kPartitions + 1> first{};
+    for (int64_t v = 0; v < count; ++v) ++first[partitionOf(v) + 1];
+    for (size_t p = 0; p < kPartitions; ++p) first[p + 1] += first[p];
+    LargeVector<uint32_t> members(positions.size());
+    {
+        std::array<size_t, kPartitions> next{};
+        std::copy(first.begin(), first.end() - 1, next.begin());
+        for (int64_t v = 0; v < count; ++v) members[next[partitionOf(v)]++] = static_cast<uint32_t>(v);
+    }
     std::atomic<int64_t> total{0};
-    parallelFor(int64_t{1} << kPartitionBits, [&](int64_t first, int64_t last) {
+    parallelFor(static_cast<int64_t>(kPartitions), [&](int64_t first_partition, int64_t last_partition) {
         std::vector<uint32_t> table;
         int64_t local = 0;
-        for (int64_t partition = first; partition < last; ++partition) {
-            auto inPartition = [&](int64_t v) { return static_cast<int64_t>(hashes[v] >> (64 - kPartitionBits)) == partition; };
-            size_t members = 0;
-            for (int64_t v = 0; v < count; ++v) members += inPartition(v);
+        for (auto partition = static_cast<size_t>(first_partition); partition < static_cast<size_t>(last_partition);
+             ++partition) {
+            const size_t in_partition = first[partition + 1] - first[partition];
             size_t size = 16;
-            while (size < 2 * members) size *= 2;
+            while (size < 2 * in_partition) size *= 2;
             table.assign(size, UINT32_MAX);
             const size_t mask = size - 1;
-            for (int64_t v = 0; v < count; ++v) {
-                if (!inPartition(v)) continue;
+            for (size_t m = first[partition]; m < first[partition + 1]; ++m) {
+                const uint32_t v = members[m];
                 for (size_t slot = hashes[v] & mask;; slot = (slot + 1) & mask) {
                     const uint32_t other = table[slot];
                     if (other == UINT32_MAX) {
-                        table[slot] = static_cast<uint32_t>(v);
+                        table[slot] = v;
                         break;
                     }
                     if (hashes[other] == hashes[v] && samePosition(positions[other], positions[v])) {

@@ -158,11 +158,33 @@ private:
     std::vector<uint32_t> m_vertices;
 };
 
-// The unsmoothed mesh, for comparison: its positions (areas are recomputed from them) and which of its
-// triangles were folded already.
+// The unsmoothed mesh, for comparison: its positions (areas are recomputed from them), and whether one of its
+// triangles was folded already, worked out only for the few that smoothing leaves folded, by the expressions
+// SurfaceState uses in the same order (the same bits as a full pass over the unsmoothed mesh).
 struct OriginalShape {
+    const TriangleMesh& mesh;
+    const VertexRings& rings;
     LargeVector<std::array<float, 3>> positions;
-    LargeVector<char> folded;
+
+    Vec3 normal(uint32_t f) const
+    {
+        const auto& t = mesh.triangles[f];
+        return normalOf(positions[t[0]], positions[t[1]], positions[t[2]]);
+    }
+    bool folded(uint32_t f) const
+    {
+        const Vec3 n = normal(f);
+        Vec3 around{0, 0, 0};
+        for (uint32_t v : mesh.triangles[f]) {
+            Vec3 sum{0, 0, 0};
+            for (uint32_t k = rings.start[v]; k < rings.start[v + 1]; ++k) {
+                const Vec3 m = normal(rings.corners[k] / 3);
+                for (int a = 0; a < 3; ++a) sum[a] += m[a];
+            }
+            for (int a = 0; a < 3; ++a) around[a] += double(static_cast<float>(sum[a])) - n[a];
+        }
+        return dot(n, around) <= 0.0;
+    }
 };
 
 double areaSquared(const TriangleMesh& mesh, const LargeVector<std::array<float, 3>>& positions, uint32_t f)
@@ -172,24 +194,11 @@ double areaSquared(const TriangleMesh& mesh, const LargeVector<std::array<float,
     return dot(n, n);
 }
 
-// Call with the state of the unsmoothed mesh.
-LargeVector<char> foldedTriangles(const SurfaceState& state)
-{
-    LargeVector<char> folded(static_cast<size_t>(state.triangleCount()));
-    parallelFor(state.triangleCount(), [&](int64_t begin, int64_t end) {
-        for (int64_t f = begin; f < end; ++f) {
-            const Vec3 n = state.normal(static_cast<uint32_t>(f));
-            folded[f] = dot(n, state.around(static_cast<uint32_t>(f), n)) <= 0.0;
-        }
-    });
-    return folded;
-}
-
 bool unsound(const TriangleMesh& mesh, const SurfaceState& state, const OriginalShape& original, uint32_t f)
 {
     const Vec3 n = state.normal(f);
     const bool collapsed = dot(n, n) <= 1e-6 * areaSquared(mesh, original.positions, f);
-    const bool folded = !original.folded[f] && dot(n, state.around(f, n)) <= 0.0;
+    const bool folded = dot(n, state.around(f, n)) <= 0.0 && !original.folded(f);
     return collapsed || folded;
 }
 
@@ -342,10 +351,9 @@ SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, 
     b = LargeVector<Float4>();
     next = LargeVector<uint32_t>();
     fillRingCorners(mesh, rings);
-    // The unsmoothed state first (mesh.vertices still hold the input), then the smoothed one.
+    // mesh.vertices still hold the input: kept as the original, then replaced by the smoothed positions.
     SurfaceState state(mesh, rings);
-    state.computeAll();
-    OriginalShape original{{mesh.vertices.begin(), mesh.vertices.end()}, foldedTriangles(state)};
+    const OriginalShape original{mesh, rings, {mesh.vertices.begin(), mesh.vertices.end()}};
     for (size_t v = 0; v < a.size(); ++v)
         for (int k = 0; k < 3; ++k) mesh.vertices[v][k] = a[v][k];
     a = LargeVector<Float4>();
