@@ -13,6 +13,7 @@
 #include <QTimer>
 
 #include <memory>
+#include <optional>
 
 #include "app/automatic_print_check.h"
 #include "app/export_controller.h"
@@ -42,6 +43,24 @@ struct App {
         exporter.setFolder(folder.path());
         automatic.setEnabled(false);
         exporter.setPrintCheck(&check);
+    }
+
+    // Exports to name in the folder and runs the event loop until it ends; the outcome, or nothing if it failed.
+    std::optional<fp::app::ExportOutcome> exportTo(const QString& name)
+    {
+        std::optional<fp::app::ExportOutcome> result;
+        QEventLoop loop;
+        const auto finished = QObject::connect(&exporter, &fp::app::ExportController::finished, &loop,
+                                               [&](const fp::app::ExportOutcome& outcome) {
+                                                   result = outcome;
+                                                   loop.quit();
+                                               });
+        const auto failed = QObject::connect(&exporter, &fp::app::ExportController::failed, &loop, &QEventLoop::quit);
+        exporter.start(folder.filePath(name));
+        loop.exec();
+        QObject::disconnect(finished);
+        QObject::disconnect(failed);
+        return result;
     }
 
     // Runs the event loop until the preview is idle with a mask for the document's current inputs.
@@ -89,21 +108,13 @@ void BM_AppExportReusingThePreview(benchmark::State& state)
     int64_t triangles = 0;
     bool reused = true;
     for (auto _ : state) {
-        QEventLoop loop;
-        const auto finished = QObject::connect(&a.exporter, &fp::app::ExportController::finished, &loop,
-                                               [&](const fp::app::ExportOutcome& outcome) {
-                                                   triangles = outcome.check.triangle_count;
-                                                   reused = reused && outcome.reused_preview_mask;
-                                                   loop.quit();
-                                               });
-        const auto failed = QObject::connect(&a.exporter, &fp::app::ExportController::failed, &loop, [&] {
+        const auto outcome = a.exportTo(QStringLiteral("export.stl"));
+        if (!outcome) {
             state.SkipWithError("the export failed");
-            loop.quit();
-        });
-        a.exporter.start(a.folder.filePath(QStringLiteral("export.stl")));
-        loop.exec();
-        QObject::disconnect(finished);
-        QObject::disconnect(failed);
+            break;
+        }
+        triangles = outcome->check.triangle_count;
+        reused = reused && outcome->reused_preview_mask;
     }
     if (!reused) state.SkipWithError("the export segmented again instead of meshing the preview's mask");
     state.counters["triangles"] = static_cast<double>(triangles);
@@ -129,20 +140,12 @@ void BM_AppExportAfterTheAutomaticCheck(benchmark::State& state)
             loop.exec();
         }
         state.ResumeTiming();
-        QEventLoop loop;
-        const auto finished = QObject::connect(&a.exporter, &fp::app::ExportController::finished, &loop,
-                                               [&](const fp::app::ExportOutcome& outcome) {
-                                                   reused = reused && outcome.reused_check;
-                                                   loop.quit();
-                                               });
-        const auto failed = QObject::connect(&a.exporter, &fp::app::ExportController::failed, &loop, [&] {
+        const auto outcome = a.exportTo(QStringLiteral("checked.stl"));
+        if (!outcome) {
             state.SkipWithError("the export failed");
-            loop.quit();
-        });
-        a.exporter.start(a.folder.filePath(QStringLiteral("checked.stl")));
-        loop.exec();
-        QObject::disconnect(finished);
-        QObject::disconnect(failed);
+            break;
+        }
+        reused = reused && outcome->reused_check;
     }
     a.automatic.setEnabled(false);
     a.document.setThreshold(a.threshold);
