@@ -403,16 +403,21 @@ int64_t markCoincidentVertices(const std::vector<std::array<float, 3>>& position
 {
     const auto count = static_cast<int64_t>(positions.size());
     marked.assign(positions.size(), 0);
-    LargeVector<uint64_t> hashes(positions.size());
+    // 32 bits of the hash: the partition from the top, the slot from the bottom (they meet only past 2^28
+    // vertices per partition); half the memory of 64, and this runs at the safety pass, smoothing's peak.
+    LargeVector<uint32_t> hashes(positions.size());
     parallelFor(count, [&](int64_t begin, int64_t end) {
-        for (int64_t v = begin; v < end; ++v) hashes[v] = positionHash(positions[v]);
+        for (int64_t v = begin; v < end; ++v) {
+            const uint64_t h = positionHash(positions[v]);
+            hashes[v] = static_cast<uint32_t>(h ^ (h >> 32));
+        }
     });
     // The hash's top bits split the positions into partitions, each searched on its own (open addressing):
     // equal positions share a partition, so the marks do not depend on which thread took which. The members of
     // each partition are listed first (a counting sort, ascending within each), so no partition scans them all.
     constexpr int kPartitionBits = 3;
     constexpr size_t kPartitions = size_t{1} << kPartitionBits;
-    const auto partitionOf = [&](int64_t v) { return static_cast<size_t>(hashes[v] >> (64 - kPartitionBits)); };
+    const auto partitionOf = [&](int64_t v) { return static_cast<size_t>(hashes[v] >> (32 - kPartitionBits)); };
     std::array<size_t, kPartitions + 1> first{};
     for (int64_t v = 0; v < count; ++v) ++first[partitionOf(v) + 1];
     for (size_t p = 0; p < kPartitions; ++p) first[p + 1] += first[p];
