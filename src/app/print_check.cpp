@@ -75,19 +75,17 @@ void PrintCheck::start()
     emit started();
 }
 
-bool PrintCheck::runningForCurrentInputs() const
+bool PrintCheck::forCurrentInputs(const CheckedPrint& print) const
 {
-    return running() && m_job && m_document->hasVolume() &&
-           m_job->result->volume_generation == m_document->volumeGeneration() &&
-           samePrint(m_job->result->options, m_document->pipelineOptions());
+    return m_document->hasVolume() && print.volume_generation == m_document->volumeGeneration() &&
+           samePrint(print.options, m_document->pipelineOptions());
 }
+
+bool PrintCheck::runningForCurrentInputs() const { return running() && m_job && forCurrentInputs(*m_job->result); }
 
 std::shared_ptr<const CheckedPrint> PrintCheck::currentResult() const
 {
-    if (!m_result || !m_document->hasVolume() || m_result->volume_generation != m_document->volumeGeneration() ||
-        !samePrint(m_result->options, m_document->pipelineOptions()))
-        return nullptr;
-    return m_result;
+    return m_result && forCurrentInputs(*m_result) ? m_result : nullptr;
 }
 
 }  // namespace fp::app

@@ -59,6 +59,9 @@ signals:
     void cancelled();
 
 private:
+    /// print was made for the document's current volume and options.
+    bool forCurrentInputs(const CheckedPrint& print) const;
+
     struct Job;
     ScanDocument* m_document;
     const SurfaceExtractorFactory& m_extractors;

@@ -269,6 +269,22 @@ auto withToolkitErrors(const std::string& file, const std::string& field, const 
     }
 }
 
+// Parses bytes with GDCM and runs body(const gdcm::File&) on the result, inside withToolkitErrors(); a file GDCM
+// cannot read is an InputError (file, field, unreadable).
+template <typename Body>
+auto withParsedFile(std::span<const uint8_t> bytes, const std::string& file, const std::string& field,
+                    const char* unknown, const char* unreadable, Body&& body)
+{
+    return withToolkitErrors(file, field, unknown, [&] {
+        SpanBuffer buffer(bytes);
+        std::istream stream(&buffer);
+        gdcm::Reader reader;
+        reader.SetStream(stream);
+        if (!reader.Read()) throw InputError(file, field, unreadable);
+        return body(static_cast<const gdcm::File&>(reader.GetFile()));
+    });
+}
+
 }  // namespace
 
 std::vector<uint8_t> readDicomBytes(const std::filesystem::path& path, uint64_t max_bytes)
@@ -295,18 +311,14 @@ DicomFile parseDicomFile(std::span<const uint8_t> bytes, const std::string& name
     if (structure.big_endian)
         throw InputError(name, "TransferSyntaxUID (0002,0010)",
                          "explicit VR big endian (1.2.840.10008.1.2.2, retired) is not supported");
-    return withToolkitErrors(name, "", "the DICOM toolkit could not parse the file", [&] {
-        SpanBuffer buffer(bytes);
-        std::istream stream(&buffer);
-        gdcm::Reader reader;
-        reader.SetStream(stream);
-        if (!reader.Read()) throw InputError(name, "", "not a DICOM file the toolkit can parse (corrupt or truncated)");
-        DicomFile file = readAttributes(reader.GetFile(), name);
+    return withParsedFile(bytes, name, "", "the DICOM toolkit could not parse the file",
+                          "not a DICOM file the toolkit can parse (corrupt or truncated)", [&](const gdcm::File& parsed) {
+        DicomFile file = readAttributes(parsed, name);
         file.has_pixel_data = structure.has_pixel_data;
         file.encapsulated = structure.encapsulated;
         file.pixel_data_bytes = structure.pixel_data_bytes;
         if (structure.pixel_element != 0) file.pixel_element = structure.pixel_element;
-        const gdcm::TransferSyntax& ts = reader.GetFile().GetHeader().GetDataSetTransferSyntax();
+        const gdcm::TransferSyntax& ts = parsed.GetHeader().GetDataSetTransferSyntax();
         file.transfer_syntax = structure.transfer_syntax.empty() ? std::string(ts.GetString() ? ts.GetString() : "")
                                                                  : structure.transfer_syntax;
         gdcm::UIDs uid;
@@ -374,13 +386,9 @@ DicomPixels decodeFloatPixels(std::span<const uint8_t> bytes, const DicomFile& f
                          "holds " + std::to_string(file.pixel_data_bytes) + " bytes; " + std::to_string(file.columns) +
                              " x " + std::to_string(file.rows) + " x " + std::to_string(file.frames) + " samples of " +
                              std::to_string(bits) + " bits need " + std::to_string(needed));
-    return withToolkitErrors(file.name, field, "the DICOM toolkit could not read the pixel data", [&] {
-        SpanBuffer buffer(bytes);
-        std::istream stream(&buffer);
-        gdcm::Reader reader;
-        reader.SetStream(stream);
-        if (!reader.Read()) throw InputError(file.name, field, "the toolkit could not read the file");
-        const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+    return withParsedFile(bytes, file.name, field, "the DICOM toolkit could not read the pixel data",
+                          "the toolkit could not read the file", [&](const gdcm::File& parsed) {
+        const gdcm::DataSet& ds = parsed.GetDataSet();
         const gdcm::ByteValue* value = valueOf(ds, 0x7FE0, file.pixel_element);
         if (value == nullptr || value->GetLength() < needed)
             throw InputError(file.name, field, "is missing or shorter than the image");
@@ -424,13 +432,9 @@ DicomPixels decodeDicomPixels(std::span<const uint8_t> bytes, const DicomFile& f
                              std::to_string(file.bits_allocated) + ")");
     if (file.columns > 65535 || file.rows > 65535 || file.frames > 0xFFFFFF)
         throw InputError(file.name, "Rows (0028,0010)", "the image is too large");
-    return withToolkitErrors(file.name, field, "the DICOM toolkit could not decode the pixel data", [&] {
-        SpanBuffer buffer(bytes);
-        std::istream stream(&buffer);
-        gdcm::Reader reader;
-        reader.SetStream(stream);
-        if (!reader.Read()) throw InputError(file.name, field, "the toolkit could not read the file");
-        const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+    return withParsedFile(bytes, file.name, field, "the DICOM toolkit could not decode the pixel data",
+                          "the toolkit could not read the file", [&](const gdcm::File& parsed) {
+        const gdcm::DataSet& ds = parsed.GetDataSet();
         const gdcm::Tag pixel_tag(0x7FE0, 0x0010);
         if (!ds.FindDataElement(pixel_tag)) throw InputError(file.name, field, "is missing");
         // The image is described from the attributes parsed here, not by GDCM's ImageReader: its attribute
@@ -446,7 +450,7 @@ DicomPixels decodeDicomPixels(std::span<const uint8_t> bytes, const DicomFile& f
                                                static_cast<unsigned short>(file.pixel_representation != 0)));
         image.SetPhotometricInterpretation(file.photometric == "MONOCHROME1" ? gdcm::PhotometricInterpretation::MONOCHROME1
                                                                                : gdcm::PhotometricInterpretation::MONOCHROME2);
-        image.SetTransferSyntax(reader.GetFile().GetHeader().GetDataSetTransferSyntax());
+        image.SetTransferSyntax(parsed.GetHeader().GetDataSetTransferSyntax());
         image.SetDataElement(ds.GetDataElement(pixel_tag));
         DicomPixels pixels;
         pixels.type = sampleTypeOf(image.GetPixelFormat(), file);

@@ -77,6 +77,39 @@ Vec3 normalOf(const std::array<float, 3>& p, const std::array<float, 3>& q, cons
 
 double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
+using Point = std::array<float, 3>;
+
+// Triangle f's (unnormalised) normal at these positions.
+Vec3 triangleNormal(const TriangleMesh& mesh, const Point* positions, uint32_t f)
+{
+    const auto& t = mesh.triangles[f];
+    return normalOf(positions[t[0]], positions[t[1]], positions[t[2]]);
+}
+
+// The normals of v's triangles summed in ring order (in double), kept in float: a vertex normal of the safety pass.
+Point summedNormal(const TriangleMesh& mesh, const Point* positions, const VertexRings& rings, uint32_t v)
+{
+    Vec3 sum{0, 0, 0};
+    for (uint32_t k = rings.start[v]; k < rings.start[v + 1]; ++k) {
+        const Vec3 n = triangleNormal(mesh, positions, rings.corners[k] / 3);
+        for (int a = 0; a < 3; ++a) sum[a] += n[a];
+    }
+    return {static_cast<float>(sum[0]), static_cast<float>(sum[1]), static_cast<float>(sum[2])};
+}
+
+// The summed normals of the triangles that share a vertex with f (f counted once per shared vertex), from
+// vertexNormal(v) (a summedNormal()) and f's own normal n.
+template <typename VertexNormal>
+Vec3 aroundTriangle(const TriangleMesh& mesh, uint32_t f, const Vec3& n, VertexNormal&& vertexNormal)
+{
+    Vec3 sum{0, 0, 0};
+    for (uint32_t v : mesh.triangles[f]) {
+        const Point m = vertexNormal(v);
+        for (int a = 0; a < 3; ++a) sum[a] += double(m[a]) - n[a];
+    }
+    return sum;
+}
+
 // Sorts and deduplicates a small list (the sets the safety pass grows round by round).
 void sortUnique(std::vector<uint32_t>& list)
 {
@@ -118,31 +151,16 @@ public:
         return m_triangles;
     }
 
-    Vec3 normal(uint32_t f) const
-    {
-        const auto& t = m_mesh.triangles[f];
-        return normalOf(m_mesh.vertices[t[0]], m_mesh.vertices[t[1]], m_mesh.vertices[t[2]]);
-    }
+    Vec3 normal(uint32_t f) const { return triangleNormal(m_mesh, m_mesh.vertices.data(), f); }
     /// The summed normals of the triangles that share a vertex with f (f counted once per shared vertex).
     Vec3 around(uint32_t f, const Vec3& n) const
     {
-        Vec3 sum{0, 0, 0};
-        for (uint32_t v : m_mesh.triangles[f])
-            for (int a = 0; a < 3; ++a) sum[a] += double(m_vertex_normals[v][a]) - n[a];
-        return sum;
+        return aroundTriangle(m_mesh, f, n, [&](uint32_t v) { return m_vertex_normals[v]; });
     }
     int64_t triangleCount() const { return static_cast<int64_t>(m_mesh.triangles.size()); }
 
 private:
-    void updateVertexNormal(uint32_t v)
-    {
-        Vec3 sum{0, 0, 0};
-        for (uint32_t k = m_rings.start[v]; k < m_rings.start[v + 1]; ++k) {
-            const Vec3 n = normal(m_rings.corners[k] / 3);
-            for (int a = 0; a < 3; ++a) sum[a] += n[a];
-        }
-        m_vertex_normals[v] = {static_cast<float>(sum[0]), static_cast<float>(sum[1]), static_cast<float>(sum[2])};
-    }
+    void updateVertexNormal(uint32_t v) { m_vertex_normals[v] = summedNormal(m_mesh, m_mesh.vertices.data(), m_rings, v); }
     void incidentTriangles(const std::vector<uint32_t>& vertices, std::vector<uint32_t>& out) const
     {
         out.clear();
@@ -159,55 +177,41 @@ private:
 };
 
 // The unsmoothed mesh, for comparison: its positions (areas are recomputed from them), and whether one of its
-// triangles was folded already, worked out only for the few that smoothing leaves folded, by the expressions
-// SurfaceState uses in the same order (the same bits as a full pass over the unsmoothed mesh).
+// triangles was folded already, worked out only for the few that smoothing leaves folded, by SurfaceState's
+// functions (the same bits as a full pass over the unsmoothed mesh).
 struct OriginalShape {
     const TriangleMesh& mesh;
     const VertexRings& rings;
-    LargeVector<std::array<float, 3>> positions;
+    LargeVector<Point> positions;
 
-    Vec3 normal(uint32_t f) const
+    double areaSquared(uint32_t f) const
     {
-        const auto& t = mesh.triangles[f];
-        return normalOf(positions[t[0]], positions[t[1]], positions[t[2]]);
+        const Vec3 n = triangleNormal(mesh, positions.data(), f);
+        return dot(n, n);
     }
     bool folded(uint32_t f) const
     {
-        const Vec3 n = normal(f);
-        Vec3 around{0, 0, 0};
-        for (uint32_t v : mesh.triangles[f]) {
-            Vec3 sum{0, 0, 0};
-            for (uint32_t k = rings.start[v]; k < rings.start[v + 1]; ++k) {
-                const Vec3 m = normal(rings.corners[k] / 3);
-                for (int a = 0; a < 3; ++a) sum[a] += m[a];
-            }
-            for (int a = 0; a < 3; ++a) around[a] += double(static_cast<float>(sum[a])) - n[a];
-        }
+        const Vec3 n = triangleNormal(mesh, positions.data(), f);
+        const Vec3 around = aroundTriangle(
+            mesh, f, n, [&](uint32_t v) { return summedNormal(mesh, positions.data(), rings, v); });
         return dot(n, around) <= 0.0;
     }
 };
 
-double areaSquared(const TriangleMesh& mesh, const LargeVector<std::array<float, 3>>& positions, uint32_t f)
-{
-    const auto& t = mesh.triangles[f];
-    const Vec3 n = normalOf(positions[t[0]], positions[t[1]], positions[t[2]]);
-    return dot(n, n);
-}
-
-bool unsound(const TriangleMesh& mesh, const SurfaceState& state, const OriginalShape& original, uint32_t f)
+bool unsound(const SurfaceState& state, const OriginalShape& original, uint32_t f)
 {
     const Vec3 n = state.normal(f);
-    const bool collapsed = dot(n, n) <= 1e-6 * areaSquared(mesh, original.positions, f);
+    const bool collapsed = dot(n, n) <= 1e-6 * original.areaSquared(f);
     const bool folded = dot(n, state.around(f, n)) <= 0.0 && !original.folded(f);
     return collapsed || folded;
 }
 
 // The unsound triangles among all, ascending.
-std::vector<uint32_t> allUnsound(const TriangleMesh& mesh, const SurfaceState& state, const OriginalShape& original)
+std::vector<uint32_t> allUnsound(const SurfaceState& state, const OriginalShape& original)
 {
     LargeVector<char> flag(static_cast<size_t>(state.triangleCount()));
     parallelFor(state.triangleCount(), [&](int64_t begin, int64_t end) {
-        for (int64_t f = begin; f < end; ++f) flag[f] = unsound(mesh, state, original, static_cast<uint32_t>(f));
+        for (int64_t f = begin; f < end; ++f) flag[f] = unsound(state, original, static_cast<uint32_t>(f));
     });
     std::vector<uint32_t> list;
     for (size_t f = 0; f < flag.size(); ++f)
@@ -245,7 +249,7 @@ SmoothingReport makePrintSafe(TriangleMesh& mesh, const OriginalShape& original,
 {
     SmoothingReport report;
     const size_t vertex_count = mesh.vertices.size();
-    std::vector<uint32_t> unsound_triangles = allUnsound(mesh, state, original);
+    std::vector<uint32_t> unsound_triangles = allUnsound(state, original);
     LargeVector<float> weight(vertex_count, 1.0f);  // below 1 once restored
     SmoothedPositions smoothed(vertex_count);
     std::vector<char> coincident;
@@ -291,7 +295,7 @@ SmoothingReport makePrintSafe(TriangleMesh& mesh, const OriginalShape& original,
         // Every unsound triangle had its vertices moved, so the only candidates are those near moved vertices.
         unsound_triangles.clear();
         for (uint32_t f : state.update(moved))
-            if (unsound(mesh, state, original, f)) unsound_triangles.push_back(f);
+            if (unsound(state, original, f)) unsound_triangles.push_back(f);
     }
     report.vertices_restored = std::count_if(weight.begin(), weight.end(), [](float w) { return w < 1.0f; });
     return report;
