@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <cstdlib>
+#include <memory>
 #include <numeric>
 #include <utility>
 #include <vector>
@@ -136,6 +137,57 @@ uint32_t bucketOf(double order)
     return bits >> kBucketShift;  // order >= 0: the sign bit is clear
 }
 
+// The entries re-costed during the run, by bucket, in the order pushed. Each bucket is a list of fixed-size
+// chunks, and a walked bucket's chunks are reused by the buckets after it (a re-cost goes to the bucket being
+// walked or a later one): the run holds only the entries still waiting, and growing a bucket never copies it
+// into fresh memory (per-bucket vectors did, ~40 MB of first-touch page faults on the 300³ phantom).
+class LaterEntries {
+public:
+    void push(size_t bucket, const EdgeEntry& entry)
+    {
+        Bucket& b = m_buckets[bucket];
+        if (b.size == b.chunks.size() * kChunk) b.chunks.push_back(freshChunk());
+        b.chunks[b.size / kChunk]->entries[b.size % kChunk] = entry;
+        ++b.size;
+    }
+
+    /// Visits the bucket's entries in order, also those that visit() pushes to it, while more() holds; then
+    /// empties the bucket.
+    template <typename Visit, typename More>
+    void walk(size_t bucket, Visit&& visit, More&& more)
+    {
+        Bucket& b = m_buckets[bucket];
+        for (size_t i = 0; i < b.size && more(); ++i) visit(EdgeEntry(b.chunks[i / kChunk]->entries[i % kChunk]));
+        for (Chunk* chunk : b.chunks) m_free.push_back(chunk);
+        b = Bucket{};
+    }
+
+private:
+    static constexpr size_t kChunk = 4096;
+    struct Chunk {
+        std::array<EdgeEntry, kChunk> entries;
+    };
+    struct Bucket {
+        std::vector<Chunk*> chunks;
+        size_t size = 0;
+    };
+
+    Chunk* freshChunk()
+    {
+        if (m_free.empty()) {
+            m_all.push_back(std::make_unique<Chunk>());
+            return m_all.back().get();
+        }
+        Chunk* chunk = m_free.back();
+        m_free.pop_back();
+        return chunk;
+    }
+
+    std::vector<Bucket> m_buckets = std::vector<Bucket>(kBuckets);
+    std::vector<std::unique_ptr<Chunk>> m_all;
+    std::vector<Chunk*> m_free;
+};
+
 struct Candidate {
     double cost;
     Vec3 position;
@@ -197,10 +249,9 @@ public:
         };
         const auto more = [&] { return m_alive_count > target && m_alive_count > 4; };
         for (m_current = 0; m_current < kBuckets && more(); ++m_current) {
-            for (size_t i = m_bucket_begin[m_current]; i < m_bucket_begin[m_current + 1] && more(); ++i) visit(m_costed[i]);
-            std::vector<EdgeEntry>& later = m_later[m_current];
-            for (size_t i = 0; i < later.size() && more(); ++i) visit(EdgeEntry(later[i]));  // a copy: visit appends
-            std::vector<EdgeEntry>().swap(later);
+            for (size_t i = m_bucket_begin[m_current]; i < m_bucket_begin[m_current + 1] && more(); ++i)
+                visit(EdgeEntry{m_costed[i][0], m_costed[i][1], 0});
+            m_later.walk(m_current, visit, more);
         }
     }
 
@@ -211,23 +262,39 @@ public:
     }
     double worstCost() const { return m_worst_cost; }
 
-    TriangleMesh result() const
+    /// The decimated mesh, unused vertices dropped, order kept. Frees the collapse's own arrays first, so the
+    /// result takes their place rather than adding to the stage's peak; the collapser is spent afterwards.
+    TriangleMesh takeResult()
     {
-        TriangleMesh out;
-        std::vector<uint32_t> remap(m_positions.size(), UINT32_MAX);
+        m_quadrics = {};
+        m_normals = {};
+        m_pool = {};
+        m_fan_begin = {};
+        m_fan_size = LargeVector<uint32_t>();
+        m_costed = {};
+        m_later = {};
+        m_seen = LargeVector<uint32_t>();
+        m_blocked = LargeVector<uint8_t>();
+        // m_changed_at becomes the map from old to new vertex indices.
+        LargeVector<uint32_t>& remap = m_changed_at;
+        std::fill(remap.begin(), remap.end(), UINT32_MAX);
         for (size_t t = 0; t < m_triangles.size(); ++t)
             if (m_alive[t])
                 for (const uint32_t v : m_triangles[t]) remap[v] = 0;
-        for (size_t v = 0; v < remap.size(); ++v) {
-            if (remap[v] == UINT32_MAX) continue;
-            remap[v] = static_cast<uint32_t>(out.vertices.size());
-            out.vertices.push_back(m_positions[v]);
-        }
-        out.triangles.reserve(static_cast<size_t>(m_alive_count));
+        uint32_t used = 0;
+        for (uint32_t& r : remap)
+            if (r != UINT32_MAX) r = used++;
+        TriangleMesh out;
+        out.vertices.resize(used);
+        for (size_t v = 0; v < remap.size(); ++v)
+            if (remap[v] != UINT32_MAX) out.vertices[remap[v]] = m_positions[v];
+        m_positions = {};
+        out.triangles.resize(static_cast<size_t>(m_alive_count));
+        size_t next = 0;
         for (size_t t = 0; t < m_triangles.size(); ++t)
             if (m_alive[t]) {
                 const auto& tri = m_triangles[t];
-                out.triangles.push_back({remap[tri[0]], remap[tri[1]], remap[tri[2]]});
+                out.triangles[next++] = {remap[tri[0]], remap[tri[1]], remap[tri[2]]};
             }
         return out;
     }
@@ -336,7 +403,7 @@ private:
                 size_t edge = first_edge[block];
                 forEachOwnedEdge(block, [&](uint32_t a, uint32_t b) {
                     const uint16_t key = bucket[edge++];
-                    if (key != kOver) m_costed[start[block * kBuckets + key]++] = {a, b, 0};
+                    if (key != kOver) m_costed[start[block * kBuckets + key]++] = {a, b};
                 });
             }
         }, 1);
@@ -535,7 +602,7 @@ private:
         const uint32_t a = std::min(u, v), b = std::max(u, v);
         Candidate c{};
         if (!cost(a, b, c)) return;
-        m_later[std::max<size_t>(bucketOf(c.order), m_current)].push_back({a, b, m_time});
+        m_later.push(std::max<size_t>(bucketOf(c.order), m_current), {a, b, m_time});
     }
 
     // The merged vertex's edges get new costs; so do those of neighbours whose collapse was refused before (the
@@ -571,9 +638,9 @@ private:
     FillLaterVector<uint32_t> m_fan_begin;
     LargeVector<uint32_t> m_fan_size;
     FillLaterVector<uint32_t> m_pool;
-    FillLaterVector<EdgeEntry> m_costed;     ///< the set-up's entries, by bucket
+    FillLaterVector<std::array<uint32_t, 2>> m_costed;  ///< the set-up's edges by bucket (costed at time 0)
     std::vector<size_t> m_bucket_begin;  ///< bucket k's set-up entries: m_costed[m_bucket_begin[k] .. [k + 1])
-    std::vector<std::vector<EdgeEntry>> m_later = std::vector<std::vector<EdgeEntry>>(kBuckets);  ///< re-costed
+    LaterEntries m_later;                ///< re-costed
     size_t m_current = 0;                ///< the bucket being walked
     LargeVector<uint32_t> m_changed_at;  ///< collapse count when the vertex's edges were last costed; max once gone
     LargeVector<uint8_t> m_blocked;      ///< a collapse of one of its edges was refused since it was last costed
@@ -585,7 +652,7 @@ private:
 };
 
 // Drops vertices no triangle uses, keeping the order of the rest.
-TriangleMesh compact(const std::vector<std::array<float, 3>>& vertices, const std::vector<unsigned int>& indices)
+TriangleMesh compact(const LargeVector<std::array<float, 3>>& vertices, const std::vector<unsigned int>& indices)
 {
     TriangleMesh out;
     std::vector<uint32_t> remap(vertices.size(), UINT32_MAX);
@@ -680,11 +747,13 @@ TriangleMesh decimateMesh(const TriangleMesh& mesh, const DecimationOptions& opt
     if (options.method == DecimationMethod::Meshoptimizer) {
         out = decimateWithMeshoptimizer(mesh, options, report, progress);
     } else {
-        QuadricCollapser collapser(mesh, options.max_error, progress);
-        collapser.run(options.target_triangles, progress);
-        out = collapser.result();
-        report.output_triangles = collapser.aliveCount();
-        report.error_estimate = std::sqrt(collapser.worstCost());
+        {  // the collapser is gone before the check: the check's memory takes its place
+            QuadricCollapser collapser(mesh, options.max_error, progress);
+            collapser.run(options.target_triangles, progress);
+            report.output_triangles = collapser.aliveCount();
+            report.error_estimate = std::sqrt(collapser.worstCost());
+            out = collapser.takeResult();
+        }
         progress.report(kStage, 1.0);
         // The invariants keep the mesh printable; this guard keeps a bug from ever costing the user the print.
         const MeshCheck check = checkMesh(out);

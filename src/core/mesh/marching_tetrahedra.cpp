@@ -6,7 +6,6 @@
 #include <mutex>
 #include <utility>
 
-#include "core/huge_pages.h"
 #include "core/mesh/tetrahedra_table.h"
 #include "core/parallel_for.h"
 
@@ -270,8 +269,8 @@ TriangleMesh extractMarchingTetrahedra(const BinaryMask& mask, const Progress& p
         layer_vertices[z] += layer_vertices[z - 1];
         layer_triangles[z] += layer_triangles[z - 1];
     }
-    resizeOnHugePages(mesh.vertices, layer_vertices.back());
-    resizeOnHugePages(mesh.triangles, layer_triangles.back());
+    mesh.vertices.resize(layer_vertices.back());  // LargeVector: on huge pages
+    mesh.triangles.resize(layer_triangles.back());
     progress.report("surface", 0.4);
 
     // Pass 2, generate: each z slab numbers its layers from the counted offsets (and the next slab's first

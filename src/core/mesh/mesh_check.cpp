@@ -399,7 +399,7 @@ MeshCheck checkMesh(const TriangleMesh& mesh, const Progress& progress, const Ve
     return check;
 }
 
-int64_t markCoincidentVertices(const std::vector<std::array<float, 3>>& positions, std::vector<char>& marked)
+int64_t markCoincidentVertices(std::span<const std::array<float, 3>> positions, std::vector<char>& marked)
 {
     const auto count = static_cast<int64_t>(positions.size());
     marked.assign(positions.size(), 0);

@@ -1,6 +1,7 @@
 #pragma once
 // Print-readiness checks of a triangle mesh: what a slicer needs to print it on the first try.
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -53,7 +54,7 @@ uint64_t meshFingerprint(const TriangleMesh& mesh);
 /// Sets marked[v] to 1 for every vertex whose float32 position equals another vertex's bit for bit (with -0
 /// read as +0, as the STL writer writes it), else 0; returns how many are marked. Runs on all cores; the
 /// result does not depend on the thread count.
-int64_t markCoincidentVertices(const std::vector<std::array<float, 3>>& positions, std::vector<char>& marked);
+int64_t markCoincidentVertices(std::span<const std::array<float, 3>> positions, std::vector<char>& marked);
 
 /// Merges vertices with bit-identical float coordinates, as every slicer does with an STL. Triangle order kept.
 TriangleMesh weldByPosition(const TriangleMesh& mesh);

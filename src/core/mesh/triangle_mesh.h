@@ -7,13 +7,17 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/huge_page_allocator.h"
+
 namespace fp {
 
 /// Welded triangle mesh: each vertex shared by all its triangles; triangles wound counter-clockwise seen from
-/// outside (right-hand normal points out of the solid). Coordinates in millimetres.
+/// outside (right-hand normal points out of the solid). Coordinates in millimetres. Both arrays live on huge
+/// pages (LargeVector): a 300³ scan's mesh is 22 MB, which on 4 KiB pages took ~5,600 first-touch page faults
+/// each time a stage built one (surface, decimation, a read-back).
 struct TriangleMesh {
-    std::vector<std::array<float, 3>> vertices;
-    std::vector<std::array<uint32_t, 3>> triangles;
+    LargeVector<std::array<float, 3>> vertices;
+    LargeVector<std::array<uint32_t, 3>> triangles;
 
     bool empty() const { return triangles.empty(); }
 };

@@ -126,13 +126,13 @@ TEST(Smoothing, ParsesMethodNames)
 
 // Laplacian smoothing as smoothing.h documents it, serial and plain: float32 Jacobi sweeps, each vertex moved
 // toward the mean of its one-ring (the vertex after it in each incident triangle, in triangle order).
-std::vector<std::array<float, 3>> referenceLaplacian(const fp::TriangleMesh& mesh, int iterations, float lambda)
+fp::LargeVector<std::array<float, 3>> referenceLaplacian(const fp::TriangleMesh& mesh, int iterations, float lambda)
 {
     std::vector<std::vector<uint32_t>> ring(mesh.vertices.size());
     for (const auto& t : mesh.triangles)
         for (int i = 0; i < 3; ++i) ring[t[i]].push_back(t[(i + 1) % 3]);
-    std::vector<std::array<float, 3>> in = mesh.vertices;
-    std::vector<std::array<float, 3>> out(in.size());
+    fp::LargeVector<std::array<float, 3>> in = mesh.vertices;
+    fp::LargeVector<std::array<float, 3>> out(in.size());
     for (int step = 0; step < iterations; ++step) {
         for (size_t v = 0; v < in.size(); ++v) {
             std::array<float, 3> sum{0, 0, 0};
