@@ -1,7 +1,6 @@
 #include "core/mesh/marching_tetrahedra.h"
 
 #include <algorithm>
-#include <bit>
 #include <cstring>
 #include <mutex>
 #include <utility>
@@ -17,12 +16,16 @@ namespace {
 struct CodeTables {
     std::array<uint8_t, 256> crossed{};
     std::array<uint8_t, 256> triangles{};
+    /// Set bits of a byte: std::popcount compiles to a libgcc call on the x86-64 baseline (no POPCNT), which
+    /// was ~1 % of a whole 300³ conversion.
+    std::array<uint8_t, 256> bits{};
 };
 
 constexpr CodeTables makeCodeTables()
 {
     CodeTables tables;
     for (int code = 0; code < 256; ++code) {
+        for (int b = 0; b < 8; ++b) tables.bits[code] += static_cast<uint8_t>((code >> b) & 1);
         for (int t = 1; t <= tet::kEdgeTypeCount; ++t)
             if (((code >> t) & 1) != (code & 1)) tables.crossed[code] |= static_cast<uint8_t>(1 << t);
         for (int t = 0; t < tet::kTetrahedronCount; ++t) {
@@ -188,7 +191,7 @@ uint32_t numberLayer(const BinaryMask& mask, const CellBox& cells, int64_t z, ui
                         *out++ = {px + 0.5f * static_cast<float>(t & 1), py + 0.5f * static_cast<float>((t >> 1) & 1),
                                   pz + 0.5f * static_cast<float>((t >> 2) & 1)};
             }
-            next += static_cast<uint32_t>(std::popcount(static_cast<unsigned>(crossed)));
+            next += kCodeTables.bits[crossed];
         }
     }
     return next;
@@ -217,7 +220,7 @@ void emitLayer(const CellBox& cells, int64_t z, const std::array<Layer, 2>& laye
                         const size_t owner = static_cast<size_t>((y + ((p >> 1) & 1)) * cx + x + (p & 1));
                         const unsigned below = (1u << tet::edgeType(edge)) - 1;  // the owner's earlier edge types
                         triangle[v] = owner_layer.first_ids[owner] +
-                                      static_cast<uint32_t>(std::popcount(kCodeTables.crossed[owner_layer.codes[owner]] & below));
+                                      kCodeTables.bits[kCodeTables.crossed[owner_layer.codes[owner]] & below];
                     }
                 }
             }
@@ -253,7 +256,7 @@ TriangleMesh extractMarchingTetrahedra(const BinaryMask& mask, const Progress& p
                     const auto range = rowCodes(mask, cells, y, z, lines, codes.data());
                     for (int64_t x = range.first; x < range.second; ++x) {
                         const uint8_t code = codes[static_cast<size_t>(x)];
-                        vertices += static_cast<uint32_t>(std::popcount(static_cast<unsigned>(kCodeTables.crossed[code])));
+                        vertices += kCodeTables.bits[kCodeTables.crossed[code]];
                         triangles += kCodeTables.triangles[code];
                     }
                 }
