@@ -189,14 +189,17 @@ void examineVertex(const TriangleMesh& mesh, const VertexRings& rings, uint32_t 
 }
 
 // Lock-free union-find: a root is only ever linked under a smaller root, so the roots, and their number, are
-// the same whatever the order of the unions.
+// the same whatever the order of the unions. Path halving stores with a plain (relaxed) store, not a
+// compare-and-swap: only a root's parent is ever swapped (in unite()), and a non-root's parent only ever moves
+// to one of its ancestors, so any halving step that lands stores an ancestor and every path still ends at the
+// same root.
 uint32_t findRoot(LargeVector<std::atomic<uint32_t>>& parent, uint32_t v)
 {
     for (;;) {
-        uint32_t p = parent[v].load(std::memory_order_relaxed);
+        const uint32_t p = parent[v].load(std::memory_order_relaxed);
         if (p == v) return v;
         const uint32_t g = parent[p].load(std::memory_order_relaxed);
-        if (g != p) parent[v].compare_exchange_weak(p, g, std::memory_order_relaxed);
+        if (g != p) parent[v].store(g, std::memory_order_relaxed);
         v = g;
     }
 }

@@ -2,8 +2,45 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include "core/parallel_for.h"
 
 namespace fp {
+
+namespace {
+
+// One block's share of the summary: its corners' bounding box and its triangles' sums, in triangle order.
+struct BlockSums {
+    std::array<double, 3> lo{INFINITY, INFINITY, INFINITY};
+    std::array<double, 3> hi{-INFINITY, -INFINITY, -INFINITY};
+    double volume6 = 0.0, area = 0.0, shell = 0.0;
+};
+
+BlockSums sumBlock(const TriangleMesh& mesh, const FilamentModel& model, size_t begin, size_t end)
+{
+    const double wall = model.perimeters * model.line_width_mm;
+    const double cap = model.top_bottom_layers * model.layer_height_mm;
+    BlockSums sums;
+    for (size_t f = begin; f < end; ++f) {
+        for (const uint32_t v : mesh.triangles[f])
+            for (int k = 0; k < 3; ++k) {
+                sums.lo[k] = std::min(sums.lo[k], double(mesh.vertices[v][k]));
+                sums.hi[k] = std::max(sums.hi[k], double(mesh.vertices[v][k]));
+            }
+        const TriangleGeometry g = triangleGeometry(mesh, f);
+        const auto& n = g.normal;
+        const double twice = g.twice_area;
+        sums.volume6 += g.volume6;
+        if (!(twice > 0.0)) continue;
+        const double nz = std::abs(n[2]) / twice;
+        sums.area += 0.5 * twice;
+        sums.shell += 0.5 * twice * std::max(wall * std::sqrt(std::max(0.0, 1.0 - nz * nz)), cap * nz);
+    }
+    return sums;
+}
+
+}  // namespace
 
 PrintSummary summarizePrint(const TriangleMesh& mesh, const FilamentModel& model)
 {
@@ -11,28 +48,26 @@ PrintSummary summarizePrint(const TriangleMesh& mesh, const FilamentModel& model
     summary.triangles = static_cast<int64_t>(mesh.triangles.size());
     summary.stl_bytes = 84 + 50 * summary.triangles;
     if (mesh.triangles.empty()) return summary;
+    // Fixed blocks on all cores, their sums added in block order: the same numbers for any thread count.
+    constexpr size_t kBlock = size_t{1} << 15;
+    std::vector<BlockSums> blocks((mesh.triangles.size() + kBlock - 1) / kBlock);
+    parallelFor(static_cast<int64_t>(blocks.size()), [&](int64_t first, int64_t last) {
+        for (auto b = static_cast<size_t>(first); b < static_cast<size_t>(last); ++b)
+            blocks[b] = sumBlock(mesh, model, b * kBlock, std::min(mesh.triangles.size(), (b + 1) * kBlock));
+    }, 1);
     std::array<double, 3> lo{INFINITY, INFINITY, INFINITY};
     std::array<double, 3> hi{-INFINITY, -INFINITY, -INFINITY};
-    for (const auto& t : mesh.triangles)
-        for (const uint32_t v : t)
-            for (int k = 0; k < 3; ++k) {
-                lo[k] = std::min(lo[k], double(mesh.vertices[v][k]));
-                hi[k] = std::max(hi[k], double(mesh.vertices[v][k]));
-            }
-    for (int k = 0; k < 3; ++k) summary.size_mm[k] = hi[k] - lo[k];
-    const double wall = model.perimeters * model.line_width_mm;
-    const double cap = model.top_bottom_layers * model.layer_height_mm;
     double volume6 = 0.0, area = 0.0, shell = 0.0;
-    for (size_t f = 0; f < mesh.triangles.size(); ++f) {
-        const TriangleGeometry g = triangleGeometry(mesh, f);
-        const auto& n = g.normal;
-        const double twice = g.twice_area;
-        volume6 += g.volume6;
-        if (!(twice > 0.0)) continue;
-        const double nz = std::abs(n[2]) / twice;
-        area += 0.5 * twice;
-        shell += 0.5 * twice * std::max(wall * std::sqrt(std::max(0.0, 1.0 - nz * nz)), cap * nz);
+    for (const BlockSums& b : blocks) {
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], b.lo[k]);
+            hi[k] = std::max(hi[k], b.hi[k]);
+        }
+        volume6 += b.volume6;
+        area += b.area;
+        shell += b.shell;
     }
+    for (int k = 0; k < 3; ++k) summary.size_mm[k] = hi[k] - lo[k];
     const double volume_mm3 = std::max(0.0, volume6 / 6.0);
     const double shell_mm3 = std::min(shell, volume_mm3);
     summary.volume_cm3 = volume_mm3 / 1000.0;

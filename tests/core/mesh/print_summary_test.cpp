@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include "core/mesh/marching_tetrahedra.h"
 #include "core/mesh/mesh_check.h"
+#include "core/parallel_for.h"
+#include "support/mask_shapes.h"
 #include "support/mesh_shapes.h"
 
 namespace {
@@ -43,6 +46,26 @@ TEST(PrintSummary, EmptyMeshGivesZeros)
     EXPECT_EQ(s.triangles, 0);
     EXPECT_EQ(s.volume_cm3, 0.0);
     EXPECT_EQ(s.stl_bytes, 84);
+}
+
+TEST(PrintSummary, SameNumbersForAnyThreadCountAndAgreesWithTheCheck)
+{
+    // Summed in fixed blocks on all cores: a mesh of several blocks gives the same bits on 1 and 2 threads.
+    const fp::TriangleMesh sphere = fp::extractMarchingTetrahedra(fp::test::sphereMask(90, 40.0));
+    ASSERT_GT(sphere.triangles.size(), 4u << 15);
+    fp::setThreadLimit(1);
+    const fp::PrintSummary one = fp::summarizePrint(sphere);
+    fp::setThreadLimit(2);
+    const fp::PrintSummary two = fp::summarizePrint(sphere);
+    fp::setThreadLimit(0);
+    EXPECT_EQ(one.size_mm, two.size_mm);
+    EXPECT_EQ(one.volume_cm3, two.volume_cm3);
+    EXPECT_EQ(one.surface_area_cm2, two.surface_area_cm2);
+    EXPECT_EQ(one.shell_volume_cm3, two.shell_volume_cm3);
+    const fp::MeshCheck check = fp::checkMesh(sphere);
+    EXPECT_NEAR(one.volume_cm3 * 1000.0, check.volume_mm3, 1e-9 * check.volume_mm3);
+    EXPECT_NEAR(one.surface_area_cm2 * 100.0, check.area_mm2, 1e-9 * check.area_mm2);
+    for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(one.size_mm[k], double(check.max[k]) - double(check.min[k]));
 }
 
 }  // namespace
