@@ -1,9 +1,12 @@
 #include "core/mesh/thin_parts.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <numeric>
+#include <utility>
+#include <vector>
 
 #include "core/parallel_for.h"
 
@@ -35,15 +38,25 @@ public:
     explicit Bvh(const TriangleMesh& mesh) : m_mesh(mesh)
     {
         const size_t n = mesh.triangles.size();
-        m_order.resize(n);
-        std::iota(m_order.begin(), m_order.end(), 0u);
-        m_centroid.resize(n);
-        for (size_t f = 0; f < n; ++f)
-            for (int k = 0; k < 3; ++k)
-                m_centroid[f][k] = (mesh.vertices[mesh.triangles[f][0]][k] + mesh.vertices[mesh.triangles[f][1]][k] +
-                                    mesh.vertices[mesh.triangles[f][2]][k]) / 3.0f;
-        m_nodes.reserve(2 * n / kLeafSize + 2);
-        build(0, static_cast<uint32_t>(n));
+        m_items.resize(n);
+        parallelFor(static_cast<int64_t>(n), [&](int64_t begin, int64_t end) {
+            for (int64_t f = begin; f < end; ++f) {
+                Item& item = m_items[static_cast<size_t>(f)];
+                item.triangle = static_cast<uint32_t>(f);
+                const auto& t = mesh.triangles[static_cast<size_t>(f)];
+                for (int k = 0; k < 3; ++k)
+                    item.centroid[k] = (mesh.vertices[t[0]][k] + mesh.vertices[t[1]][k] + mesh.vertices[t[2]][k]) / 3.0f;
+            }
+        });
+        m_nodes.resize(nodeCount(static_cast<uint32_t>(n)));
+        // The tree's shape depends only on the triangle count, so every subtree's nodes have a known place: the
+        // top levels are split here, the subtrees below them are built on all cores.
+        std::vector<Subtree> subtrees;
+        splitTop(0, static_cast<uint32_t>(n), 0, 0, subtrees);
+        parallelFor(static_cast<int64_t>(subtrees.size()), [&](int64_t begin, int64_t end) {
+            for (int64_t i = begin; i < end; ++i) build(subtrees[size_t(i)].begin, subtrees[size_t(i)].end, subtrees[size_t(i)].node);
+        }, 1);
+        for (auto it = m_top.rbegin(); it != m_top.rend(); ++it) joinChildren(*it);  // deepest first
     }
 
     // Nearest hit along origin + t dir, t in (0, t_max), skipping triangle `skip` and those `ignored` flags.
@@ -66,7 +79,7 @@ public:
                 continue;
             }
             for (uint32_t k = node.first; k < node.first + node.count; ++k) {
-                const uint32_t f = m_order[k];
+                const uint32_t f = m_items[k].triangle;
                 if (f == skip || (!ignored.empty() && ignored[f])) continue;
                 const double t = hit(f, origin, dir);
                 if (t > 0.0 && t < best) best = t;
@@ -76,39 +89,98 @@ public:
     }
 
 private:
-    uint32_t build(uint32_t begin, uint32_t end)
+    struct Item {
+        std::array<float, 3> centroid;
+        uint32_t triangle;
+    };
+    struct Subtree {
+        uint32_t begin, end, node;
+    };
+
+    // Nodes of the tree over m triangles: a leaf up to kLeafSize, else a node and its halves (left: m / 2), so
+    // N(m) = 1 + N(m / 2) + N(m - m / 2); worked out for m and m + 1 together, in O(log m).
+    static std::pair<uint32_t, uint32_t> nodeCounts(uint32_t m)
     {
-        const auto index = static_cast<uint32_t>(m_nodes.size());
-        m_nodes.push_back({});
-        BvhNode node{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}, begin, end - begin};
+        static_assert(kLeafSize == 4, "the base cases below");
+        if (m + 1 <= kLeafSize) return {1, 1};
+        if (m <= kLeafSize) return {1, 3};  // N(5) = 1 + N(2) + N(3)
+        const auto [a, b] = nodeCounts(m / 2);  // N(h), N(h + 1) for h = m / 2
+        return m % 2 == 0 ? std::pair{1 + 2 * a, 1 + a + b} : std::pair{1 + a + b, 1 + 2 * b};
+    }
+    static uint32_t nodeCount(uint32_t m) { return nodeCounts(m).first; }
+
+    // Splits the top levels (until there are some 8 subtrees per thread) and lists the subtrees below them.
+    void splitTop(uint32_t begin, uint32_t end, uint32_t node, int depth, std::vector<Subtree>& subtrees)
+    {
+        const int64_t wanted = 8 * threadLimit();
+        if (end - begin <= uint32_t{kLeafSize} || (int64_t{1} << depth) >= wanted || end - begin < 4096) {
+            subtrees.push_back({begin, end, node});
+            return;
+        }
+        const uint32_t mid = split(begin, end);
+        m_nodes[node].first = node + 1 + nodeCount(mid - begin);
+        m_top.push_back(node);
+        splitTop(begin, mid, node + 1, depth + 1, subtrees);
+        splitTop(mid, end, node + 1 + nodeCount(mid - begin), depth + 1, subtrees);
+    }
+
+    // Orders items [begin, end) so that the half below mid lies below the median centroid on the longest axis
+    // of the centroids' box (ties by triangle); returns mid.
+    uint32_t split(uint32_t begin, uint32_t end)
+    {
         std::array<float, 3> clo{INFINITY, INFINITY, INFINITY}, chi{-INFINITY, -INFINITY, -INFINITY};
-        for (uint32_t k = begin; k < end; ++k) {
-            for (const uint32_t v : m_mesh.triangles[m_order[k]])
-                for (int a = 0; a < 3; ++a) {
-                    node.lo[a] = std::min(node.lo[a], m_mesh.vertices[v][a]);
-                    node.hi[a] = std::max(node.hi[a], m_mesh.vertices[v][a]);
-                }
+        for (uint32_t k = begin; k < end; ++k)
             for (int a = 0; a < 3; ++a) {
-                clo[a] = std::min(clo[a], m_centroid[m_order[k]][a]);
-                chi[a] = std::max(chi[a], m_centroid[m_order[k]][a]);
+                clo[a] = std::min(clo[a], m_items[k].centroid[a]);
+                chi[a] = std::max(chi[a], m_items[k].centroid[a]);
             }
+        int axis = 0;
+        for (int a = 1; a < 3; ++a)
+            if (chi[a] - clo[a] > chi[axis] - clo[axis]) axis = a;
+        const uint32_t mid = begin + (end - begin) / 2;
+        std::nth_element(m_items.begin() + begin, m_items.begin() + mid, m_items.begin() + end,
+                         [axis](const Item& a, const Item& b) {
+                             return a.centroid[axis] < b.centroid[axis] ||
+                                    (a.centroid[axis] == b.centroid[axis] && a.triangle < b.triangle);
+                         });
+        return mid;
+    }
+
+    // Builds the subtree over items [begin, end) at m_nodes[node]: leaves box their triangles, inner nodes
+    // their children's boxes (each triangle's vertices are read once, not once per level).
+    void build(uint32_t begin, uint32_t end, uint32_t node)
+    {
+        assert(node + nodeCount(end - begin) <= m_nodes.size());
+        if (end - begin <= uint32_t{kLeafSize}) {
+            BvhNode leaf{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}, begin, end - begin};
+            for (uint32_t k = begin; k < end; ++k)
+                for (const uint32_t v : m_mesh.triangles[m_items[k].triangle])
+                    for (int a = 0; a < 3; ++a) {
+                        leaf.lo[a] = std::min(leaf.lo[a], m_mesh.vertices[v][a]);
+                        leaf.hi[a] = std::max(leaf.hi[a], m_mesh.vertices[v][a]);
+                    }
+            m_nodes[node] = leaf;
+            return;
         }
-        if (end - begin > kLeafSize) {
-            int axis = 0;
-            for (int a = 1; a < 3; ++a)
-                if (chi[a] - clo[a] > chi[axis] - clo[axis]) axis = a;
-            const uint32_t mid = begin + (end - begin) / 2;
-            std::nth_element(m_order.begin() + begin, m_order.begin() + mid, m_order.begin() + end,
-                             [&](uint32_t a, uint32_t b) {
-                                 return m_centroid[a][axis] < m_centroid[b][axis] ||
-                                        (m_centroid[a][axis] == m_centroid[b][axis] && a < b);
-                             });
-            build(begin, mid);
-            node.first = build(mid, end);
-            node.count = 0;
+        const uint32_t mid = split(begin, end);
+        build(begin, mid, node + 1);
+        const uint32_t right = node + 1 + nodeCount(mid - begin);
+        build(mid, end, right);
+        m_nodes[node].first = right;
+        joinChildren(node);
+    }
+
+    // An inner node's box: the union of its children's (its right child index already in first).
+    void joinChildren(uint32_t node)
+    {
+        BvhNode& n = m_nodes[node];
+        const BvhNode& left = m_nodes[node + 1];
+        const BvhNode& right = m_nodes[n.first];
+        for (int a = 0; a < 3; ++a) {
+            n.lo[a] = std::min(left.lo[a], right.lo[a]);
+            n.hi[a] = std::max(left.hi[a], right.hi[a]);
         }
-        m_nodes[index] = node;
-        return index;
+        n.count = 0;
     }
 
     static bool boxHit(const BvhNode& node, const Vec3& o, const Vec3& inv, double t_max)
@@ -147,9 +219,9 @@ private:
     }
 
     const TriangleMesh& m_mesh;
-    std::vector<uint32_t> m_order;
-    std::vector<std::array<float, 3>> m_centroid;
-    std::vector<BvhNode> m_nodes;
+    std::vector<Item> m_items;     ///< triangles in tree order: a leaf holds m_items[first .. first + count)
+    std::vector<BvhNode> m_nodes;  ///< depth first: an inner node's left child follows it
+    std::vector<uint32_t> m_top;   ///< the inner nodes splitTop() made, parents before children
 };
 
 uint32_t findRoot(std::vector<uint32_t>& parent, uint32_t v)
