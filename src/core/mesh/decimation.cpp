@@ -10,6 +10,7 @@
 #include <cstring>
 #include <cstdlib>
 #include <memory>
+#include <mutex>
 #include <numeric>
 #include <utility>
 #include <vector>
@@ -162,6 +163,18 @@ public:
         b = Bucket{};
     }
 
+    /// Calls each(bucket, entry) for every entry still waiting, bucket by bucket, in push order; then empties all.
+    template <typename Each>
+    void drain(Each&& each)
+    {
+        for (size_t k = 0; k < m_buckets.size(); ++k) {
+            Bucket& b = m_buckets[k];
+            for (size_t i = 0; i < b.size; ++i) each(k, b.chunks[i / kChunk]->entries[i % kChunk]);
+            for (Chunk* chunk : b.chunks) m_free.push_back(chunk);
+            b = Bucket{};
+        }
+    }
+
 private:
     static constexpr size_t kChunk = 4096;
     struct Chunk {
@@ -206,16 +219,27 @@ bool hasVertex(const std::array<uint32_t, 3>& t, uint32_t v) { return t[0] == v 
 
 // The quadric edge collapse on a welded closed manifold (Garland & Heckbert 1997), in one order of cost buckets.
 // Set-up on all cores: vertex → triangle fans (flat, one slice per vertex), quadrics, and the cost of every edge,
-// counting-sorted into its bucket. Then one thread walks the buckets from the cheapest: each entry that is not
+// counting-sorted into its bucket. Then walks go through the buckets from the cheapest: each entry that is not
 // stale is checked against the current fans and collapsed, and the merged vertex's edges are re-costed into
-// their buckets (the current one at the cheapest). It stops the moment the target is reached.
+// their buckets (the current one at the cheapest).
+//
+// A large mesh is first walked in parallel: its vertices are split into a fixed number of index ranges
+// (partitions; a surface from marching tetrahedra numbers its vertices layer by layer, so these are slabs), and
+// each partition is walked on its own, on any core, up to its share of the collapses. A partition collapses only
+// edges whose ends are at least three edges away from every other partition (the vertices nearer are frozen), so
+// everything a collapse reads or writes (the two fans, their rings, the rings' fans and marks) belongs to that
+// partition, and no collapse changes what another partition sees: each partition's result is the same whichever
+// thread ran it and when. A merged vertex gains only the neighbours of the two it merges, so no collapse brings an
+// unfrozen vertex next to a frozen one of the first two levels. Then one serial walk finishes on the whole mesh
+// (edges at the frozen bands included) until the target is reached, or goes all the way on a small mesh.
 class QuadricCollapser {
 public:
     QuadricCollapser(const TriangleMesh& mesh, double max_error, const Progress& progress)
         : m_positions(mesh.vertices.size()), m_quadrics(mesh.vertices.size()), m_normals(mesh.vertices.size()),
           m_triangles(mesh.triangles.size()), m_alive(mesh.triangles.size(), 1),
           m_alive_count(static_cast<int64_t>(mesh.triangles.size())), m_max_cost(max_error * max_error),
-          m_changed_at(mesh.vertices.size(), 0), m_blocked(mesh.vertices.size(), 0), m_seen(mesh.vertices.size(), 0)
+          m_changed_at(mesh.vertices.size(), 0), m_blocked(mesh.vertices.size(), 0), m_seen(mesh.vertices.size(), 0),
+          m_fan_pool(mesh.vertices.size(), 0)
     {
         const auto vertex_count = static_cast<int64_t>(mesh.vertices.size());
         parallelFor(vertex_count, [&](int64_t first, int64_t last) {
@@ -234,31 +258,64 @@ public:
             }
         }, 1024);
         progress.report(kStage, 0.0);
+        m_partitions = static_cast<uint32_t>(std::clamp<size_t>(m_positions.size() / kVerticesPerPartition, 1, kMaxPartitions));
+        m_groups = m_partitions > 1 ? m_partitions + 1 : 1;
+        if (m_partitions > 1) markFrozen();
         costAllEdges(progress);
+        m_partition = LargeVector<uint8_t>();
         progress.report(kStage, 0.0);
     }
 
     void run(int64_t target, const Progress& progress)
     {
         m_start = m_alive_count;
+        Walk serial;
+        if (m_partitions > 1 && m_alive_count > target) {
+            walkPartitions(m_alive_count - target, progress);
+            m_partitions_walked = static_cast<int>(m_partitions);
+            for (Walk& walk : m_walks) {
+                m_alive_count -= walk.removed;
+                m_worst_cost = std::max(m_worst_cost, walk.worst_cost);
+                serial.time = std::max(serial.time, walk.time);
+                serial.seen_stamp = std::max(serial.seen_stamp, walk.seen_stamp);
+                // What the partitions left waiting (theirs, and the edges at the frozen bands they re-costed)
+                // goes to the serial walk, partition by partition.
+                walk.later.drain([&](size_t bucket, const EdgeEntry& e) { serial.later.push(bucket, e); });
+                for (const auto& [bucket, e] : walk.deferred) serial.later.push(bucket, e);
+            }
+            m_walks.clear();
+            m_frozen = LargeVector<uint8_t>();
+            progress.report(kStage, doneFraction(target));  // throws if a walk stopped because the user cancelled
+        }
+        const int64_t alive_before = m_alive_count;
         uint32_t visited = 0;
         const auto visit = [&](const EdgeEntry& e) {
-            if ((++visited & 0xFFF) == 0) progress.report(kStage, doneFraction(target));
+            if ((++visited & 0xFFF) == 0) {
+                m_alive_count = alive_before - serial.removed;
+                progress.report(kStage, doneFraction(target));
+            }
             if (m_changed_at[e.a] > e.time || m_changed_at[e.b] > e.time) return;  // stale
-            tryCollapse(e.a, e.b);
+            tryCollapse(serial, e.a, e.b);
         };
-        const auto more = [&] { return m_alive_count > target && m_alive_count > 4; };
-        for (m_current = 0; m_current < kBuckets && more(); ++m_current) {
-            for (size_t i = m_bucket_begin[m_current]; i < m_bucket_begin[m_current + 1] && more(); ++i)
-                visit(EdgeEntry{m_costed[i][0], m_costed[i][1], 0});
-            m_later.walk(m_current, visit, more);
+        const auto more = [&] { return alive_before - serial.removed > target && alive_before - serial.removed > 4; };
+        for (serial.current = 0; serial.current < kBuckets && more(); ++serial.current) {
+            for (size_t g = 0; g < m_groups; ++g) {  // the bucket's set-up edges, group by group
+                const size_t key = g * kBuckets + serial.current;
+                for (size_t i = m_bucket_begin[key]; i < m_bucket_begin[key + 1] && more(); ++i)
+                    visit(EdgeEntry{m_costed[i][0], m_costed[i][1], 0});
+            }
+            serial.later.walk(serial.current, visit, more);
         }
+        m_alive_count = alive_before - serial.removed;
+        m_worst_cost = std::max(m_worst_cost, serial.worst_cost);
     }
 
     int64_t aliveCount() const { return m_alive_count; }
+    int partitionsWalked() const { return m_partitions_walked; }
     double doneFraction(int64_t target) const
     {
-        return std::min(1.0, double(m_start - m_alive_count) / double(std::max<int64_t>(1, m_start - target)));
+        const double done = double(m_start - m_alive_count) / double(std::max<int64_t>(1, m_start - target));
+        return std::min(1.0, std::max(m_reported, done));  // never below what a partition walk reported
     }
     double worstCost() const { return m_worst_cost; }
 
@@ -268,11 +325,11 @@ public:
     {
         m_quadrics = {};
         m_normals = {};
-        m_pool = {};
+        m_pools.clear();
         m_fan_begin = {};
         m_fan_size = LargeVector<uint32_t>();
+        m_fan_pool = LargeVector<uint8_t>();
         m_costed = {};
-        m_later = {};
         m_seen = LargeVector<uint32_t>();
         m_blocked = LargeVector<uint8_t>();
         // m_changed_at becomes the map from old to new vertex indices.
@@ -300,8 +357,140 @@ public:
     }
 
 private:
-    // Fans in one flat pool: vertex v's triangles are m_pool[m_fan_begin[v] .. + m_fan_size[v]). A collapse
-    // appends the merged fan; the pool is compacted when it runs out of room.
+    // A partition holds at least this many vertices; at most kMaxPartitions (fixed, not the thread count, so the
+    // result is the same on any machine).
+    static constexpr size_t kVerticesPerPartition = 4096;
+    static constexpr size_t kMaxPartitions = 8;
+    // Vertices this many edges or fewer from another partition stay as they are while partitions are walked.
+    static constexpr int kFrozenLevels = 3;
+    // Partitions collapse edges costing at most this share of the bound's (squared error: half the distance).
+    static constexpr double kPartitionCostShare = 0.25;
+
+    // The state of one walk through the buckets.
+    struct Walk {
+        uint32_t lo = 0, hi = UINT32_MAX;  ///< its vertices (a partition's), or all
+        bool partitioned = false;          ///< frozen vertices do not collapse; edges at them are deferred
+        int64_t quota = 0;                 ///< a partition's share of the triangles to remove
+        uint32_t time = 0;                 ///< collapses done (for m_changed_at), counted from the walks before
+        uint32_t seen_stamp = 0;           ///< the last m_seen mark
+        size_t current = 0;                ///< the bucket being walked
+        int64_t removed = 0;               ///< triangles removed
+        double worst_cost = 0.0;
+        uint8_t pool = 0;                  ///< where its merged fans go: m_pools[pool]
+        bool cancelled = false;
+        LaterEntries later;
+        std::vector<std::pair<size_t, EdgeEntry>> deferred;  ///< (bucket, entry) at frozen vertices, for the serial walk
+        std::vector<uint32_t> ring, retry;
+    };
+
+    // Partition p's vertices: [lo, hi) of equal index ranges.
+    uint32_t partitionStart(uint32_t p) const
+    {
+        return static_cast<uint32_t>(uint64_t{m_positions.size()} * p / m_partitions);
+    }
+
+    void walkPartitions(int64_t to_remove, const Progress& progress)
+    {
+        m_walks = std::vector<Walk>(m_partitions);
+        for (uint32_t p = 0; p < m_partitions; ++p) {
+            Walk& walk = m_walks[p];
+            walk.lo = partitionStart(p);
+            walk.hi = partitionStart(p + 1);
+            walk.partitioned = true;
+            walk.quota = to_remove * m_owned[p] / static_cast<int64_t>(m_triangles.size());
+            walk.pool = static_cast<uint8_t>(1 + p);
+            m_pools[walk.pool].reserve(size_t(m_fan_begin[walk.hi - 1] - m_fan_begin[walk.lo]) / 2 + 4096);
+        }
+        int64_t quotas = 0;
+        for (const Walk& walk : m_walks) quotas += walk.quota;
+        m_partition_share = double(quotas) / double(std::max<int64_t>(1, to_remove));
+        parallelFor(m_partitions, [&](int64_t first, int64_t last) {
+            for (auto p = static_cast<size_t>(first); p < static_cast<size_t>(last); ++p) walkPartition(m_walks[p], progress);
+        }, 1);
+    }
+
+    // Levels 0 .. kFrozenLevels - 1 from the other partitions: a vertex with a neighbour in another partition is
+    // level 0 (found on all cores, each thread marking its own vertices), a neighbour of a level-k vertex that has
+    // no level yet is level k + 1 (from the list of the level before: the bands are a small part of the mesh).
+    // Also counts each partition's triangles (those whose first vertex is in it) for the quotas.
+    void markFrozen()
+    {
+        m_partition.resize(m_positions.size());
+        parallelFor(m_partitions, [&](int64_t first, int64_t last) {
+            for (auto p = static_cast<uint32_t>(first); p < static_cast<uint32_t>(last); ++p)
+                std::fill(m_partition.begin() + partitionStart(p), m_partition.begin() + partitionStart(p + 1), uint8_t(p));
+        }, 1);
+        m_frozen.assign(m_positions.size(), 0);  // level + 1; 0: not frozen
+        m_owned.assign(m_partitions, 0);
+        std::mutex owned_lock;
+        parallelFor(static_cast<int64_t>(m_positions.size()), [&](int64_t first, int64_t last) {
+            std::vector<int64_t> owned(m_partitions, 0);
+            for (auto v = static_cast<uint32_t>(first); v < static_cast<uint32_t>(last); ++v) {
+                bool border = false;
+                for (const uint32_t* f = fanBegin(v); f != fanEnd(v); ++f) {
+                    const auto& t = m_triangles[*f];
+                    owned[m_partition[v]] += t[0] == v;
+                    for (const uint32_t u : t) border = border || m_partition[u] != m_partition[v];
+                }
+                if (border) m_frozen[v] = 1;
+            }
+            const std::lock_guard<std::mutex> lock(owned_lock);  // sums of integers: any order gives the same
+            for (uint32_t p = 0; p < m_partitions; ++p) m_owned[p] += owned[p];
+        });
+        std::vector<uint32_t> level;
+        for (uint32_t v = 0; v < m_frozen.size(); ++v)
+            if (m_frozen[v] != 0) level.push_back(v);
+        for (int next = 1; next < kFrozenLevels; ++next) {
+            std::vector<uint32_t> ring;
+            for (const uint32_t v : level)
+                for (const uint32_t* f = fanBegin(v); f != fanEnd(v); ++f)
+                    for (const uint32_t u : m_triangles[*f])
+                        if (m_frozen[u] == 0) {
+                            m_frozen[u] = static_cast<uint8_t>(next + 1);
+                            ring.push_back(u);
+                        }
+            level = std::move(ring);
+        }
+    }
+
+    bool frozen(uint32_t v) const { return m_frozen[v] != 0; }
+
+    // One partition's walk, up to its quota: its own edges among the set-up's, and what it re-costs.
+    void walkPartition(Walk& walk, const Progress& progress)
+    {
+        // Partition 0 runs on the calling thread (parallelFor's first range), so it tells the progress sink how far
+        // it is, as a share of its quota, without report(): that throws on cancel, which a worker must not.
+        const bool reporter = &walk == m_walks.data();
+        uint32_t visited = 0;
+        const auto visit = [&](const EdgeEntry& e) {
+            if ((++visited & 0xFFF) == 0) {
+                if (progress.cancelled()) walk.cancelled = true;
+                else if (reporter && progress.on_progress) {
+                    // A share of the partitions' part; a little under, so the serial walk's fractions go on from it.
+                    m_reported = 0.9 * m_partition_share * std::min(1.0, double(walk.removed) / double(std::max<int64_t>(1, walk.quota)));
+                    progress.on_progress(stageName(kStage), m_reported);
+                }
+            }
+            assert(e.a >= walk.lo && e.a < walk.hi && !frozen(e.a) && !frozen(e.b));  // its group's edges only
+            if (m_changed_at[e.a] > e.time || m_changed_at[e.b] > e.time) return;       // stale
+            tryCollapse(walk, e.a, e.b);
+        };
+        // Only collapses well within the bound (half the error): where a target needs more, the serial walk
+        // takes the rest in the whole mesh's order, so partitions do not spend the bound on their own.
+        const size_t last_bucket = bucketOf(kPartitionCostShare * m_max_cost);
+        const auto more = [&] { return !walk.cancelled && walk.removed + 2 <= walk.quota && walk.current <= last_bucket; };
+        const size_t group = static_cast<size_t>(&walk - m_walks.data());  // partition p's edges are group p
+        for (walk.current = 0; walk.current < kBuckets && more(); ++walk.current) {
+            const size_t key = group * kBuckets + walk.current;
+            for (size_t i = m_bucket_begin[key]; i < m_bucket_begin[key + 1] && more(); ++i)
+                visit(EdgeEntry{m_costed[i][0], m_costed[i][1], 0});
+            walk.later.walk(walk.current, visit, more);
+        }
+    }
+
+    // Fans in flat pools: vertex v's triangles are m_pools[m_fan_pool[v]][m_fan_begin[v] .. + m_fan_size[v]).
+    // Pool 0 holds the set-up's fans and the serial walk's merged fans; pool 1 + p partition p's merged fans. A
+    // pool is compacted when it runs out of room.
     void buildFans()
     {
         const size_t vertex_count = m_positions.size();
@@ -315,14 +504,16 @@ private:
             offset += m_fan_size[v];
             m_fan_size[v] = 0;
         }
-        m_pool.reserve(size_t(offset) + size_t(offset) / 2);
-        m_pool.resize(offset);
+        m_pools.resize(1 + kMaxPartitions);
+        FillLaterVector<uint32_t>& pool = m_pools[0];
+        pool.reserve(size_t(offset) + size_t(offset) / 2);
+        pool.resize(offset);
         for (size_t t = 0; t < m_triangles.size(); ++t)
-            for (const uint32_t v : m_triangles[t]) m_pool[m_fan_begin[v] + m_fan_size[v]++] = static_cast<uint32_t>(t);
+            for (const uint32_t v : m_triangles[t]) pool[m_fan_begin[v] + m_fan_size[v]++] = static_cast<uint32_t>(t);
     }
 
-    const uint32_t* fanBegin(uint32_t v) const { return m_pool.data() + m_fan_begin[v]; }
-    const uint32_t* fanEnd(uint32_t v) const { return m_pool.data() + m_fan_begin[v] + m_fan_size[v]; }
+    const uint32_t* fanBegin(uint32_t v) const { return m_pools[m_fan_pool[v]].data() + m_fan_begin[v]; }
+    const uint32_t* fanEnd(uint32_t v) const { return fanBegin(v) + m_fan_size[v]; }
 
     // Quadric and area-weighted normal of a vertex, summed over its fan in triangle order.
     void initialiseVertex(uint32_t v)
@@ -352,7 +543,12 @@ private:
     {
         constexpr int64_t kBlock = 8192;
         constexpr uint16_t kOver = UINT16_MAX;  // over the error bound: never collapsed
-        static_assert(kBuckets < kOver);
+        static_assert((kMaxPartitions + 1) * kBuckets < kOver);
+        const size_t keys = m_groups * kBuckets;  // group-major: a partition's inner edges, then the rest
+        const auto groupOf = [&](uint32_t a, uint32_t b) -> size_t {
+            if (m_groups == 1) return 0;
+            return !frozen(a) && !frozen(b) && m_partition[a] == m_partition[b] ? m_partition[a] : m_partitions;
+        };
         const auto count = static_cast<int64_t>(m_triangles.size());
         const auto blocks = static_cast<size_t>((count + kBlock - 1) / kBlock);
         const auto forEachOwnedEdge = [&](size_t block, auto&& body) {
@@ -372,38 +568,39 @@ private:
         }, 1);
         std::partial_sum(first_edge.begin(), first_edge.end(), first_edge.begin());
         FillLaterVector<uint16_t> bucket(first_edge.back());
-        std::vector<size_t> start(blocks * kBuckets, 0);  // entries of each bucket in each block, then where they go
+        std::vector<size_t> start(blocks * keys, 0);  // entries of each key in each block, then where they go
         parallelFor(int64_t(blocks), [&](int64_t first, int64_t last) {
             for (auto block = size_t(first); block < size_t(last); ++block) {
                 if (progress.cancelled()) return;  // the caller's report throws
                 size_t edge = first_edge[block];
                 forEachOwnedEdge(block, [&](uint32_t a, uint32_t b) {
                     Candidate c{};
-                    const uint16_t key = cost(a, b, c) ? static_cast<uint16_t>(bucketOf(c.order)) : kOver;
+                    const uint16_t key =
+                        cost(a, b, c) ? static_cast<uint16_t>(groupOf(a, b) * kBuckets + bucketOf(c.order)) : kOver;
                     bucket[edge++] = key;
-                    if (key != kOver) ++start[block * kBuckets + key];
+                    if (key != kOver) ++start[block * keys + key];
                 });
             }
         }, 1);
         progress.report(kStage, 0.0);
-        m_bucket_begin.assign(kBuckets + 1, 0);
+        m_bucket_begin.assign(keys + 1, 0);
         size_t total = 0;
-        for (size_t key = 0; key < kBuckets; ++key) {
+        for (size_t key = 0; key < keys; ++key) {
             m_bucket_begin[key] = total;
             for (size_t block = 0; block < blocks; ++block) {
-                const size_t n = start[block * kBuckets + key];
-                start[block * kBuckets + key] = total;
+                const size_t n = start[block * keys + key];
+                start[block * keys + key] = total;
                 total += n;
             }
         }
-        m_bucket_begin[kBuckets] = total;
+        m_bucket_begin[keys] = total;
         m_costed.resize(total);
         parallelFor(int64_t(blocks), [&](int64_t first, int64_t last) {
             for (auto block = size_t(first); block < size_t(last); ++block) {
                 size_t edge = first_edge[block];
                 forEachOwnedEdge(block, [&](uint32_t a, uint32_t b) {
                     const uint16_t key = bucket[edge++];
-                    if (key != kOver) m_costed[start[block * kBuckets + key]++] = {a, b};
+                    if (key != kOver) m_costed[start[block * keys + key]++] = {a, b};
                 });
             }
         }, 1);
@@ -439,18 +636,18 @@ private:
     }
 
     // A fresh stamp for m_seen (marks the vertices of one ring without clearing the array).
-    uint32_t nextSeenStamp()
+    uint32_t nextSeenStamp(Walk& walk)
     {
-        if (++m_seen_stamp == 0) {
-            std::fill(m_seen.begin(), m_seen.end(), 0);
-            m_seen_stamp = 1;
+        if (++walk.seen_stamp == 0) {  // only the walk's own vertices carry its marks
+            std::fill(m_seen.begin() + walk.lo, m_seen.begin() + std::min<size_t>(walk.hi, m_seen.size()), 0);
+            walk.seen_stamp = 1;
         }
-        return m_seen_stamp;
+        return walk.seen_stamp;
     }
 
     // The link condition: the common neighbours of a and b are exactly the two vertices opposite the edge, and
     // the edge between those two is not in both links (a tetrahedron would fold flat).
-    bool linkConditionHolds(uint32_t a, uint32_t b)
+    bool linkConditionHolds(Walk& walk, uint32_t a, uint32_t b)
     {
         std::array<uint32_t, 2> opposite{};
         int shared = 0;
@@ -461,7 +658,7 @@ private:
             opposite[shared++] = t[0] != a && t[0] != b ? t[0] : t[1] != a && t[1] != b ? t[1] : t[2];
         }
         if (shared != 2 || opposite[0] == opposite[1]) return false;
-        const uint32_t stamp = nextSeenStamp();
+        const uint32_t stamp = nextSeenStamp(walk);
         for (const uint32_t* f = fanBegin(a); f != fanEnd(a); ++f)
             for (const uint32_t v : m_triangles[*f]) m_seen[v] = stamp;
         for (const uint32_t* f = fanBegin(b); f != fanEnd(b); ++f)
@@ -510,38 +707,45 @@ private:
         return true;
     }
 
-    void tryCollapse(uint32_t a, uint32_t b)
+    void tryCollapse(Walk& walk, uint32_t a, uint32_t b)
     {
         Candidate c{};
-        const bool ok = m_fan_size[a] + m_fan_size[b] <= kMaxFan + 4 && linkConditionHolds(a, b) && cost(a, b, c) &&
-                        shapesHold(a, b, c.position);
+        const bool ok = m_fan_size[a] + m_fan_size[b] <= kMaxFan + 4 && linkConditionHolds(walk, a, b) &&
+                        cost(a, b, c) && shapesHold(a, b, c.position);
         if (!ok) {
             m_blocked[a] = m_blocked[b] = 1;  // worth another try once something around them changes
             return;
         }
-        collapse(a, b, c);
-        recostAround(a);
+        collapse(walk, a, b, c);
+        recostAround(walk, a);
     }
 
-    // Room for `count` more pool entries; when there is none, the live slices move to a fresh pool, in vertex order.
-    void reservePool(size_t count)
+    // Room for `count` more entries in the walk's pool; when there is none, the fans of the walk's vertices move
+    // to a fresh pool of its own, in vertex order (the serial walk's: every fan, into pool 0, the others freed).
+    void reservePool(Walk& walk, size_t count)
     {
-        if (m_pool.size() + count <= m_pool.capacity()) return;
+        FillLaterVector<uint32_t>& current = m_pools[walk.pool];
+        if (current.size() + count <= current.capacity()) return;
+        const uint32_t lo = walk.lo;
+        const auto hi = static_cast<uint32_t>(std::min<size_t>(walk.hi, m_fan_size.size()));
         size_t live = 0;
-        for (size_t v = 0; v < m_fan_size.size(); ++v) live += m_fan_size[v];
+        for (uint32_t v = lo; v < hi; ++v) live += m_fan_size[v];
         FillLaterVector<uint32_t> pool;
         pool.reserve(live + live / 2 + count);
-        for (size_t v = 0; v < m_fan_size.size(); ++v) {
-            const uint32_t begin = m_fan_begin[v];
+        for (uint32_t v = lo; v < hi; ++v) {
+            const uint32_t* fan = fanBegin(v);
             m_fan_begin[v] = static_cast<uint32_t>(pool.size());
-            pool.insert(pool.end(), m_pool.begin() + begin, m_pool.begin() + begin + m_fan_size[v]);
+            pool.insert(pool.end(), fan, fan + m_fan_size[v]);
+            m_fan_pool[v] = walk.pool;
         }
-        m_pool = std::move(pool);
+        m_pools[walk.pool] = std::move(pool);
+        if (!walk.partitioned)
+            for (size_t k = 1; k < m_pools.size(); ++k) m_pools[k] = {};
     }
 
     void removeFromFan(uint32_t v, uint32_t triangle)
     {
-        uint32_t* fan = m_pool.data() + m_fan_begin[v];
+        uint32_t* fan = m_pools[m_fan_pool[v]].data() + m_fan_begin[v];
         uint32_t* last = fan + m_fan_size[v] - 1;
         uint32_t* it = std::find(fan, last + 1, triangle);
         assert(it != last + 1);
@@ -550,44 +754,44 @@ private:
     }
 
     // b merges into a at the candidate's position: the two triangles on the edge go, b's others turn to a.
-    void collapse(uint32_t a, uint32_t b, const Candidate& c)
+    void collapse(Walk& walk, uint32_t a, uint32_t b, const Candidate& c)
     {
-        reservePool(size_t(m_fan_size[a]) + m_fan_size[b]);
-        const auto start = static_cast<uint32_t>(m_pool.size());
-        for (uint32_t i = 0; i < m_fan_size[a]; ++i) {
-            const uint32_t t = m_pool[m_fan_begin[a] + i];
-            if (!hasVertex(m_triangles[t], b)) m_pool.push_back(t);
-        }
-        for (uint32_t i = 0; i < m_fan_size[b]; ++i) {
-            const uint32_t t = m_pool[m_fan_begin[b] + i];
+        reservePool(walk, size_t(m_fan_size[a]) + m_fan_size[b]);
+        FillLaterVector<uint32_t>& pool = m_pools[walk.pool];
+        const auto start = static_cast<uint32_t>(pool.size());
+        for (const uint32_t* f = fanBegin(a); f != fanEnd(a); ++f)
+            if (!hasVertex(m_triangles[*f], b)) pool.push_back(*f);
+        for (const uint32_t* f = fanBegin(b); f != fanEnd(b); ++f) {
+            const uint32_t t = *f;
             auto& tri = m_triangles[t];
             if (hasVertex(tri, a)) {
                 m_alive[t] = 0;
-                --m_alive_count;
+                walk.removed += 1;
                 for (const uint32_t v : tri)
                     if (v != a && v != b) removeFromFan(v, t);
             } else {
                 for (uint32_t& v : tri)
                     if (v == b) v = a;
-                m_pool.push_back(t);
+                pool.push_back(t);
             }
         }
         m_fan_begin[a] = start;
-        m_fan_size[a] = static_cast<uint32_t>(m_pool.size()) - start;
+        m_fan_pool[a] = walk.pool;
+        m_fan_size[a] = static_cast<uint32_t>(pool.size()) - start;
         m_fan_size[b] = 0;
         m_positions[a] = toFloat(c.position);
         m_quadrics[a].add(m_quadrics[b]);
         for (int k = 0; k < 3; ++k) m_normals[a][k] += m_normals[b][k];
-        m_worst_cost = std::max(m_worst_cost, c.cost);
-        ++m_time;
+        walk.worst_cost = std::max(walk.worst_cost, c.cost);
+        ++walk.time;
         m_changed_at[b] = UINT32_MAX;  // gone: every entry with it is stale
     }
 
     // Ring of v: each neighbour once, in fan order.
-    void collectRing(uint32_t v, std::vector<uint32_t>& ring)
+    void collectRing(Walk& walk, uint32_t v, std::vector<uint32_t>& ring)
     {
         ring.clear();
-        const uint32_t stamp = nextSeenStamp();
+        const uint32_t stamp = nextSeenStamp(walk);
         m_seen[v] = stamp;
         for (const uint32_t* f = fanBegin(v); f != fanEnd(v); ++f)
             for (const uint32_t u : m_triangles[*f])
@@ -597,31 +801,34 @@ private:
                 }
     }
 
-    void pushEdge(uint32_t u, uint32_t v)
+    // A partition walk leaves the edges at frozen vertices to the serial walk.
+    void pushEdge(Walk& walk, uint32_t u, uint32_t v)
     {
         const uint32_t a = std::min(u, v), b = std::max(u, v);
         Candidate c{};
         if (!cost(a, b, c)) return;
-        m_later.push(std::max<size_t>(bucketOf(c.order), m_current), {a, b, m_time});
+        const size_t bucket = bucketOf(c.order);
+        if (walk.partitioned && (frozen(a) || frozen(b))) walk.deferred.push_back({bucket, {a, b, walk.time}});
+        else walk.later.push(std::max(bucket, walk.current), {a, b, walk.time});
     }
 
     // The merged vertex's edges get new costs; so do those of neighbours whose collapse was refused before (the
     // collapse may have changed what refused it). Each re-costed vertex's older entries turn stale.
-    void recostAround(uint32_t a)
+    void recostAround(Walk& walk, uint32_t a)
     {
-        m_changed_at[a] = m_time;
+        m_changed_at[a] = walk.time;
         m_blocked[a] = 0;
-        collectRing(a, m_ring);
-        for (const uint32_t v : m_ring) pushEdge(a, v);
-        m_retry.clear();
-        for (const uint32_t v : m_ring)
-            if (m_blocked[v]) m_retry.push_back(v);
-        for (const uint32_t v : m_retry) {
+        collectRing(walk, a, walk.ring);
+        for (const uint32_t v : walk.ring) pushEdge(walk, a, v);
+        walk.retry.clear();
+        for (const uint32_t v : walk.ring)
+            if (m_blocked[v]) walk.retry.push_back(v);
+        for (const uint32_t v : walk.retry) {
             m_blocked[v] = 0;
-            m_changed_at[v] = m_time;
-            collectRing(v, m_ring);
-            for (const uint32_t u : m_ring)
-                if (m_changed_at[u] != m_time) pushEdge(v, u);  // else a or an earlier retry pushed the edge
+            m_changed_at[v] = walk.time;
+            collectRing(walk, v, walk.ring);
+            for (const uint32_t u : walk.ring)
+                if (m_changed_at[u] != walk.time) pushEdge(walk, v, u);  // else a or an earlier retry pushed the edge
         }
     }
 
@@ -637,18 +844,23 @@ private:
     double m_worst_cost = 0.0;
     FillLaterVector<uint32_t> m_fan_begin;
     LargeVector<uint32_t> m_fan_size;
-    FillLaterVector<uint32_t> m_pool;
+    std::vector<FillLaterVector<uint32_t>> m_pools;  ///< see buildFans()
     FillLaterVector<std::array<uint32_t, 2>> m_costed;  ///< the set-up's edges by bucket (costed at time 0)
-    std::vector<size_t> m_bucket_begin;  ///< bucket k's set-up entries: m_costed[m_bucket_begin[k] .. [k + 1])
-    LaterEntries m_later;                ///< re-costed
-    size_t m_current = 0;                ///< the bucket being walked
-    LargeVector<uint32_t> m_changed_at;  ///< collapse count when the vertex's edges were last costed; max once gone
+    std::vector<size_t> m_bucket_begin;  ///< group g's bucket k: m_costed[m_bucket_begin[g·kBuckets + k] .. + 1])
+    LargeVector<uint32_t> m_changed_at;  ///< walk time when the vertex's edges were last costed; max once gone
     LargeVector<uint8_t> m_blocked;      ///< a collapse of one of its edges was refused since it was last costed
-    LargeVector<uint32_t> m_seen;        ///< ring marks (m_seen_stamp)
-    uint32_t m_seen_stamp = 0;
-    std::vector<uint32_t> m_ring, m_retry;
-    uint32_t m_time = 0;
+    LargeVector<uint32_t> m_seen;        ///< ring marks (Walk::seen_stamp)
+    LargeVector<uint8_t> m_fan_pool;     ///< which pool holds the vertex's fan
+    LargeVector<uint8_t> m_frozen;       ///< while partitions are walked: 1 + level near another partition, or 0
+    std::vector<Walk> m_walks;           ///< the partitions' walks
+    uint32_t m_partitions = 1;           ///< fixed by the vertex count
+    size_t m_groups = 1;                 ///< of set-up edges: one per partition and one for the rest (or one in all)
+    LargeVector<uint8_t> m_partition;    ///< during the set-up: each vertex's partition
+    std::vector<int64_t> m_owned;        ///< per partition: the triangles whose first vertex is in it
     int64_t m_start = 0;
+    int m_partitions_walked = 1;
+    double m_reported = 0.0;         ///< the last fraction partition 0's walk reported
+    double m_partition_share = 0.0;  ///< the partitions' quotas as a share of the triangles to remove
 };
 
 // Drops vertices no triangle uses, keeping the order of the rest.
@@ -751,6 +963,7 @@ TriangleMesh decimateMesh(const TriangleMesh& mesh, const DecimationOptions& opt
             QuadricCollapser collapser(mesh, options.max_error, progress);
             collapser.run(options.target_triangles, progress);
             report.output_triangles = collapser.aliveCount();
+            report.partitions = collapser.partitionsWalked();
             report.error_estimate = std::sqrt(collapser.worstCost());
             out = collapser.takeResult();
         }

@@ -39,6 +39,8 @@ struct DecimationReport {
     /// Bound on how far the result's vertices lie from the original triangles' planes, in the mesh's units
     /// (the simplifier's own estimate; tests measure the true distance independently).
     double error_estimate = 0.0;
+    /// Quadric: how many partitions of the mesh were collapsed in parallel before the serial walk (1: none).
+    int partitions = 1;
     /// Empty when the target was reached; else why not, e.g. "the 0.05 mm error bound stops at 212000 triangles".
     std::string reason;
     /// checkMesh() of the returned mesh when decimation changed it (its mesh_fingerprint says which mesh), so a
@@ -49,9 +51,11 @@ struct DecimationReport {
 /// Collapses edges until the mesh has at most options.target_triangles triangles or no further collapse keeps
 /// the error within options.max_error. The result stays a closed, oriented 2-manifold with the input's shell
 /// count and genus; no triangle turns against its normal before the collapse; no triangle degenerates.
-/// Quadric: the set-up (quadrics, every edge's cost) runs on all cores, the collapses on one in a fixed order
-/// (cost buckets, then mesh order), so the result is the same for any thread count and on every run; it stops as
-/// soon as the target is reached. A mesh already at or below the target is returned unchanged.
+/// Quadric: the set-up (quadrics, every edge's cost) runs on all cores; the collapses go in a fixed order (cost
+/// buckets, then mesh order), first in a fixed number of partitions of a large mesh's vertices on all cores (each
+/// away from the others and up to its share), then on one core over the whole mesh until the target is reached.
+/// The result is the same for any thread count and on every run. A mesh already at or below the target is
+/// returned unchanged.
 /// Preconditions: mesh passes checkMesh().printable(); target_triangles >= 4; max_error > 0.
 /// On failure (the meshoptimizer result failing the safety checks) the input is returned unchanged and the
 /// report says why. Throws CancelledError if progress is cancelled (reports as stage "decimate").

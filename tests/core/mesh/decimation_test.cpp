@@ -177,6 +177,34 @@ TEST(Decimation, SameResultForOneAndTwoThreads)
     EXPECT_EQ(one_report.error_estimate, two_report.error_estimate);
 }
 
+// A mesh of some 100 k vertices is walked in partitions on all cores first: the same result on one thread and on
+// two, as printable and as close as the serial walk's.
+TEST(Decimation, PartitionsWalkedInParallelGiveTheSameResultOnAnyThreadCount)
+{
+    const fp::TriangleMesh mesh = surfaceOf(fp::test::blobbyMask(96, 5));
+    ASSERT_GT(mesh.vertices.size(), 8u * 4096u);
+    const fp::DecimationOptions options{static_cast<int64_t>(mesh.triangles.size() / 2), kBoundMm,
+                                        fp::DecimationMethod::Quadric};
+    fp::DecimationReport one_report, two_report;
+    fp::setThreadLimit(1);
+    const fp::TriangleMesh one = fp::decimateMesh(mesh, options, one_report);
+    fp::setThreadLimit(2);
+    const fp::TriangleMesh two = fp::decimateMesh(mesh, options, two_report);
+    fp::setThreadLimit(0);
+    EXPECT_EQ(one_report.partitions, 8);
+    EXPECT_TRUE(one_report.target_reached) << one_report.reason;
+    EXPECT_EQ(one.vertices, two.vertices);
+    EXPECT_EQ(one.triangles, two.triangles);
+    EXPECT_EQ(one_report.error_estimate, two_report.error_estimate);
+    const fp::MeshCheck before = fp::checkMesh(mesh);
+    const fp::MeshCheck after = fp::checkMesh(one);
+    EXPECT_TRUE(after.printable()) << after.problems();
+    EXPECT_EQ(after.shell_count, before.shell_count);
+    EXPECT_EQ(after.euler_characteristic, before.euler_characteristic);
+    EXPECT_EQ(flippedTriangles(mesh, one), 0);
+    EXPECT_LE(fp::test::hausdorffDistance(mesh, one), kBoundMm);
+}
+
 // Cancelled while collapsing (after the set-up's reports): the next report throws, and every report was the
 // decimation stage's.
 TEST(Decimation, CancelledWhileCollapsingStopsAtTheNextReport)
