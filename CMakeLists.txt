@@ -16,6 +16,7 @@ option(FETALPRINT_BUILD_TESTS "Build the tests" ON)
 option(FETALPRINT_BUILD_BENCHMARKS "Build the Google Benchmark benchmarks" ON)
 option(FETALPRINT_BUILD_APP "Build the Qt desktop application" ON)
 option(FETALPRINT_BUILD_GL "Build the OpenGL compute-shader extractor (needs OSMesa)" ON)
+option(FETALPRINT_DICOM_MODULE "Open GDCM from a module on the first DICOM file instead of linking it" ON)
 
 add_library(fetalprint_warnings INTERFACE)
 target_compile_options(fetalprint_warnings INTERFACE -Wall -Wextra -Wshadow $<$<BOOL:${FETALPRINT_WERROR}>:-Werror>)

@@ -18,7 +18,7 @@ if ! command -v clang++ >/dev/null; then
 fi
 CC=clang CXX=clang++ cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFETALPRINT_FUZZ=ON \
   -DFETALPRINT_BUILD_TESTS=OFF -DFETALPRINT_BUILD_BENCHMARKS=OFF -DFETALPRINT_BUILD_APP=OFF \
-  -DFETALPRINT_BUILD_GL=OFF >/dev/null
+  -DFETALPRINT_BUILD_GL=OFF -DFETALPRINT_DICOM_MODULE=OFF >/dev/null
 cmake --build "$build_dir" -j"${JOBS:-2}" --target fetalprint_fuzz
 
 # The targets write each input to files under here (tmpfs when there is one); a crashed target leaves its files.

@@ -166,9 +166,15 @@ if(TARGET fetalprint_app_lib)
     set_tests_properties(app.${test_class} PROPERTIES LABELS app TIMEOUT 600)
   endforeach()
   # cmake --install into a temporary root and the CPack .deb, each started as `fetalprint --version`.
+  include(GNUInstallDirs)
+  set(install_dicom_module "")
+  if(FETALPRINT_DICOM_MODULE)
+    set(install_dicom_module ${CMAKE_INSTALL_LIBDIR}/fetalprint/libfetalprint_dicom.so)
+  endif()
   add_test(NAME e2e.Install
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test
-            -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/install_test.cmake)
+            -DVERSION=${PROJECT_VERSION} -DDICOM_MODULE=${install_dicom_module} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/install_test.cmake)
   set_tests_properties(e2e.Install PROPERTIES LABELS e2e TIMEOUT 600)
   # Exercise the compute-shader extractor in the app even though Xvfb's renderer is llvmpipe.
   set_tests_properties(app.ExportControllerTest PROPERTIES ENVIRONMENT FETALPRINT_EXTRACTOR=gpu)

@@ -96,6 +96,26 @@ TEST(CliEndToEnd, StartsWithoutLoadingOsMesaOrLlvm)
     EXPECT_EQ(r.output.find("libLLVM"), std::string::npos) << r.output;
 }
 
+// Likewise GDCM, whose DICOM dictionary and libraries cost every process ~25 ms and ~13 MB at start: the core opens
+// its DICOM module (libfetalprint_dicom.so) on the first DICOM file, so the command line does not link it...
+TEST(CliEndToEnd, StartsWithoutLoadingTheDicomToolkit)
+{
+    const RunResult r = runCommand("LD_TRACE_LOADED_OBJECTS=1 " + quoted(FETALPRINT_CLI_PATH));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    ASSERT_NE(r.output.find("libc.so"), std::string::npos) << "the dynamic loader listed nothing:\n" << r.output;
+    EXPECT_EQ(r.output.find("libgdcm"), std::string::npos) << r.output;
+}
+
+// ...and still reads DICOM through the module.
+TEST(CliEndToEnd, ReadsDicomThroughItsModule)
+{
+    const RunResult r = run("info " + quoted(std::filesystem::path(FETALPRINT_SOURCE_DIR) / "fuzz/corpus/dicom/enhanced-mr"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("reader: enhanced multi-frame (Enhanced MR Image Storage): 2 frames"), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("dimensions: 4 x 3 x 2 voxels"), std::string::npos) << r.output;
+}
+
 #ifdef FETALPRINT_CLI_HAS_GL
 // ...and --backend gpu still finds it (OSMesa on a machine without a GPU, EGL on one with).
 TEST(CliEndToEnd, GpuBackendOpensItsContextOnDemand)

@@ -1,7 +1,9 @@
 # Installs the build into a temporary root (DESTDIR), checks the desktop entry, icon and AppStream metadata are
 # where desktops look for them, and starts the installed `fetalprint --version`; then builds the .deb with CPack,
 # unpacks it (dpkg -x) and starts the packaged program the same way.
-#   cmake -DBUILD_DIR=... -DWORK_DIR=... -DVERSION=... -P install_test.cmake
+# With DICOM_MODULE (its path under the prefix), also that the DICOM module is installed and the installed
+# command line reads a DICOM file (SOURCE_DIR's fuzz seed) through it.
+#   cmake -DBUILD_DIR=... -DWORK_DIR=... -DVERSION=... [-DDICOM_MODULE=... -DSOURCE_DIR=...] -P install_test.cmake
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(root "${WORK_DIR}/root")
 
@@ -21,6 +23,16 @@ function(expect_installed prefix)
       message(FATAL_ERROR "not installed: ${prefix}/${path}")
     endif()
   endforeach()
+  if(DICOM_MODULE)
+    if(NOT EXISTS "${prefix}/${DICOM_MODULE}")
+      message(FATAL_ERROR "not installed: ${prefix}/${DICOM_MODULE}")
+    endif()
+    execute_process(COMMAND "${prefix}/bin/fetalprint-cli" info "${SOURCE_DIR}/fuzz/corpus/dicom/enhanced-mr"
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0 OR NOT out MATCHES "dimensions: 4 x 3 x 2 voxels")
+      message(FATAL_ERROR "${prefix}/bin/fetalprint-cli info on a DICOM file: exit ${rc}, printed '${out}' '${err}'")
+    endif()
+  endif()
 endfunction()
 
 set(ENV{DESTDIR} "${root}")

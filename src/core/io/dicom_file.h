@@ -66,7 +66,12 @@ std::vector<uint8_t> readDicomBytes(const std::filesystem::path& path, uint64_t 
 DicomFile parseDicomFile(std::span<const uint8_t> bytes, const std::string& name);
 
 /// The field name of the file's pixel data element, e.g. "FloatPixelData (7FE0,0008)".
-std::string pixelDataField(const DicomFile& file);
+inline std::string pixelDataField(const DicomFile& file)
+{
+    if (file.pixel_element == 0x0008) return "FloatPixelData (7FE0,0008)";
+    if (file.pixel_element == 0x0009) return "DoubleFloatPixelData (7FE0,0009)";
+    return "PixelData (7FE0,0010)";
+}
 
 /// The decoded stored samples of every frame (frame after frame, rows of columns), and their type.
 struct DicomPixels {
