@@ -217,6 +217,36 @@ double quality(const Vec3& p0, const Vec3& p1, const Vec3& p2, double& area2)
 
 bool hasVertex(const std::array<uint32_t, 3>& t, uint32_t v) { return t[0] == v || t[1] == v || t[2] == v; }
 
+// Compaction on all cores in fixed blocks: blockStarts() counts the kept items of each block and returns where each
+// block's go (the total last); forEachBlock() visits each block's items in order with its running output index.
+constexpr size_t kCompactBlock = size_t{1} << 16;
+
+template <typename Keep>
+std::vector<uint32_t> blockStarts(size_t count, Keep&& keep)
+{
+    std::vector<uint32_t> starts((count + kCompactBlock - 1) / kCompactBlock + 1, 0);
+    parallelFor(static_cast<int64_t>(starts.size() - 1), [&](int64_t first, int64_t last) {
+        for (auto b = static_cast<size_t>(first); b < static_cast<size_t>(last); ++b) {
+            uint32_t kept = 0;
+            for (size_t i = b * kCompactBlock; i < std::min(count, (b + 1) * kCompactBlock); ++i) kept += keep(i) ? 1 : 0;
+            starts[b + 1] = kept;
+        }
+    }, 1);
+    std::partial_sum(starts.begin(), starts.end(), starts.begin());
+    return starts;
+}
+
+template <typename Visit>
+void forEachBlock(const std::vector<uint32_t>& starts, size_t count, Visit&& visit)
+{
+    parallelFor(static_cast<int64_t>(starts.size() - 1), [&](int64_t first, int64_t last) {
+        for (auto b = static_cast<size_t>(first); b < static_cast<size_t>(last); ++b) {
+            uint32_t next = starts[b];
+            for (size_t i = b * kCompactBlock; i < std::min(count, (b + 1) * kCompactBlock); ++i) visit(i, next);
+        }
+    }, 1);
+}
+
 // The quadric edge collapse on a welded closed manifold (Garland & Heckbert 1997), in one order of cost buckets.
 // Set-up on all cores: vertex → triangle fans (flat, one slice per vertex), quadrics, and the cost of every edge,
 // counting-sorted into its bucket. Then walks go through the buckets from the cheapest: each entry that is not
@@ -327,32 +357,31 @@ public:
         m_normals = {};
         m_pools.clear();
         m_fan_begin = {};
-        m_fan_size = LargeVector<uint32_t>();
         m_fan_pool = LargeVector<uint8_t>();
         m_costed = {};
         m_seen = LargeVector<uint32_t>();
         m_blocked = LargeVector<uint8_t>();
-        // m_changed_at becomes the map from old to new vertex indices.
+        // A vertex is kept when its fan still holds a triangle; m_changed_at becomes the map from old to new
+        // indices. Counted per fixed block, offsets in block order, filled on all cores: the same for any threads.
         LargeVector<uint32_t>& remap = m_changed_at;
-        std::fill(remap.begin(), remap.end(), UINT32_MAX);
-        for (size_t t = 0; t < m_triangles.size(); ++t)
-            if (m_alive[t])
-                for (const uint32_t v : m_triangles[t]) remap[v] = 0;
-        uint32_t used = 0;
-        for (uint32_t& r : remap)
-            if (r != UINT32_MAX) r = used++;
+        const auto vertex_blocks = blockStarts(m_fan_size.size(), [&](size_t v) { return m_fan_size[v] > 0; });
         TriangleMesh out;
-        out.vertices.resize(used);
-        for (size_t v = 0; v < remap.size(); ++v)
-            if (remap[v] != UINT32_MAX) out.vertices[remap[v]] = m_positions[v];
+        out.vertices.resize(vertex_blocks.back());
+        forEachBlock(vertex_blocks, m_fan_size.size(), [&](size_t v, uint32_t& next) {
+            if (m_fan_size[v] == 0) return;
+            remap[v] = next;
+            out.vertices[next++] = m_positions[v];
+        });
         m_positions = {};
+        m_fan_size = LargeVector<uint32_t>();
+        const auto triangle_blocks = blockStarts(m_alive.size(), [&](size_t t) { return m_alive[t] != 0; });
+        assert(triangle_blocks.back() == static_cast<uint64_t>(m_alive_count));
         out.triangles.resize(static_cast<size_t>(m_alive_count));
-        size_t next = 0;
-        for (size_t t = 0; t < m_triangles.size(); ++t)
-            if (m_alive[t]) {
-                const auto& tri = m_triangles[t];
-                out.triangles[next++] = {remap[tri[0]], remap[tri[1]], remap[tri[2]]};
-            }
+        forEachBlock(triangle_blocks, m_alive.size(), [&](size_t t, uint32_t& next) {
+            if (!m_alive[t]) return;
+            const auto& tri = m_triangles[t];
+            out.triangles[next++] = {remap[tri[0]], remap[tri[1]], remap[tri[2]]};
+        });
         return out;
     }
 

@@ -160,21 +160,33 @@ TEST(Decimation, IsDeterministic)
     EXPECT_EQ(first.triangles, second.triangles);
 }
 
-TEST(Decimation, SameResultForOneAndTwoThreads)
+// Decimates mesh to 1 / divisor of its triangles on one thread and on two, and expects the same bytes.
+struct OnOneAndTwoThreads {
+    fp::TriangleMesh one;
+    fp::DecimationReport one_report;
+};
+
+OnOneAndTwoThreads expectSameOnOneAndTwoThreads(const fp::TriangleMesh& mesh, int64_t divisor)
 {
-    const fp::TriangleMesh& mesh = samples()[3].mesh;
-    const fp::DecimationOptions options{static_cast<int64_t>(mesh.triangles.size() / 5), kBoundMm,
+    const fp::DecimationOptions options{static_cast<int64_t>(mesh.triangles.size()) / divisor, kBoundMm,
                                         fp::DecimationMethod::Quadric};
-    fp::DecimationReport one_report, two_report;
+    OnOneAndTwoThreads result;
+    fp::DecimationReport two_report;
     fp::setThreadLimit(1);
-    const fp::TriangleMesh one = fp::decimateMesh(mesh, options, one_report);
+    result.one = fp::decimateMesh(mesh, options, result.one_report);
     fp::setThreadLimit(2);
     const fp::TriangleMesh two = fp::decimateMesh(mesh, options, two_report);
     fp::setThreadLimit(0);
-    EXPECT_LT(one.triangles.size(), mesh.triangles.size());
-    EXPECT_EQ(one.vertices, two.vertices);
-    EXPECT_EQ(one.triangles, two.triangles);
-    EXPECT_EQ(one_report.error_estimate, two_report.error_estimate);
+    EXPECT_LT(result.one.triangles.size(), mesh.triangles.size());
+    EXPECT_EQ(result.one.vertices, two.vertices);
+    EXPECT_EQ(result.one.triangles, two.triangles);
+    EXPECT_EQ(result.one_report.error_estimate, two_report.error_estimate);
+    return result;
+}
+
+TEST(Decimation, SameResultForOneAndTwoThreads)
+{
+    expectSameOnOneAndTwoThreads(samples()[3].mesh, 5);
 }
 
 // A mesh of some 100 k vertices is walked in partitions on all cores first: the same result on one thread and on
@@ -183,19 +195,9 @@ TEST(Decimation, PartitionsWalkedInParallelGiveTheSameResultOnAnyThreadCount)
 {
     const fp::TriangleMesh mesh = surfaceOf(fp::test::blobbyMask(96, 5));
     ASSERT_GT(mesh.vertices.size(), 8u * 4096u);
-    const fp::DecimationOptions options{static_cast<int64_t>(mesh.triangles.size() / 2), kBoundMm,
-                                        fp::DecimationMethod::Quadric};
-    fp::DecimationReport one_report, two_report;
-    fp::setThreadLimit(1);
-    const fp::TriangleMesh one = fp::decimateMesh(mesh, options, one_report);
-    fp::setThreadLimit(2);
-    const fp::TriangleMesh two = fp::decimateMesh(mesh, options, two_report);
-    fp::setThreadLimit(0);
+    const auto [one, one_report] = expectSameOnOneAndTwoThreads(mesh, 2);
     EXPECT_EQ(one_report.partitions, 8);
     EXPECT_TRUE(one_report.target_reached) << one_report.reason;
-    EXPECT_EQ(one.vertices, two.vertices);
-    EXPECT_EQ(one.triangles, two.triangles);
-    EXPECT_EQ(one_report.error_estimate, two_report.error_estimate);
     const fp::MeshCheck before = fp::checkMesh(mesh);
     const fp::MeshCheck after = fp::checkMesh(one);
     EXPECT_TRUE(after.printable()) << after.problems();
