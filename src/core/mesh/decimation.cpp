@@ -282,9 +282,10 @@ public:
         buildFans();
         progress.report(kStage, 0.0);
         parallelFor(vertex_count, [&](int64_t first, int64_t last) {
+            PlaneCache planes;
             for (int64_t v = first; v < last; ++v) {
                 if ((v & 0xFFFF) == 0 && progress.cancelled()) return;  // the report below throws
-                initialiseVertex(static_cast<uint32_t>(v));
+                initialiseVertex(static_cast<uint32_t>(v), planes);
             }
         }, 1024);
         progress.report(kStage, 0.0);
@@ -544,21 +545,48 @@ private:
     const uint32_t* fanBegin(uint32_t v) const { return m_pools[m_fan_pool[v]].data() + m_fan_begin[v]; }
     const uint32_t* fanEnd(uint32_t v) const { return fanBegin(v) + m_fan_size[v]; }
 
+    // A triangle's plane as the set-up uses it: the area-weighted normal, the unit normal and the offset.
+    struct Plane {
+        uint32_t triangle = UINT32_MAX;
+        bool degenerate = false;
+        Vec3 weighted, unit;
+        double offset = 0.0;
+    };
+    // The planes of the triangles last seen, by triangle index: each triangle is in three fans, mostly of vertices
+    // numbered close together, so two of its three planes come from here (the same values, computed once).
+    struct PlaneCache {
+        std::vector<Plane> slots = std::vector<Plane>(4096);
+    };
+
+    const Plane& planeOf(uint32_t f, PlaneCache& cache) const
+    {
+        Plane& plane = cache.slots[f % cache.slots.size()];
+        if (plane.triangle == f) return plane;
+        plane.triangle = f;
+        const auto& t = m_triangles[f];
+        const Vec3 p0 = position(t[0]);
+        Vec3 n = cross(sub(position(t[1]), p0), sub(position(t[2]), p0));
+        const double length = std::sqrt(dot(n, n));
+        plane.degenerate = !(length > 0.0);
+        if (plane.degenerate) return plane;
+        plane.weighted = n;  // area-weighted: not yet unit
+        const double inverse = 1.0 / length;
+        for (double& c : n) c *= inverse;
+        plane.unit = n;
+        plane.offset = -dot(n, p0);
+        return plane;
+    }
+
     // Quadric and area-weighted normal of a vertex, summed over its fan in triangle order.
-    void initialiseVertex(uint32_t v)
+    void initialiseVertex(uint32_t v, PlaneCache& planes)
     {
         Quadric sum{};
         Vec3 normal{0, 0, 0};
         for (const uint32_t* f = fanBegin(v); f != fanEnd(v); ++f) {
-            const auto& t = m_triangles[*f];
-            const Vec3 p0 = position(t[0]);
-            Vec3 n = cross(sub(position(t[1]), p0), sub(position(t[2]), p0));
-            const double length = std::sqrt(dot(n, n));
-            if (!(length > 0.0)) continue;
-            for (int k = 0; k < 3; ++k) normal[k] += n[k];  // area-weighted: n is not yet unit
-            const double inverse = 1.0 / length;
-            for (double& c : n) c *= inverse;
-            sum.addPlane(n, -dot(n, p0));
+            const Plane& plane = planeOf(*f, planes);
+            if (plane.degenerate) continue;
+            for (int k = 0; k < 3; ++k) normal[k] += plane.weighted[k];
+            sum.addPlane(plane.unit, plane.offset);
         }
         m_quadrics[v] = sum;
         m_normals[v] = toFloat(normal);
