@@ -13,6 +13,7 @@ add_library(fetalprint_core STATIC
   mesh/smoothing.cpp
   mesh/vertex_rings.cpp
   mesh/decimation.cpp
+  mesh/quadric_collapse.cpp
   mesh/polygon_triangulation.cpp
   mesh/plane_cut.cpp
   mesh/print_frame.cpp

@@ -1,0 +1,928 @@
+#include "core/mesh/quadric_collapse.h"
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <mutex>
+#include <numeric>
+#include <utility>
+#include <vector>
+
+#include "core/huge_page_allocator.h"
+#include "core/parallel_for.h"
+
+namespace fp {
+namespace {
+
+using Vec3 = std::array<double, 3>;
+
+Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 cross(const Vec3& a, const Vec3& b)
+{
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 lerp(const Vec3& a, const Vec3& b, double t)
+{
+    return {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
+}
+
+constexpr Stage kStage = Stage::Decimate;
+// A new triangle may turn by at most this (cosine of ~78°) against itself before the collapse.
+constexpr double kMinNormalCosine = 0.2;
+// A new triangle below this quality (4√3·area / Σ edge², 1 for equilateral) is refused unless it improved.
+constexpr double kMinQuality = 0.1;
+// A collapse is refused when the merged vertex would have more triangles than this (keeps every fan short).
+constexpr uint32_t kMaxFan = 40;
+
+// Sum of squared distances to a set of planes n·x + d = 0 (|n| = 1): the upper triangle of the 4×4 matrix.
+struct Quadric {
+    std::array<double, 10> q;  // xx xy xz xd yy yz yd zz zd dd; Quadric{} is zero
+
+    void addPlane(const Vec3& n, double d)
+    {
+        const double p[4] = {n[0], n[1], n[2], d};
+        size_t k = 0;
+        for (int i = 0; i < 4; ++i)
+            for (int j = i; j < 4; ++j) q[k++] += p[i] * p[j];
+    }
+    void add(const Quadric& other)
+    {
+        for (size_t k = 0; k < q.size(); ++k) q[k] += other.q[k];
+    }
+    double evaluate(const Vec3& v) const
+    {
+        const double x = v[0], y = v[1], z = v[2];
+        return q[0] * x * x + 2 * q[1] * x * y + 2 * q[2] * x * z + 2 * q[3] * x + q[4] * y * y + 2 * q[5] * y * z +
+               2 * q[6] * y + q[7] * z * z + 2 * q[8] * z + q[9];
+    }
+    // The minimiser when the 3×3 part is well conditioned (Cramer's rule); false otherwise.
+    bool minimiser(Vec3& v) const
+    {
+        const double a = q[0], b = q[1], c = q[2], e = q[4], f = q[5], i = q[7];
+        const double det = a * (e * i - f * f) - b * (b * i - f * c) + c * (b * f - e * c);
+        const double trace = a + e + i;
+        if (!(std::abs(det) > 1e-10 * trace * trace * trace)) return false;
+        const double r0 = -q[3], r1 = -q[6], r2 = -q[8];
+        const double inverse = 1.0 / det;
+        v[0] = (r0 * (e * i - f * f) - b * (r1 * i - f * r2) + c * (r1 * f - e * r2)) * inverse;
+        v[1] = (a * (r1 * i - f * r2) - r0 * (b * i - f * c) + c * (b * r2 - r1 * c)) * inverse;
+        v[2] = (a * (e * r2 - r1 * f) - b * (b * r2 - r1 * c) + r0 * (b * f - e * c)) * inverse;
+        return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+    }
+};
+
+using Point = std::array<float, 3>;
+Vec3 toDouble(const Point& p) { return {p[0], p[1], p[2]}; }
+Point toFloat(const Vec3& p) { return {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])}; }
+
+// Storage that the set-up fills on all cores: elements are default-initialised (left as they are for plain
+// data), so each page is first touched by the thread that writes it, once.
+template <typename T>
+struct FillLaterAllocator : HugePageAllocator<T> {
+    template <typename U>
+    struct rebind {
+        using other = FillLaterAllocator<U>;
+    };
+    FillLaterAllocator() = default;
+    template <typename U>
+    FillLaterAllocator(const FillLaterAllocator<U>&) noexcept  // NOLINT: allocators convert implicitly
+    {
+    }
+    template <typename U>
+    void construct(U* p) noexcept
+    {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <typename U, typename... Args>
+    void construct(U* p, Args&&... args)
+    {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+};
+template <typename T>
+using FillLaterVector = std::vector<T, FillLaterAllocator<T>>;
+
+// An edge waiting in a cost bucket: stale once either end changed after it was costed.
+struct EdgeEntry {
+    uint32_t a, b;  // a < b; b collapses into a
+    uint32_t time;  // collapses done when it was costed
+};
+
+// Collapses go in order of cost buckets, each a factor 2 wide (a float's exponent), and within a bucket in the
+// order the edges arrived (mesh order first): the greedy order within a factor 2, and a pass through a bucket
+// walks the mesh in memory order instead of jumping across it. On the 300³ phantom to 1 M triangles, buckets
+// 2^(1/4) wide gave an error estimate of 0.0029 instead of 0.0037 mm and a slower collapse loop.
+constexpr int kBucketShift = 23;
+constexpr size_t kBuckets = size_t{1} << (31 - kBucketShift);
+// Among edges of about equal error the shorter goes first: this multiple of its squared length is added to the
+// order (never to the error), which keeps collapses from making slivers that refuse the next ones.
+constexpr double kLengthWeight = 1e-4;
+
+uint32_t bucketOf(double order)
+{
+    const float key = static_cast<float>(order);
+    uint32_t bits = 0;
+    std::memcpy(&bits, &key, sizeof bits);
+    return bits >> kBucketShift;  // order >= 0: the sign bit is clear
+}
+
+// The entries re-costed during the run, by bucket, in the order pushed. Each bucket is a list of fixed-size
+// chunks, and a walked bucket's chunks are reused by the buckets after it (a re-cost goes to the bucket being
+// walked or a later one): the run holds only the entries still waiting, and growing a bucket never copies it
+// into fresh memory (per-bucket vectors did, ~40 MB of first-touch page faults on the 300³ phantom).
+class LaterEntries {
+public:
+    void push(size_t bucket, const EdgeEntry& entry)
+    {
+        Bucket& b = m_buckets[bucket];
+        if (b.size == b.chunks.size() * kChunk) b.chunks.push_back(freshChunk());
+        b.chunks[b.size / kChunk]->entries[b.size % kChunk] = entry;
+        ++b.size;
+    }
+
+    /// Visits the bucket's entries in order, also those that visit() pushes to it, while more() holds; then
+    /// empties the bucket.
+    template <typename Visit, typename More>
+    void walk(size_t bucket, Visit&& visit, More&& more)
+    {
+        Bucket& b = m_buckets[bucket];
+        for (size_t i = 0; i < b.size && more(); ++i) visit(EdgeEntry(b.chunks[i / kChunk]->entries[i % kChunk]));
+        for (Chunk* chunk : b.chunks) m_free.push_back(chunk);
+        b = Bucket{};
+    }
+
+    /// Calls each(bucket, entry) for every entry still waiting, bucket by bucket, in push order; then empties all.
+    template <typename Each>
+    void drain(Each&& each)
+    {
+        for (size_t k = 0; k < m_buckets.size(); ++k) {
+            Bucket& b = m_buckets[k];
+            for (size_t i = 0; i < b.size; ++i) each(k, b.chunks[i / kChunk]->entries[i % kChunk]);
+            for (Chunk* chunk : b.chunks) m_free.push_back(chunk);
+            b = Bucket{};
+        }
+    }
+
+private:
+    static constexpr size_t kChunk = 4096;
+    struct Chunk {
+        std::array<EdgeEntry, kChunk> entries;
+    };
+    struct Bucket {
+        std::vector<Chunk*> chunks;
+        size_t size = 0;
+    };
+
+    Chunk* freshChunk()
+    {
+        if (m_free.empty()) {
+            m_all.push_back(std::make_unique<Chunk>());
+            return m_all.back().get();
+        }
+        Chunk* chunk = m_free.back();
+        m_free.pop_back();
+        return chunk;
+    }
+
+    std::vector<Bucket> m_buckets = std::vector<Bucket>(kBuckets);
+    std::vector<std::unique_ptr<Chunk>> m_all;
+    std::vector<Chunk*> m_free;
+};
+
+struct Candidate {
+    double cost;
+    Vec3 position;
+    double order;  ///< cost + kLengthWeight · length²
+};
+
+double quality(const Vec3& p0, const Vec3& p1, const Vec3& p2, double& area2)
+{
+    const Vec3 n = cross(sub(p1, p0), sub(p2, p0));
+    area2 = std::sqrt(dot(n, n));
+    const double edges = dot(sub(p1, p0), sub(p1, p0)) + dot(sub(p2, p1), sub(p2, p1)) + dot(sub(p0, p2), sub(p0, p2));
+    return edges > 0.0 ? 2.0 * std::sqrt(3.0) * area2 / edges : 0.0;
+}
+
+bool hasVertex(const std::array<uint32_t, 3>& t, uint32_t v) { return t[0] == v || t[1] == v || t[2] == v; }
+
+// Compaction on all cores in fixed blocks: blockStarts() counts the kept items of each block and returns where each
+// block's go (the total last); forEachBlock() visits each block's items in order with its running output index.
+constexpr size_t kCompactBlock = size_t{1} << 16;
+
+template <typename Keep>
+std::vector<uint32_t> blockStarts(size_t count, Keep&& keep)
+{
+    std::vector<uint32_t> starts((count + kCompactBlock - 1) / kCompactBlock + 1, 0);
+    parallelFor(static_cast<int64_t>(starts.size() - 1), [&](int64_t first, int64_t last) {
+        for (auto b = static_cast<size_t>(first); b < static_cast<size_t>(last); ++b) {
+            uint32_t kept = 0;
+            for (size_t i = b * kCompactBlock; i < std::min(count, (b + 1) * kCompactBlock); ++i) kept += keep(i) ? 1 : 0;
+            starts[b + 1] = kept;
+        }
+    }, 1);
+    std::partial_sum(starts.begin(), starts.end(), starts.begin());
+    return starts;
+}
+
+template <typename Visit>
+void forEachBlock(const std::vector<uint32_t>& starts, size_t count, Visit&& visit)
+{
+    parallelFor(static_cast<int64_t>(starts.size() - 1), [&](int64_t first, int64_t last) {
+        for (auto b = static_cast<size_t>(first); b < static_cast<size_t>(last); ++b) {
+            uint32_t next = starts[b];
+            for (size_t i = b * kCompactBlock; i < std::min(count, (b + 1) * kCompactBlock); ++i) visit(i, next);
+        }
+    }, 1);
+}
+
+// The quadric edge collapse on a welded closed manifold (Garland & Heckbert 1997), in one order of cost buckets.
+// Set-up on all cores: vertex → triangle fans (flat, one slice per vertex), quadrics, and the cost of every edge,
+// counting-sorted into its bucket. Then walks go through the buckets from the cheapest: each entry that is not
+// stale is checked against the current fans and collapsed, and the merged vertex's edges are re-costed into
+// their buckets (the current one at the cheapest).
+//
+// A large mesh is first walked in parallel: its vertices are split into a fixed number of index ranges
+// (partitions; a surface from marching tetrahedra numbers its vertices layer by layer, so these are slabs), and
+// each partition is walked on its own, on any core, up to its share of the collapses. A partition collapses only
+// edges whose ends are at least three edges away from every other partition (the vertices nearer are frozen), so
+// everything a collapse reads or writes (the two fans, their rings, the rings' fans and marks) belongs to that
+// partition, and no collapse changes what another partition sees: each partition's result is the same whichever
+// thread ran it and when. A merged vertex gains only the neighbours of the two it merges, so no collapse brings an
+// unfrozen vertex next to a frozen one of the first two levels. Then one serial walk finishes on the whole mesh
+// (edges at the frozen bands included) until the target is reached, or goes all the way on a small mesh.
+class QuadricCollapser {
+public:
+    QuadricCollapser(const TriangleMesh& mesh, double max_error, const Progress& progress)
+        : m_positions(mesh.vertices.size()), m_quadrics(mesh.vertices.size()), m_normals(mesh.vertices.size()),
+          m_triangles(mesh.triangles.size()), m_alive(mesh.triangles.size(), 1),
+          m_alive_count(static_cast<int64_t>(mesh.triangles.size())), m_max_cost(max_error * max_error),
+          m_changed_at(mesh.vertices.size(), 0), m_blocked(mesh.vertices.size(), 0), m_seen(mesh.vertices.size(), 0),
+          m_fan_pool(mesh.vertices.size(), 0)
+    {
+        const auto vertex_count = static_cast<int64_t>(mesh.vertices.size());
+        parallelFor(vertex_count, [&](int64_t first, int64_t last) {
+            for (int64_t v = first; v < last; ++v)
+                m_positions[size_t(v)] = mesh.vertices[size_t(v)];
+        });
+        parallelFor(static_cast<int64_t>(m_triangles.size()), [&](int64_t first, int64_t last) {
+            std::copy(mesh.triangles.begin() + first, mesh.triangles.begin() + last, m_triangles.begin() + first);
+        });
+        buildFans();
+        progress.report(kStage, 0.0);
+        parallelFor(vertex_count, [&](int64_t first, int64_t last) {
+            PlaneCache planes;
+            for (int64_t v = first; v < last; ++v) {
+                if ((v & 0xFFFF) == 0 && progress.cancelled()) return;  // the report below throws
+                initialiseVertex(static_cast<uint32_t>(v), planes);
+            }
+        }, 1024);
+        progress.report(kStage, 0.0);
+        m_partitions = static_cast<uint32_t>(std::clamp<size_t>(m_positions.size() / kVerticesPerPartition, 1, kMaxPartitions));
+        m_groups = m_partitions > 1 ? m_partitions + 1 : 1;
+        if (m_partitions > 1) markFrozen();
+        costAllEdges(progress);
+        m_partition = LargeVector<uint8_t>();
+        progress.report(kStage, 0.0);
+    }
+
+    void run(int64_t target, const Progress& progress)
+    {
+        m_start = m_alive_count;
+        Walk serial;
+        if (m_partitions > 1 && m_alive_count > target) {
+            walkPartitions(m_alive_count - target, progress);
+            m_partitions_walked = static_cast<int>(m_partitions);
+            for (Walk& walk : m_walks) {
+                m_alive_count -= walk.removed;
+                m_worst_cost = std::max(m_worst_cost, walk.worst_cost);
+                serial.time = std::max(serial.time, walk.time);
+                serial.seen_stamp = std::max(serial.seen_stamp, walk.seen_stamp);
+                // What the partitions left waiting (theirs, and the edges at the frozen bands they re-costed)
+                // goes to the serial walk, partition by partition.
+                walk.later.drain([&](size_t bucket, const EdgeEntry& e) { serial.later.push(bucket, e); });
+                for (const auto& [bucket, e] : walk.deferred) serial.later.push(bucket, e);
+            }
+            m_walks.clear();
+            m_frozen = LargeVector<uint8_t>();
+            progress.report(kStage, doneFraction(target));  // throws if a walk stopped because the user cancelled
+        }
+        const int64_t alive_before = m_alive_count;
+        uint32_t visited = 0;
+        const auto visit = [&](const EdgeEntry& e) {
+            if ((++visited & 0xFFF) == 0) {
+                m_alive_count = alive_before - serial.removed;
+                progress.report(kStage, doneFraction(target));
+            }
+            if (m_changed_at[e.a] > e.time || m_changed_at[e.b] > e.time) return;  // stale
+            tryCollapse(serial, e.a, e.b);
+        };
+        const auto more = [&] { return alive_before - serial.removed > target && alive_before - serial.removed > 4; };
+        for (serial.current = 0; serial.current < kBuckets && more(); ++serial.current) {
+            for (size_t g = 0; g < m_groups; ++g) {  // the bucket's set-up edges, group by group
+                const size_t key = g * kBuckets + serial.current;
+                for (size_t i = m_bucket_begin[key]; i < m_bucket_begin[key + 1] && more(); ++i)
+                    visit(EdgeEntry{m_costed[i][0], m_costed[i][1], 0});
+            }
+            serial.later.walk(serial.current, visit, more);
+        }
+        m_alive_count = alive_before - serial.removed;
+        m_worst_cost = std::max(m_worst_cost, serial.worst_cost);
+    }
+
+    int64_t aliveCount() const { return m_alive_count; }
+    int partitionsWalked() const { return m_partitions_walked; }
+    double doneFraction(int64_t target) const
+    {
+        const double done = double(m_start - m_alive_count) / double(std::max<int64_t>(1, m_start - target));
+        return std::min(1.0, std::max(m_reported, done));  // never below what a partition walk reported
+    }
+    double worstCost() const { return m_worst_cost; }
+
+    /// The decimated mesh, unused vertices dropped, order kept. Frees the collapse's own arrays first, so the
+    /// result takes their place rather than adding to the stage's peak; the collapser is spent afterwards.
+    TriangleMesh takeResult()
+    {
+        m_quadrics = {};
+        m_normals = {};
+        m_pools.clear();
+        m_fan_begin = {};
+        m_fan_pool = LargeVector<uint8_t>();
+        m_costed = {};
+        m_seen = LargeVector<uint32_t>();
+        m_blocked = LargeVector<uint8_t>();
+        // A vertex is kept when its fan still holds a triangle; m_changed_at becomes the map from old to new
+        // indices. Counted per fixed block, offsets in block order, filled on all cores: the same for any threads.
+        LargeVector<uint32_t>& remap = m_changed_at;
+        const auto vertex_blocks = blockStarts(m_fan_size.size(), [&](size_t v) { return m_fan_size[v] > 0; });
+        TriangleMesh out;
+        out.vertices.resize(vertex_blocks.back());
+        forEachBlock(vertex_blocks, m_fan_size.size(), [&](size_t v, uint32_t& next) {
+            if (m_fan_size[v] == 0) return;
+            remap[v] = next;
+            out.vertices[next++] = m_positions[v];
+        });
+        m_positions = {};
+        m_fan_size = LargeVector<uint32_t>();
+        const auto triangle_blocks = blockStarts(m_alive.size(), [&](size_t t) { return m_alive[t] != 0; });
+        assert(triangle_blocks.back() == static_cast<uint64_t>(m_alive_count));
+        out.triangles.resize(static_cast<size_t>(m_alive_count));
+        forEachBlock(triangle_blocks, m_alive.size(), [&](size_t t, uint32_t& next) {
+            if (!m_alive[t]) return;
+            const auto& tri = m_triangles[t];
+            out.triangles[next++] = {remap[tri[0]], remap[tri[1]], remap[tri[2]]};
+        });
+        return out;
+    }
+
+private:
+    // A partition holds at least this many vertices; at most kMaxPartitions (fixed, not the thread count, so the
+    // result is the same on any machine).
+    static constexpr size_t kVerticesPerPartition = 4096;
+    static constexpr size_t kMaxPartitions = 8;
+    // Vertices this many edges or fewer from another partition stay as they are while partitions are walked.
+    static constexpr int kFrozenLevels = 3;
+    // Partitions collapse edges costing at most this share of the bound's (squared error: half the distance).
+    static constexpr double kPartitionCostShare = 0.25;
+
+    // The state of one walk through the buckets.
+    struct Walk {
+        uint32_t lo = 0, hi = UINT32_MAX;  ///< its vertices (a partition's), or all
+        bool partitioned = false;          ///< frozen vertices do not collapse; edges at them are deferred
+        int64_t quota = 0;                 ///< a partition's share of the triangles to remove
+        uint32_t time = 0;                 ///< collapses done (for m_changed_at), counted from the walks before
+        uint32_t seen_stamp = 0;           ///< the last m_seen mark
+        size_t current = 0;                ///< the bucket being walked
+        int64_t removed = 0;               ///< triangles removed
+        double worst_cost = 0.0;
+        uint8_t pool = 0;                  ///< where its merged fans go: m_pools[pool]
+        bool cancelled = false;
+        LaterEntries later;
+        std::vector<std::pair<size_t, EdgeEntry>> deferred;  ///< (bucket, entry) at frozen vertices, for the serial walk
+        std::vector<uint32_t> ring, retry;
+    };
+
+    // Partition p's vertices: [lo, hi) of equal index ranges.
+    uint32_t partitionStart(uint32_t p) const
+    {
+        return static_cast<uint32_t>(uint64_t{m_positions.size()} * p / m_partitions);
+    }
+
+    void walkPartitions(int64_t to_remove, const Progress& progress)
+    {
+        m_walks = std::vector<Walk>(m_partitions);
+        for (uint32_t p = 0; p < m_partitions; ++p) {
+            Walk& walk = m_walks[p];
+            walk.lo = partitionStart(p);
+            walk.hi = partitionStart(p + 1);
+            walk.partitioned = true;
+            walk.quota = to_remove * m_owned[p] / static_cast<int64_t>(m_triangles.size());
+            walk.pool = static_cast<uint8_t>(1 + p);
+            m_pools[walk.pool].reserve(size_t(m_fan_begin[walk.hi - 1] - m_fan_begin[walk.lo]) / 2 + 4096);
+        }
+        int64_t quotas = 0;
+        for (const Walk& walk : m_walks) quotas += walk.quota;
+        m_partition_share = double(quotas) / double(std::max<int64_t>(1, to_remove));
+        parallelFor(m_partitions, [&](int64_t first, int64_t last) {
+            for (auto p = static_cast<size_t>(first); p < static_cast<size_t>(last); ++p) walkPartition(m_walks[p], progress);
+        }, 1);
+    }
+
+    // Levels 0 .. kFrozenLevels - 1 from the other partitions: a vertex with a neighbour in another partition is
+    // level 0 (found on all cores, each thread marking its own vertices), a neighbour of a level-k vertex that has
+    // no level yet is level k + 1 (from the list of the level before: the bands are a small part of the mesh).
+    // Also counts each partition's triangles (those whose first vertex is in it) for the quotas.
+    void markFrozen()
+    {
+        m_partition.resize(m_positions.size());
+        parallelFor(m_partitions, [&](int64_t first, int64_t last) {
+            for (auto p = static_cast<uint32_t>(first); p < static_cast<uint32_t>(last); ++p)
+                std::fill(m_partition.begin() + partitionStart(p), m_partition.begin() + partitionStart(p + 1), uint8_t(p));
+        }, 1);
+        m_frozen.assign(m_positions.size(), 0);  // level + 1; 0: not frozen
+        m_owned.assign(m_partitions, 0);
+        std::mutex owned_lock;
+        parallelFor(static_cast<int64_t>(m_positions.size()), [&](int64_t first, int64_t last) {
+            std::vector<int64_t> owned(m_partitions, 0);
+            for (auto v = static_cast<uint32_t>(first); v < static_cast<uint32_t>(last); ++v) {
+                bool border = false;
+                for (const uint32_t* f = fanBegin(v); f != fanEnd(v); ++f) {
+                    const auto& t = m_triangles[*f];
+                    owned[m_partition[v]] += t[0] == v;
+                    for (const uint32_t u : t) border = border || m_partition[u] != m_partition[v];
+                }
+                if (border) m_frozen[v] = 1;
+            }
+            const std::lock_guard<std::mutex> lock(owned_lock);  // sums of integers: any order gives the same
+            for (uint32_t p = 0; p < m_partitions; ++p) m_owned[p] += owned[p];
+        });
+        std::vector<uint32_t> level;
+        for (uint32_t v = 0; v < m_frozen.size(); ++v)
+            if (m_frozen[v] != 0) level.push_back(v);
+        for (int next = 1; next < kFrozenLevels; ++next) {
+            std::vector<uint32_t> ring;
+            for (const uint32_t v : level)
+                for (const uint32_t* f = fanBegin(v); f != fanEnd(v); ++f)
+                    for (const uint32_t u : m_triangles[*f])
+                        if (m_frozen[u] == 0) {
+                            m_frozen[u] = static_cast<uint8_t>(next + 1);
+                            ring.push_back(u);
+                        }
+            level = std::move(ring);
+        }
+    }
+
+    bool frozen(uint32_t v) const { return m_frozen[v] != 0; }
+
+    // One partition's walk, up to its quota: its own edges among the set-up's, and what it re-costs.
+    void walkPartition(Walk& walk, const Progress& progress)
+    {
+        // Partition 0 runs on the calling thread (parallelFor's first range), so it tells the progress sink how far
+        // it is, as a share of its quota, without report(): that throws on cancel, which a worker must not.
+        const bool reporter = &walk == m_walks.data();
+        uint32_t visited = 0;
+        const auto visit = [&](const EdgeEntry& e) {
+            if ((++visited & 0xFFF) == 0) {
+                if (progress.cancelled()) walk.cancelled = true;
+                else if (reporter && progress.on_progress) {
+                    // A share of the partitions' part; a little under, so the serial walk's fractions go on from it.
+                    m_reported = 0.9 * m_partition_share * std::min(1.0, double(walk.removed) / double(std::max<int64_t>(1, walk.quota)));
+                    progress.on_progress(stageName(kStage), m_reported);
+                }
+            }
+            assert(e.a >= walk.lo && e.a < walk.hi && !frozen(e.a) && !frozen(e.b));  // its group's edges only
+            if (m_changed_at[e.a] > e.time || m_changed_at[e.b] > e.time) return;       // stale
+            tryCollapse(walk, e.a, e.b);
+        };
+        // Only collapses well within the bound (half the error): where a target needs more, the serial walk
+        // takes the rest in the whole mesh's order, so partitions do not spend the bound on their own.
+        const size_t last_bucket = bucketOf(kPartitionCostShare * m_max_cost);
+        const auto more = [&] { return !walk.cancelled && walk.removed + 2 <= walk.quota && walk.current <= last_bucket; };
+        const size_t group = static_cast<size_t>(&walk - m_walks.data());  // partition p's edges are group p
+        for (walk.current = 0; walk.current < kBuckets && more(); ++walk.current) {
+            const size_t key = group * kBuckets + walk.current;
+            for (size_t i = m_bucket_begin[key]; i < m_bucket_begin[key + 1] && more(); ++i)
+                visit(EdgeEntry{m_costed[i][0], m_costed[i][1], 0});
+            walk.later.walk(walk.current, visit, more);
+        }
+    }
+
+    // Fans in flat pools: vertex v's triangles are m_pools[m_fan_pool[v]][m_fan_begin[v] .. + m_fan_size[v]).
+    // Pool 0 holds the set-up's fans and the serial walk's merged fans; pool 1 + p partition p's merged fans. A
+    // pool is compacted when it runs out of room.
+    void buildFans()
+    {
+        const size_t vertex_count = m_positions.size();
+        m_fan_begin.resize(vertex_count);
+        m_fan_size.assign(vertex_count, 0);
+        for (const auto& t : m_triangles)
+            for (const uint32_t v : t) ++m_fan_size[v];
+        uint32_t offset = 0;
+        for (size_t v = 0; v < vertex_count; ++v) {
+            m_fan_begin[v] = offset;
+            offset += m_fan_size[v];
+            m_fan_size[v] = 0;
+        }
+        m_pools.resize(1 + kMaxPartitions);
+        FillLaterVector<uint32_t>& pool = m_pools[0];
+        pool.reserve(size_t(offset) + size_t(offset) / 2);
+        pool.resize(offset);
+        for (size_t t = 0; t < m_triangles.size(); ++t)
+            for (const uint32_t v : m_triangles[t]) pool[m_fan_begin[v] + m_fan_size[v]++] = static_cast<uint32_t>(t);
+    }
+
+    const uint32_t* fanBegin(uint32_t v) const { return m_pools[m_fan_pool[v]].data() + m_fan_begin[v]; }
+    const uint32_t* fanEnd(uint32_t v) const { return fanBegin(v) + m_fan_size[v]; }
+
+    // A triangle's plane as the set-up uses it: the area-weighted normal, the unit normal and the offset.
+    struct Plane {
+        uint32_t triangle = UINT32_MAX;
+        bool degenerate = false;
+        Vec3 weighted, unit;
+        double offset = 0.0;
+    };
+    // The planes of the triangles last seen, by triangle index: each triangle is in three fans, mostly of vertices
+    // numbered close together, so two of its three planes come from here (the same values, computed once).
+    struct PlaneCache {
+        std::vector<Plane> slots = std::vector<Plane>(4096);
+    };
+
+    const Plane& planeOf(uint32_t f, PlaneCache& cache) const
+    {
+        Plane& plane = cache.slots[f % cache.slots.size()];
+        if (plane.triangle == f) return plane;
+        plane.triangle = f;
+        const auto& t = m_triangles[f];
+        const Vec3 p0 = position(t[0]);
+        Vec3 n = cross(sub(position(t[1]), p0), sub(position(t[2]), p0));
+        const double length = std::sqrt(dot(n, n));
+        plane.degenerate = !(length > 0.0);
+        if (plane.degenerate) return plane;
+        plane.weighted = n;  // area-weighted: not yet unit
+        const double inverse = 1.0 / length;
+        for (double& c : n) c *= inverse;
+        plane.unit = n;
+        plane.offset = -dot(n, p0);
+        return plane;
+    }
+
+    // Quadric and area-weighted normal of a vertex, summed over its fan in triangle order.
+    void initialiseVertex(uint32_t v, PlaneCache& planes)
+    {
+        Quadric sum{};
+        Vec3 normal{0, 0, 0};
+        for (const uint32_t* f = fanBegin(v); f != fanEnd(v); ++f) {
+            const Plane& plane = planeOf(*f, planes);
+            if (plane.degenerate) continue;
+            for (int k = 0; k < 3; ++k) normal[k] += plane.weighted[k];
+            sum.addPlane(plane.unit, plane.offset);
+        }
+        m_quadrics[v] = sum;
+        m_normals[v] = toFloat(normal);
+    }
+
+    Vec3 position(uint32_t v) const { return toDouble(m_positions[v]); }
+
+    // Every edge once (from the triangle that runs it from the lower index up), costed in fixed blocks of
+    // triangles on all cores and counting-sorted by bucket, blocks in order: the same for any thread count.
+    void costAllEdges(const Progress& progress)
+    {
+        constexpr int64_t kBlock = 8192;
+        constexpr uint16_t kOver = UINT16_MAX;  // over the error bound: never collapsed
+        static_assert((kMaxPartitions + 1) * kBuckets < kOver);
+        const size_t keys = m_groups * kBuckets;  // group-major: a partition's inner edges, then the rest
+        const auto groupOf = [&](uint32_t a, uint32_t b) -> size_t {
+            if (m_groups == 1) return 0;
+            return !frozen(a) && !frozen(b) && m_partition[a] == m_partition[b] ? m_partition[a] : m_partitions;
+        };
+        const auto count = static_cast<int64_t>(m_triangles.size());
+        const auto blocks = static_cast<size_t>((count + kBlock - 1) / kBlock);
+        const auto forEachOwnedEdge = [&](size_t block, auto&& body) {
+            for (int64_t t = int64_t(block) * kBlock; t < std::min(count, int64_t(block + 1) * kBlock); ++t) {
+                const auto& tri = m_triangles[size_t(t)];
+                for (int k = 0; k < 3; ++k)
+                    if (tri[k] < tri[(k + 1) % 3]) body(tri[k], tri[(k + 1) % 3]);
+            }
+        };
+        std::vector<size_t> first_edge(blocks + 1, 0);
+        parallelFor(int64_t(blocks), [&](int64_t first, int64_t last) {
+            for (auto block = size_t(first); block < size_t(last); ++block) {
+                size_t owned = 0;
+                forEachOwnedEdge(block, [&](uint32_t, uint32_t) { ++owned; });
+                first_edge[block + 1] = owned;
+            }
+        }, 1);
+        std::partial_sum(first_edge.begin(), first_edge.end(), first_edge.begin());
+        FillLaterVector<uint16_t> bucket(first_edge.back());
+        std::vector<size_t> start(blocks * keys, 0);  // entries of each key in each block, then where they go
+        parallelFor(int64_t(blocks), [&](int64_t first, int64_t last) {
+            for (auto block = size_t(first); block < size_t(last); ++block) {
+                if (progress.cancelled()) return;  // the caller's report throws
+                size_t edge = first_edge[block];
+                forEachOwnedEdge(block, [&](uint32_t a, uint32_t b) {
+                    Candidate c{};
+                    const uint16_t key =
+                        cost(a, b, c) ? static_cast<uint16_t>(groupOf(a, b) * kBuckets + bucketOf(c.order)) : kOver;
+                    bucket[edge++] = key;
+                    if (key != kOver) ++start[block * keys + key];
+                });
+            }
+        }, 1);
+        progress.report(kStage, 0.0);
+        m_bucket_begin.assign(keys + 1, 0);
+        size_t total = 0;
+        for (size_t key = 0; key < keys; ++key) {
+            m_bucket_begin[key] = total;
+            for (size_t block = 0; block < blocks; ++block) {
+                const size_t n = start[block * keys + key];
+                start[block * keys + key] = total;
+                total += n;
+            }
+        }
+        m_bucket_begin[keys] = total;
+        m_costed.resize(total);
+        parallelFor(int64_t(blocks), [&](int64_t first, int64_t last) {
+            for (auto block = size_t(first); block < size_t(last); ++block) {
+                size_t edge = first_edge[block];
+                forEachOwnedEdge(block, [&](uint32_t a, uint32_t b) {
+                    const uint16_t key = bucket[edge++];
+                    if (key != kOver) m_costed[start[block * keys + key]++] = {a, b};
+                });
+            }
+        }, 1);
+    }
+
+    bool cost(uint32_t a, uint32_t b, Candidate& candidate) const
+    {
+        Quadric q = m_quadrics[a];
+        q.add(m_quadrics[b]);
+        const Vec3 pa = position(a);
+        const Vec3 pb = position(b);
+        const Vec3 mid = lerp(pa, pb, 0.5);
+        const double edge2 = dot(sub(pb, pa), sub(pb, pa));
+        Vec3 best{};
+        double best_cost = 0.0;
+        // The minimiser counts only when it lies near the edge: far away means an ill-posed, nearly flat quadric.
+        // Then the cheapest of the midpoint and the ends.
+        if (q.minimiser(best) && dot(sub(best, mid), sub(best, mid)) <= edge2) {
+            best_cost = q.evaluate(best);
+        } else {
+            best = mid;
+            best_cost = q.evaluate(mid);
+            for (const Vec3* end : {&pa, &pb}) {
+                const double c = q.evaluate(*end);
+                if (c < best_cost) best = *end, best_cost = c;
+            }
+        }
+        best_cost = std::max(0.0, best_cost);
+        if (!(best_cost <= m_max_cost)) return false;
+        // Where the vertex will be kept (float32, as written), so that the checks see the collapse as it will be.
+        candidate = {best_cost, toDouble(toFloat(best)), best_cost + kLengthWeight * edge2};
+        return true;
+    }
+
+    // A fresh stamp for m_seen (marks the vertices of one ring without clearing the array).
+    uint32_t nextSeenStamp(Walk& walk)
+    {
+        if (++walk.seen_stamp == 0) {  // only the walk's own vertices carry its marks
+            std::fill(m_seen.begin() + walk.lo, m_seen.begin() + std::min<size_t>(walk.hi, m_seen.size()), 0);
+            walk.seen_stamp = 1;
+        }
+        return walk.seen_stamp;
+    }
+
+    // The link condition: the common neighbours of a and b are exactly the two vertices opposite the edge, and
+    // the edge between those two is not in both links (a tetrahedron would fold flat).
+    bool linkConditionHolds(Walk& walk, uint32_t a, uint32_t b)
+    {
+        std::array<uint32_t, 2> opposite{};
+        int shared = 0;
+        for (const uint32_t* f = fanBegin(b); f != fanEnd(b); ++f) {
+            const auto& t = m_triangles[*f];
+            if (!hasVertex(t, a)) continue;
+            if (shared == 2) return false;
+            opposite[shared++] = t[0] != a && t[0] != b ? t[0] : t[1] != a && t[1] != b ? t[1] : t[2];
+        }
+        if (shared != 2 || opposite[0] == opposite[1]) return false;
+        const uint32_t stamp = nextSeenStamp(walk);
+        for (const uint32_t* f = fanBegin(a); f != fanEnd(a); ++f)
+            for (const uint32_t v : m_triangles[*f]) m_seen[v] = stamp;
+        for (const uint32_t* f = fanBegin(b); f != fanEnd(b); ++f)
+            for (const uint32_t v : m_triangles[*f]) {
+                if (v == b || v == a || v == opposite[0] || v == opposite[1]) continue;
+                if (m_seen[v] == stamp) return false;
+            }
+        const auto hasTriangleWith = [&](uint32_t centre, uint32_t x, uint32_t y) {
+            for (const uint32_t* f = fanBegin(centre); f != fanEnd(centre); ++f)
+                if (hasVertex(m_triangles[*f], x) && hasVertex(m_triangles[*f], y)) return true;
+            return false;
+        };
+        return !(hasTriangleWith(a, opposite[0], opposite[1]) && hasTriangleWith(b, opposite[0], opposite[1]));
+    }
+
+    // No surviving triangle around a or b may flip, degenerate or turn into a sliver when both move to p.
+    bool shapesHold(uint32_t a, uint32_t b, const Vec3& p) const
+    {
+        const Vec3 merged{double(m_normals[a][0]) + m_normals[b][0], double(m_normals[a][1]) + m_normals[b][1],
+                          double(m_normals[a][2]) + m_normals[b][2]};
+        for (const uint32_t centre : {a, b}) {
+            for (const uint32_t* f = fanBegin(centre); f != fanEnd(centre); ++f) {
+                const auto& t = m_triangles[*f];
+                if (hasVertex(t, a) && hasVertex(t, b)) continue;  // removed by the collapse
+                std::array<Vec3, 3> before{}, after{};
+                for (int k = 0; k < 3; ++k) {
+                    before[k] = position(t[k]);
+                    after[k] = t[k] == centre ? p : before[k];
+                }
+                const Vec3 n0 = cross(sub(before[1], before[0]), sub(before[2], before[0]));
+                const Vec3 n1 = cross(sub(after[1], after[0]), sub(after[2], after[0]));
+                double area0 = 0.0, area1 = 0.0;
+                const double q1 = quality(after[0], after[1], after[2], area1);
+                if (!(area1 > 0.0)) return false;
+                if (q1 < kMinQuality && q1 < quality(before[0], before[1], before[2], area0)) return false;
+                area0 = std::sqrt(dot(n0, n0));
+                if (dot(n0, n1) <= kMinNormalCosine * area0 * area1) return false;
+                // Small turns add up over many collapses: each corner's original surface normal (summed over
+                // every input vertex merged into it) must still see the triangle's front, at the same angle.
+                for (int k = 0; k < 3; ++k) {
+                    const Vec3 original = t[k] == centre ? merged : toDouble(m_normals[t[k]]);
+                    if (!(dot(n1, original) > kMinNormalCosine * area1 * std::sqrt(dot(original, original)))) return false;
+                }
+            }
+        }
+        return true;
+    }
+
+    void tryCollapse(Walk& walk, uint32_t a, uint32_t b)
+    {
+        Candidate c{};
+        const bool ok = m_fan_size[a] + m_fan_size[b] <= kMaxFan + 4 && linkConditionHolds(walk, a, b) &&
+                        cost(a, b, c) && shapesHold(a, b, c.position);
+        if (!ok) {
+            m_blocked[a] = m_blocked[b] = 1;  // worth another try once something around them changes
+            return;
+        }
+        collapse(walk, a, b, c);
+        recostAround(walk, a);
+    }
+
+    // Room for `count` more entries in the walk's pool; when there is none, the fans of the walk's vertices move
+    // to a fresh pool of its own, in vertex order (the serial walk's: every fan, into pool 0, the others freed).
+    void reservePool(Walk& walk, size_t count)
+    {
+        FillLaterVector<uint32_t>& current = m_pools[walk.pool];
+        if (current.size() + count <= current.capacity()) return;
+        const uint32_t lo = walk.lo;
+        const auto hi = static_cast<uint32_t>(std::min<size_t>(walk.hi, m_fan_size.size()));
+        size_t live = 0;
+        for (uint32_t v = lo; v < hi; ++v) live += m_fan_size[v];
+        FillLaterVector<uint32_t> pool;
+        pool.reserve(live + live / 2 + count);
+        for (uint32_t v = lo; v < hi; ++v) {
+            const uint32_t* fan = fanBegin(v);
+            m_fan_begin[v] = static_cast<uint32_t>(pool.size());
+            pool.insert(pool.end(), fan, fan + m_fan_size[v]);
+            m_fan_pool[v] = walk.pool;
+        }
+        m_pools[walk.pool] = std::move(pool);
+        if (!walk.partitioned)
+            for (size_t k = 1; k < m_pools.size(); ++k) m_pools[k] = {};
+    }
+
+    void removeFromFan(uint32_t v, uint32_t triangle)
+    {
+        uint32_t* fan = m_pools[m_fan_pool[v]].data() + m_fan_begin[v];
+        uint32_t* last = fan + m_fan_size[v] - 1;
+        uint32_t* it = std::find(fan, last + 1, triangle);
+        assert(it != last + 1);
+        *it = *last;
+        --m_fan_size[v];
+    }
+
+    // b merges into a at the candidate's position: the two triangles on the edge go, b's others turn to a.
+    void collapse(Walk& walk, uint32_t a, uint32_t b, const Candidate& c)
+    {
+        reservePool(walk, size_t(m_fan_size[a]) + m_fan_size[b]);
+        FillLaterVector<uint32_t>& pool = m_pools[walk.pool];
+        const auto start = static_cast<uint32_t>(pool.size());
+        for (const uint32_t* f = fanBegin(a); f != fanEnd(a); ++f)
+            if (!hasVertex(m_triangles[*f], b)) pool.push_back(*f);
+        for (const uint32_t* f = fanBegin(b); f != fanEnd(b); ++f) {
+            const uint32_t t = *f;
+            auto& tri = m_triangles[t];
+            if (hasVertex(tri, a)) {
+                m_alive[t] = 0;
+                walk.removed += 1;
+                for (const uint32_t v : tri)
+                    if (v != a && v != b) removeFromFan(v, t);
+            } else {
+                for (uint32_t& v : tri)
+                    if (v == b) v = a;
+                pool.push_back(t);
+            }
+        }
+        m_fan_begin[a] = start;
+        m_fan_pool[a] = walk.pool;
+        m_fan_size[a] = static_cast<uint32_t>(pool.size()) - start;
+        m_fan_size[b] = 0;
+        m_positions[a] = toFloat(c.position);
+        m_quadrics[a].add(m_quadrics[b]);
+        for (int k = 0; k < 3; ++k) m_normals[a][k] += m_normals[b][k];
+        walk.worst_cost = std::max(walk.worst_cost, c.cost);
+        ++walk.time;
+        m_changed_at[b] = UINT32_MAX;  // gone: every entry with it is stale
+    }
+
+    // Ring of v: each neighbour once, in fan order.
+    void collectRing(Walk& walk, uint32_t v, std::vector<uint32_t>& ring)
+    {
+        ring.clear();
+        const uint32_t stamp = nextSeenStamp(walk);
+        m_seen[v] = stamp;
+        for (const uint32_t* f = fanBegin(v); f != fanEnd(v); ++f)
+            for (const uint32_t u : m_triangles[*f])
+                if (m_seen[u] != stamp) {
+                    m_seen[u] = stamp;
+                    ring.push_back(u);
+                }
+    }
+
+    // A partition walk leaves the edges at frozen vertices to the serial walk.
+    void pushEdge(Walk& walk, uint32_t u, uint32_t v)
+    {
+        const uint32_t a = std::min(u, v), b = std::max(u, v);
+        Candidate c{};
+        if (!cost(a, b, c)) return;
+        const size_t bucket = bucketOf(c.order);
+        if (walk.partitioned && (frozen(a) || frozen(b))) walk.deferred.push_back({bucket, {a, b, walk.time}});
+        else walk.later.push(std::max(bucket, walk.current), {a, b, walk.time});
+    }
+
+    // The merged vertex's edges get new costs; so do those of neighbours whose collapse was refused before (the
+    // collapse may have changed what refused it). Each re-costed vertex's older entries turn stale.
+    void recostAround(Walk& walk, uint32_t a)
+    {
+        m_changed_at[a] = walk.time;
+        m_blocked[a] = 0;
+        collectRing(walk, a, walk.ring);
+        for (const uint32_t v : walk.ring) pushEdge(walk, a, v);
+        walk.retry.clear();
+        for (const uint32_t v : walk.ring)
+            if (m_blocked[v]) walk.retry.push_back(v);
+        for (const uint32_t v : walk.retry) {
+            m_blocked[v] = 0;
+            m_changed_at[v] = walk.time;
+            collectRing(walk, v, walk.ring);
+            for (const uint32_t u : walk.ring)
+                if (m_changed_at[u] != walk.time) pushEdge(walk, v, u);  // else a or an earlier retry pushed the edge
+        }
+    }
+
+    // Positions and normals in float32, as the mesh holds them (the arithmetic is in double): 15 MB less at 1.26 M
+    // triangles. Quadrics in float32 about each vertex (26 MB less again) cost ~10 % more time and were not kept.
+    FillLaterVector<Point> m_positions;
+    FillLaterVector<Quadric> m_quadrics;
+    FillLaterVector<Point> m_normals;  ///< sum of the original area-weighted normals of the vertices merged into each
+    FillLaterVector<std::array<uint32_t, 3>> m_triangles;
+    LargeVector<uint8_t> m_alive;
+    int64_t m_alive_count;
+    double m_max_cost;
+    double m_worst_cost = 0.0;
+    FillLaterVector<uint32_t> m_fan_begin;
+    LargeVector<uint32_t> m_fan_size;
+    std::vector<FillLaterVector<uint32_t>> m_pools;  ///< see buildFans()
+    FillLaterVector<std::array<uint32_t, 2>> m_costed;  ///< the set-up's edges by bucket (costed at time 0)
+    std::vector<size_t> m_bucket_begin;  ///< group g's bucket k: m_costed[m_bucket_begin[g·kBuckets + k] .. + 1])
+    LargeVector<uint32_t> m_changed_at;  ///< walk time when the vertex's edges were last costed; max once gone
+    LargeVector<uint8_t> m_blocked;      ///< a collapse of one of its edges was refused since it was last costed
+    LargeVector<uint32_t> m_seen;        ///< ring marks (Walk::seen_stamp)
+    LargeVector<uint8_t> m_fan_pool;     ///< which pool holds the vertex's fan
+    LargeVector<uint8_t> m_frozen;       ///< while partitions are walked: 1 + level near another partition, or 0
+    std::vector<Walk> m_walks;           ///< the partitions' walks
+    uint32_t m_partitions = 1;           ///< fixed by the vertex count
+    size_t m_groups = 1;                 ///< of set-up edges: one per partition and one for the rest (or one in all)
+    LargeVector<uint8_t> m_partition;    ///< during the set-up: each vertex's partition
+    std::vector<int64_t> m_owned;        ///< per partition: the triangles whose first vertex is in it
+    int64_t m_start = 0;
+    int m_partitions_walked = 1;
+    double m_reported = 0.0;         ///< the last fraction partition 0's walk reported
+    double m_partition_share = 0.0;  ///< the partitions' quotas as a share of the triangles to remove
+};
+
+}  // namespace
+
+QuadricCollapse collapseQuadrics(const TriangleMesh& mesh, int64_t target, double max_error, const Progress& progress)
+{
+    QuadricCollapser collapser(mesh, max_error, progress);
+    collapser.run(target, progress);
+    QuadricCollapse result;
+    result.worst_error = std::sqrt(collapser.worstCost());
+    result.partitions = collapser.partitionsWalked();
+    result.mesh = collapser.takeResult();
+    return result;
+}
+
+}  // namespace fp
