@@ -10,18 +10,10 @@
 
 #include "core/mesh/mesh_check.h"
 #include "core/mesh/quadric_collapse.h"
+#include "core/mesh/vec3.h"
 
 namespace fp {
 namespace {
-
-using Vec3 = std::array<double, 3>;
-
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 cross(const Vec3& a, const Vec3& b)
-{
-    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 constexpr Stage kStage = Stage::Decimate;
 // meshoptimizer's error is a quadric estimate, not a distance bound: measured up to ~1.03× the target on a

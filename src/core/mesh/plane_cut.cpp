@@ -11,24 +11,17 @@
 #include "core/error.h"
 #include "core/mesh/mesh_check.h"
 #include "core/mesh/polygon_triangulation.h"
+#include "core/mesh/vec3.h"
 
 namespace fp {
 namespace {
-
-using Vec3 = std::array<double, 3>;
 
 constexpr Stage kStage = Stage::Cut;
 constexpr const char* kField = "cut plane";
 constexpr double kPi = 3.14159265358979323846;
 
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 Vec3 mul(const Vec3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b)
-{
-    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
 Vec3 normalized(const Vec3& a) { return mul(a, 1.0 / std::sqrt(dot(a, a))); }
 Vec3 toVec(const std::array<float, 3>& v) { return {v[0], v[1], v[2]}; }
 

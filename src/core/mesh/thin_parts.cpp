@@ -9,22 +9,15 @@
 #include <vector>
 
 #include "core/parallel_for.h"
+#include "core/mesh/vec3.h"
 
 namespace fp {
 namespace {
-
-using Vec3 = std::array<double, 3>;
 
 constexpr Stage kStage = Stage::Frame;
 constexpr double kBaseToleranceMm = 0.05;
 constexpr int kLeafSize = 4;
 
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b)
-{
-    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
 
 struct BvhNode {
     std::array<float, 3> lo, hi;
