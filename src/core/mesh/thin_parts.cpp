@@ -18,7 +18,6 @@ constexpr Stage kStage = Stage::Frame;
 constexpr double kBaseToleranceMm = 0.05;
 constexpr int kLeafSize = 4;
 
-
 struct BvhNode {
     std::array<float, 3> lo, hi;
     uint32_t first = 0;  // leaf: first index into order; inner: the right child (left child follows this node)
@@ -111,10 +110,11 @@ private:
             return;
         }
         const uint32_t mid = split(begin, end);
-        m_nodes[node].first = node + 1 + nodeCount(mid - begin);
+        const uint32_t right = node + 1 + nodeCount(mid - begin);
+        m_nodes[node].first = right;
         m_top.push_back(node);
         splitTop(begin, mid, node + 1, depth + 1, subtrees);
-        splitTop(mid, end, node + 1 + nodeCount(mid - begin), depth + 1, subtrees);
+        splitTop(mid, end, right, depth + 1, subtrees);
     }
 
     // Orders items [begin, end) so that the half below mid lies below the median centroid on the longest axis
