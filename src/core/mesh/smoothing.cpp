@@ -20,52 +20,136 @@ using Vec3 = std::array<double, 3>;
 // without SIMD it compiles to the same per-lane float arithmetic, so results are identical everywhere).
 typedef float Float4 __attribute__((vector_size(16)));
 
-// The one-ring of each vertex as the vertex that follows it in each incident triangle, in triangle order. In
-// a closed oriented manifold every edge a–b appears exactly once as the directed edge a → b, so this lists each
-// neighbour once. Shares VertexRings::start.
-LargeVector<uint32_t> followingVertices(const TriangleMesh& mesh, const VertexRings& rings)
+// The one-rings as the sweeps read them. Two thirds of a marching-tetrahedra surface's vertices have six
+// neighbours and most of the rest four, five, seven or eight; a loop whose trip count changes from vertex to
+// vertex mispredicts its exit about once a vertex, a quarter of a sweep's time on the 300³ phantom. So each block
+// of vertices (a range of indices) is reordered by valence, and each valence's loop has a fixed count. The sweeps
+// keep positions in this order ("slots"): a block's slots are its own vertices, so reads stay as local as in
+// the mesh, and each slot is read and written in sequence. A slot's neighbours are the vertex that follows it in
+// each incident triangle, in triangle order (in a closed oriented manifold every edge a–b is the directed edge
+// a → b exactly once, so each neighbour once), as slots. The sums are in that order, so every position is the
+// same as in one loop over the vertices.
+struct SweepRings {
+    static constexpr uint32_t kMinFixed = 3;
+    static constexpr uint32_t kMaxFixed = 8;
+    static constexpr size_t kGroups = kMaxFixed - kMinFixed + 2;  // one per fixed valence, then the rest
+    static constexpr int64_t kBlock = 4096;
+
+    LargeVector<uint32_t> vertex;      ///< of each slot: by block, then valence group, then index
+    LargeVector<uint32_t> neighbours;  ///< of each slot in turn, as slots
+    /// {first slot, first neighbour} of block b's group g at b · kGroups + g; one more entry for the end.
+    std::vector<std::array<uint32_t, 2>> groups;
+
+    static size_t groupOf(uint32_t valence)
+    {
+        return valence >= kMinFixed && valence <= kMaxFixed ? valence - kMinFixed : kGroups - 1;
+    }
+    int64_t blocks() const { return static_cast<int64_t>(groups.size() - 1) / int64_t{kGroups}; }
+    /// Calls visit(first, last) for the vertices (as indices) of each block on all cores.
+    template <typename Visit>
+    void forEachBlock(Visit&& visit) const
+    {
+        const auto count = static_cast<int64_t>(vertex.size());
+        parallelFor(blocks(), [&](int64_t first, int64_t last) {
+            for (int64_t block = first; block < last; ++block) visit(block * kBlock, std::min(count, (block + 1) * kBlock));
+        }, 1);
+    }
+};
+
+// Counted per block, placed in block order and filled on all cores: the same for any thread count.
+SweepRings buildSweepRings(const TriangleMesh& mesh, const VertexRings& rings)
 {
-    LargeVector<uint32_t> next(rings.corners.size());
-    parallelFor(static_cast<int64_t>(next.size()), [&](int64_t begin, int64_t end) {
-        for (int64_t k = begin; k < end; ++k) {
-            const uint32_t c = rings.corners[k];
-            next[k] = mesh.triangles[c / 3][(c % 3 + 1) % 3];
+    constexpr size_t kGroups = SweepRings::kGroups;
+    const auto valence = [&](int64_t v) { return rings.start[size_t(v) + 1] - rings.start[size_t(v)]; };
+    SweepRings out;
+    out.vertex.resize(rings.start.size() - 1);
+    out.groups.assign(size_t((int64_t(out.vertex.size()) + SweepRings::kBlock - 1) / SweepRings::kBlock) * kGroups + 1, {0, 0});
+    out.forEachBlock([&](int64_t first, int64_t last) {
+        for (int64_t v = first; v < last; ++v) {
+            auto& count = out.groups[size_t(v / SweepRings::kBlock) * kGroups + SweepRings::groupOf(valence(v)) + 1];
+            count[0] += 1;
+            count[1] += valence(v);
         }
     });
-    return next;
+    for (size_t k = 1; k < out.groups.size(); ++k)
+        for (int i = 0; i < 2; ++i) out.groups[k][i] += out.groups[k - 1][i];
+    LargeVector<uint32_t> slot_of(out.vertex.size());
+    out.forEachBlock([&](int64_t first, int64_t last) {
+        std::array<uint32_t, kGroups> next{};
+        for (size_t g = 0; g < kGroups; ++g) next[g] = out.groups[size_t(first / SweepRings::kBlock) * kGroups + g][0];
+        for (int64_t v = first; v < last; ++v) {
+            const uint32_t slot = next[SweepRings::groupOf(valence(v))]++;
+            out.vertex[slot] = static_cast<uint32_t>(v);
+            slot_of[size_t(v)] = slot;
+        }
+    });
+    out.neighbours.resize(out.groups.back()[1]);
+    out.forEachBlock([&](int64_t first, int64_t last) {
+        uint32_t at = out.groups[size_t(first / SweepRings::kBlock) * kGroups][1];
+        for (int64_t slot = first; slot < last; ++slot) {
+            const uint32_t v = out.vertex[size_t(slot)];
+            for (uint32_t k = rings.start[v]; k < rings.start[v + 1]; ++k) {
+                const uint32_t c = rings.corners[k];
+                out.neighbours[at++] = slot_of[mesh.triangles[c / 3][(c % 3 + 1) % 3]];
+            }
+        }
+    });
+    return out;
 }
 
-// One Jacobi sweep of the umbrella operator: out = in + factor (mean of neighbours − in). Each vertex reads only
-// `in`, so the result is the same for any thread count.
-void umbrellaStep(const VertexRings& rings, const LargeVector<uint32_t>& next, const LargeVector<Float4>& in,
+// Slot i of a sweep: out = in + factor (mean of neighbours − in), the neighbours summed in ring order.
+inline void umbrellaSlot(uint32_t i, const uint32_t* neighbours, uint32_t valence, const Float4* in, Float4* out,
+                         float factor)
+{
+    if (valence == 0) {
+        out[i] = in[i];
+        return;
+    }
+    Float4 sum = {0, 0, 0, 0};
+    for (uint32_t k = 0; k < valence; ++k) sum += in[neighbours[k]];
+    const float inv = 1.0f / static_cast<float>(valence);
+    out[i] = in[i] + factor * (sum * inv - in[i]);
+}
+
+// Slots [first, first + count) of a group of this valence: the loop above with a constant trip count.
+template <uint32_t kValence>
+void umbrellaGroup(uint32_t first, uint32_t count, const uint32_t* neighbours, const Float4* in, Float4* out,
+                   float factor)
+{
+    for (uint32_t i = first; i < first + count; ++i, neighbours += kValence) umbrellaSlot(i, neighbours, kValence, in, out, factor);
+}
+
+// One Jacobi sweep of the umbrella operator over positions in slot order (start: the rings' offsets, for the
+// valences of the rest). Each slot reads only `in`, so the result is the same for any thread count.
+void umbrellaStep(const SweepRings& rings, const LargeVector<uint32_t>& start, const LargeVector<Float4>& in,
                   LargeVector<Float4>& out, float factor)
 {
-    parallelFor(static_cast<int64_t>(in.size()), [&](int64_t begin, int64_t end) {
-        for (int64_t v = begin; v < end; ++v) {
-            const uint32_t first = rings.start[v];
-            const uint32_t last = rings.start[v + 1];
-            if (first == last) {
-                out[v] = in[v];
-                continue;
+    static_assert(SweepRings::kMinFixed == 3 && SweepRings::kMaxFixed == 8, "one umbrellaGroup per fixed valence");
+    constexpr size_t kGroups = SweepRings::kGroups;
+    const Float4* from = in.data();
+    Float4* to = out.data();
+    parallelFor(rings.blocks(), [&](int64_t first, int64_t last) {
+        for (auto block = size_t(first); block < size_t(last); ++block)
+            for (size_t g = 0; g < kGroups; ++g) {
+                const auto [slot, neighbour] = rings.groups[block * kGroups + g];
+                const uint32_t count = rings.groups[block * kGroups + g + 1][0] - slot;
+                const uint32_t* neighbours = rings.neighbours.data() + neighbour;
+                switch (g) {
+                case 0: umbrellaGroup<3>(slot, count, neighbours, from, to, factor); break;
+                case 1: umbrellaGroup<4>(slot, count, neighbours, from, to, factor); break;
+                case 2: umbrellaGroup<5>(slot, count, neighbours, from, to, factor); break;
+                case 3: umbrellaGroup<6>(slot, count, neighbours, from, to, factor); break;
+                case 4: umbrellaGroup<7>(slot, count, neighbours, from, to, factor); break;
+                case 5: umbrellaGroup<8>(slot, count, neighbours, from, to, factor); break;
+                default:  // fewer than three neighbours or more than eight: any count
+                    for (uint32_t i = slot; i < slot + count; ++i) {
+                        const uint32_t v = rings.vertex[i];
+                        umbrellaSlot(i, neighbours, start[v + 1] - start[v], from, to, factor);
+                        neighbours += start[v + 1] - start[v];
+                    }
+                }
             }
-            Float4 sum = {0, 0, 0, 0};
-            if (last - first == 6) {
-                // Two thirds of a marching-tetrahedra surface's vertices have six neighbours: unrolled, in the
-                // same order as the loop (the same sums bit for bit), without its mispredicted exit. ~7 % faster.
-                const uint32_t* n = next.data() + first;
-                sum += in[n[0]];
-                sum += in[n[1]];
-                sum += in[n[2]];
-                sum += in[n[3]];
-                sum += in[n[4]];
-                sum += in[n[5]];
-            } else {
-                for (uint32_t k = first; k < last; ++k) sum += in[next[k]];
-            }
-            const float inv = 1.0f / static_cast<float>(last - first);
-            out[v] = in[v] + factor * (sum * inv - in[v]);
-        }
-    }, 1 << 14);
+    }, 4);
 }
 
 Vec3 normalOf(const std::array<float, 3>& p, const std::array<float, 3>& q, const std::array<float, 3>& r)
@@ -338,28 +422,36 @@ SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, 
     if (options.method == SmoothingMethod::None || options.iterations == 0 || mesh.vertices.empty()) return {};
     assert(options.method != SmoothingMethod::Taubin || options.mu < 0.0);
     VertexRings rings = buildVertexRings(mesh);
-    LargeVector<uint32_t> next = followingVertices(mesh, rings);
-    rings.corners = LargeVector<uint32_t>();  // the sweeps need only start and next; refilled for the safety pass
+    SweepRings sweep_rings = buildSweepRings(mesh, rings);
+    rings.corners = LargeVector<uint32_t>();  // the sweeps need only theirs; refilled for the safety pass
     LargeVector<Float4> a(mesh.vertices.size());
-    for (size_t v = 0; v < a.size(); ++v) a[v] = Float4{mesh.vertices[v][0], mesh.vertices[v][1], mesh.vertices[v][2], 0};
+    sweep_rings.forEachBlock([&](int64_t first, int64_t last) {
+        for (int64_t i = first; i < last; ++i) {
+            const auto& p = mesh.vertices[sweep_rings.vertex[size_t(i)]];
+            a[size_t(i)] = Float4{p[0], p[1], p[2], 0};
+        }
+    });
     LargeVector<Float4> b(a.size());
     const auto lambda = static_cast<float>(options.lambda);
     const auto mu = static_cast<float>(options.mu);
     for (int i = 0; i < options.iterations; ++i) {
         progress.report(Stage::Smoothing, 0.95 * static_cast<double>(i) / options.iterations);
-        umbrellaStep(rings, next, a, b, lambda);
-        if (options.method == SmoothingMethod::Taubin) umbrellaStep(rings, next, b, a, mu);
+        umbrellaStep(sweep_rings, rings.start, a, b, lambda);
+        if (options.method == SmoothingMethod::Taubin) umbrellaStep(sweep_rings, rings.start, b, a, mu);
         else std::swap(a, b);
     }
     // Freed, not just cleared (`b = {}` would keep the capacity): the safety pass below is the stage's peak.
     b = LargeVector<Float4>();
-    next = LargeVector<uint32_t>();
+    sweep_rings.neighbours = LargeVector<uint32_t>();
     fillRingCorners(mesh, rings);
     // mesh.vertices still hold the input: kept as the original, then replaced by the smoothed positions.
     SurfaceState state(mesh, rings);
     const OriginalShape original{mesh, rings, {mesh.vertices.begin(), mesh.vertices.end()}};
-    for (size_t v = 0; v < a.size(); ++v)
-        for (int k = 0; k < 3; ++k) mesh.vertices[v][k] = a[v][k];
+    sweep_rings.forEachBlock([&](int64_t first, int64_t last) {
+        for (int64_t i = first; i < last; ++i)
+            for (int k = 0; k < 3; ++k) mesh.vertices[sweep_rings.vertex[size_t(i)]][k] = a[size_t(i)][k];
+    });
+    sweep_rings = SweepRings();
     a = LargeVector<Float4>();
     state.computeAll();
     const SmoothingReport report = makePrintSafe(mesh, original, rings, state, progress);

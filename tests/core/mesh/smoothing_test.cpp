@@ -152,6 +152,13 @@ TEST(Smoothing, LaplacianIsAJacobiSweepOfTheNeighbourMean)
     // nothing to do, so the result is the sweeps' alone and must match the serial reference bit for bit.
     const fp::TriangleMesh input = fp::extractMarchingTetrahedra(fp::test::sphereMask(90, 40.0));
     ASSERT_GT(input.vertices.size(), 70000u);
+    // The sweeps group vertices by valence, with fixed-count loops for 3 to 8 neighbours and one for the rest:
+    // the sphere has vertices in the rest as well as in the fixed groups.
+    std::vector<int> valence(input.vertices.size(), 0);
+    for (const auto& t : input.triangles)
+        for (const uint32_t v : t) ++valence[v];
+    EXPECT_GT(std::count_if(valence.begin(), valence.end(), [](int n) { return n > 8; }), 0);
+    EXPECT_GT(std::count_if(valence.begin(), valence.end(), [](int n) { return n < 6; }), 0);
     fp::TriangleMesh mesh = input;
     const fp::SmoothingReport report = fp::smoothMesh(mesh, {fp::SmoothingMethod::Laplacian, 3, 0.5, -0.53});
     ASSERT_EQ(report.vertices_restored, 0);
