@@ -135,31 +135,38 @@ bool formsOneFan(const TriangleMesh& mesh, const VertexRings& rings, uint32_t v,
 // (each edge v–w then has two triangles, run opposite ways) and stepping from a corner to the one whose u is its
 // w visits every corner in one cycle (one fan). Then v's edges to higher vertices are counted, as classifyEdges()
 // and formsOneFan() would count them. False (nothing counted): those decide, with the full classification.
-bool countPerfectVertex(const TriangleMesh& mesh, const VertexRings& rings, uint32_t v, VertexCounts& counts)
+template <uint32_t kCorners>
+bool countPerfectVertexUpTo(const TriangleMesh& mesh, const VertexRings& rings, uint32_t v, VertexCounts& counts)
 {
-    constexpr uint32_t kMaxCorners = 32;
     const uint32_t first = rings.start[v];
     const uint32_t d = rings.start[v + 1] - first;
-    if (d < 3 || d > kMaxCorners) return false;
-    uint32_t w[kMaxCorners], u[kMaxCorners];
+    // Past the d corners, u holds v itself, which no w equals (a corner with w == v is degenerate, refused
+    // below): each search then runs over all kCorners slots with a fixed count and no early exit, so it has no
+    // branch to mispredict (one would fail once a corner, its match being at a random place).
+    uint32_t w[kCorners], u[kCorners];
+    for (uint32_t k = 0; k < kCorners; ++k) u[k] = v;
+    uint32_t degenerate = 0;
     for (uint32_t k = 0; k < d; ++k) {
         const uint32_t c = rings.corners[first + k];
         const auto& t = mesh.triangles[c / 3];
         w[k] = t[(c % 3 + 1) % 3];
         u[k] = t[(c % 3 + 2) % 3];
-        if (w[k] == v || u[k] == v || w[k] == u[k]) return false;  // a degenerate triangle
+        degenerate |= static_cast<uint32_t>(w[k] == v) | static_cast<uint32_t>(u[k] == v) | static_cast<uint32_t>(w[k] == u[k]);
     }
-    uint8_t following[kMaxCorners];
+    if (degenerate != 0) return false;
+    uint8_t following[kCorners];
+    uint32_t unmatched = 0;
     for (uint32_t i = 0; i < d; ++i) {
-        uint32_t found = kMaxCorners;
-        for (uint32_t j = 0; j < d; ++j) {
-            if (u[j] != w[i]) continue;
-            if (found != kMaxCorners) return false;  // edge v–w[i] in more than two triangles
-            found = j;
+        uint32_t matches = 0, found = 0;
+        for (uint32_t j = 0; j < kCorners; ++j) {
+            const uint32_t hit = u[j] == w[i] ? 1 : 0;
+            matches += hit;
+            found |= (0u - hit) & j;
         }
-        if (found == kMaxCorners) return false;  // a boundary or a misoriented edge
+        unmatched |= matches ^ 1;  // none: a boundary or a misoriented edge; two or more: a non-manifold edge
         following[i] = static_cast<uint8_t>(found);
     }
+    if (unmatched != 0) return false;
     uint32_t at = 0;
     for (uint32_t step = 1; step < d; ++step) {
         at = following[at];
@@ -168,6 +175,20 @@ bool countPerfectVertex(const TriangleMesh& mesh, const VertexRings& rings, uint
     if (following[at] != 0) return false;
     for (uint32_t k = 0; k < d; ++k) counts.edges += w[k] > v ? 1 : 0;
     return true;
+}
+
+// The common case in one pass, without sorting: around v, each corner's next and previous vertex (w, u). v is a
+// closed manifold vertex whose edges are consistently oriented exactly when each w is the u of one corner only
+// (each edge v–w then has two triangles, run opposite ways) and stepping from a corner to the one whose u is its
+// w visits every corner in one cycle (one fan). Then v's edges to higher vertices are counted, as classifyEdges()
+// and formsOneFan() would count them. False (nothing counted): those decide, with the full classification.
+bool countPerfectVertex(const TriangleMesh& mesh, const VertexRings& rings, uint32_t v, VertexCounts& counts)
+{
+    const uint32_t d = rings.start[v + 1] - rings.start[v];
+    if (d < 3) return false;
+    if (d <= 8) return countPerfectVertexUpTo<8>(mesh, rings, v, counts);
+    if (d <= 32) return countPerfectVertexUpTo<32>(mesh, rings, v, counts);
+    return false;
 }
 
 void examineVertex(const TriangleMesh& mesh, const VertexRings& rings, uint32_t v, VertexScratch& scratch,
