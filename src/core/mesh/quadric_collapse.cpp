@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <cstring>
@@ -419,8 +420,17 @@ private:
         int64_t quotas = 0;
         for (const Walk& walk : m_walks) quotas += walk.quota;
         m_partition_share = double(quotas) / double(std::max<int64_t>(1, to_remove));
-        parallelFor(m_partitions, [&](int64_t first, int64_t last) {
-            for (auto p = static_cast<size_t>(first); p < static_cast<size_t>(last); ++p) walkPartition(m_walks[p], progress);
+        // Each thread takes the next partition not yet taken: they differ in work (up to 3× on the 300³
+        // phantom), and fixed halves left one of two cores idle for a quarter of the walks. A partition's result
+        // does not depend on the thread that walks it or when.
+        std::atomic<uint32_t> next_partition{0};
+        std::atomic<uint32_t> walked{0};
+        parallelFor(std::min<int64_t>(m_partitions, threadLimit()), [&](int64_t first, int64_t) {
+            const bool caller = first == 0;  // parallelFor's first range runs on the calling thread
+            for (uint32_t p = next_partition++; p < m_partitions; p = next_partition++) {
+                walkPartition(m_walks[p], progress, caller, walked);
+                ++walked;
+            }
         }, 1);
     }
 
@@ -470,19 +480,24 @@ private:
 
     bool frozen(uint32_t v) const { return m_frozen[v] != 0; }
 
-    // One partition's walk, up to its quota: its own edges among the set-up's, and what it re-costs.
-    void walkPartition(Walk& walk, const Progress& progress)
+    // One partition's walk, up to its quota: its own edges among the set-up's, and what it re-costs. On the
+    // calling thread (reporter) it tells the progress sink how far the partitions are (those walked, and this one
+    // as a share of its quota), without report(): that throws on cancel, which a worker must not.
+    void walkPartition(Walk& walk, const Progress& progress, bool reporter, const std::atomic<uint32_t>& walked)
     {
-        // Partition 0 runs on the calling thread (parallelFor's first range), so it tells the progress sink how far
-        // it is, as a share of its quota, without report(): that throws on cancel, which a worker must not.
-        const bool reporter = &walk == m_walks.data();
+        if (progress.cancelled()) {
+            walk.cancelled = true;
+            return;
+        }
         uint32_t visited = 0;
         const auto visit = [&](const EdgeEntry& e) {
             if ((++visited & 0xFFF) == 0) {
                 if (progress.cancelled()) walk.cancelled = true;
                 else if (reporter && progress.on_progress) {
                     // A share of the partitions' part; a little under, so the serial walk's fractions go on from it.
-                    m_reported = 0.9 * m_partition_share * std::min(1.0, double(walk.removed) / double(std::max<int64_t>(1, walk.quota)));
+                    const double own = std::min(1.0, double(walk.removed) / double(std::max<int64_t>(1, walk.quota)));
+                    const double share = std::min(1.0, (walked.load(std::memory_order_relaxed) + own) / m_partitions);
+                    m_reported = std::max(m_reported, 0.9 * m_partition_share * share);
                     progress.on_progress(stageName(kStage), m_reported);
                 }
             }
@@ -901,7 +916,7 @@ private:
     std::vector<int64_t> m_owned;        ///< per partition: the triangles whose first vertex is in it
     int64_t m_start = 0;
     int m_partitions_walked = 1;
-    double m_reported = 0.0;         ///< the last fraction partition 0's walk reported
+    double m_reported = 0.0;         ///< the last fraction the partition walks reported (on the calling thread)
     double m_partition_share = 0.0;  ///< the partitions' quotas as a share of the triangles to remove
 };
 
