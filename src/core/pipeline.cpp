@@ -252,9 +252,10 @@ void finishPrintMesh(const PipelineOptions& options, const Progress& progress, P
     if (result.print.frame.printer_frame) clock.finish(Stage::Frame);
     const int64_t target = decimationTarget(options.max_triangles);
     if (target > 0 && static_cast<int64_t>(result.mesh.triangles.size()) > target) {
-        rings = VertexRings();
         const DecimationOptions decimation{target, options.max_decimation_error, DecimationMethod::Quadric};
-        result.mesh = decimateMesh(result.mesh, decimation, result.decimation, progress);
+        // Smoothing's rings become decimation's triangle fans (freed there before the collapses, its peak).
+        result.mesh = decimateMesh(result.mesh, decimation, result.decimation, progress, std::move(rings));
+        rings = VertexRings();
         result.print.summary.triangles = static_cast<int64_t>(result.mesh.triangles.size());
         result.print.summary.stl_bytes = stlFileBytes(result.print.summary.triangles);
         clock.finish(Stage::Decimate);

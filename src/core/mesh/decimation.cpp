@@ -6,6 +6,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 #include <vector>
 
 #include "core/mesh/mesh_check.h"
@@ -102,7 +103,7 @@ const char* decimationMethodName(DecimationMethod method)
 }
 
 TriangleMesh decimateMesh(const TriangleMesh& mesh, const DecimationOptions& options, DecimationReport& report,
-                          const Progress& progress)
+                          const Progress& progress, VertexRings rings)
 {
     assert(options.target_triangles >= 4 && options.max_error > 0.0);
     report = {};
@@ -117,7 +118,8 @@ TriangleMesh decimateMesh(const TriangleMesh& mesh, const DecimationOptions& opt
         out = decimateWithMeshoptimizer(mesh, options, report, progress);
     } else {
         // The collapser is gone before the check: the check's memory takes its place.
-        QuadricCollapse collapse = collapseQuadrics(mesh, options.target_triangles, options.max_error, progress);
+        QuadricCollapse collapse =
+            collapseQuadrics(mesh, options.target_triangles, options.max_error, progress, std::move(rings));
         out = std::move(collapse.mesh);
         report.output_triangles = static_cast<int64_t>(out.triangles.size());
         report.partitions = collapse.partitions;

@@ -59,8 +59,10 @@ struct DecimationReport {
 /// Preconditions: mesh passes checkMesh().printable(); target_triangles >= 4; max_error > 0.
 /// On failure (the meshoptimizer result failing the safety checks) the input is returned unchanged and the
 /// report says why. Throws CancelledError if progress is cancelled (reports as stage "decimate").
+/// rings: the mesh's own (buildVertexRings(), e.g. smoothing's), when the caller has them: the quadric collapse
+/// takes them for its triangle fans instead of building its own (ignored when they do not fit the mesh).
 TriangleMesh decimateMesh(const TriangleMesh& mesh, const DecimationOptions& options, DecimationReport& report,
-                          const Progress& progress = {});
+                          const Progress& progress = {}, VertexRings rings = {});
 
 const char* decimationMethodName(DecimationMethod method);
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <cstring>
@@ -250,7 +249,7 @@ void forEachBlock(const std::vector<uint32_t>& starts, size_t count, Visit&& vis
 // (edges at the frozen bands included) until the target is reached, or goes all the way on a small mesh.
 class QuadricCollapser {
 public:
-    QuadricCollapser(const TriangleMesh& mesh, double max_error, const Progress& progress)
+    QuadricCollapser(const TriangleMesh& mesh, double max_error, const Progress& progress, VertexRings rings)
         : m_positions(mesh.vertices.size()), m_quadrics(mesh.vertices.size()), m_normals(mesh.vertices.size()),
           m_triangles(mesh.triangles.size()), m_alive(mesh.triangles.size(), 1),
           m_alive_count(static_cast<int64_t>(mesh.triangles.size())), m_max_cost(max_error * max_error),
@@ -265,7 +264,7 @@ public:
         parallelFor(static_cast<int64_t>(m_triangles.size()), [&](int64_t first, int64_t last) {
             std::copy(mesh.triangles.begin() + first, mesh.triangles.begin() + last, m_triangles.begin() + first);
         });
-        buildFans();
+        buildFans(mesh, std::move(rings));
         progress.report(kStage, 0.0);
         parallelFor(vertex_count, [&](int64_t first, int64_t last) {
             PlaneCache planes;
@@ -420,17 +419,8 @@ private:
         int64_t quotas = 0;
         for (const Walk& walk : m_walks) quotas += walk.quota;
         m_partition_share = double(quotas) / double(std::max<int64_t>(1, to_remove));
-        // Each thread takes the next partition not yet taken: they differ in work (up to 3× on the 300³
-        // phantom), and fixed halves left one of two cores idle for a quarter of the walks. A partition's result
-        // does not depend on the thread that walks it or when.
-        std::atomic<uint32_t> next_partition{0};
-        std::atomic<uint32_t> walked{0};
-        parallelFor(std::min<int64_t>(m_partitions, threadLimit()), [&](int64_t first, int64_t) {
-            const bool caller = first == 0;  // parallelFor's first range runs on the calling thread
-            for (uint32_t p = next_partition++; p < m_partitions; p = next_partition++) {
-                walkPartition(m_walks[p], progress, caller, walked);
-                ++walked;
-            }
+        parallelFor(m_partitions, [&](int64_t first, int64_t last) {
+            for (auto p = static_cast<size_t>(first); p < static_cast<size_t>(last); ++p) walkPartition(m_walks[p], progress);
         }, 1);
     }
 
@@ -480,24 +470,19 @@ private:
 
     bool frozen(uint32_t v) const { return m_frozen[v] != 0; }
 
-    // One partition's walk, up to its quota: its own edges among the set-up's, and what it re-costs. On the
-    // calling thread (reporter) it tells the progress sink how far the partitions are (those walked, and this one
-    // as a share of its quota), without report(): that throws on cancel, which a worker must not.
-    void walkPartition(Walk& walk, const Progress& progress, bool reporter, const std::atomic<uint32_t>& walked)
+    // One partition's walk, up to its quota: its own edges among the set-up's, and what it re-costs.
+    void walkPartition(Walk& walk, const Progress& progress)
     {
-        if (progress.cancelled()) {
-            walk.cancelled = true;
-            return;
-        }
+        // Partition 0 runs on the calling thread (parallelFor's first range), so it tells the progress sink how far
+        // it is, as a share of its quota, without report(): that throws on cancel, which a worker must not.
+        const bool reporter = &walk == m_walks.data();
         uint32_t visited = 0;
         const auto visit = [&](const EdgeEntry& e) {
             if ((++visited & 0xFFF) == 0) {
                 if (progress.cancelled()) walk.cancelled = true;
                 else if (reporter && progress.on_progress) {
                     // A share of the partitions' part; a little under, so the serial walk's fractions go on from it.
-                    const double own = std::min(1.0, double(walk.removed) / double(std::max<int64_t>(1, walk.quota)));
-                    const double share = std::min(1.0, (walked.load(std::memory_order_relaxed) + own) / m_partitions);
-                    m_reported = std::max(m_reported, 0.9 * m_partition_share * share);
+                    m_reported = 0.9 * m_partition_share * std::min(1.0, double(walk.removed) / double(std::max<int64_t>(1, walk.quota)));
                     progress.on_progress(stageName(kStage), m_reported);
                 }
             }
@@ -520,26 +505,28 @@ private:
 
     // Fans in flat pools: vertex v's triangles are m_pools[m_fan_pool[v]][m_fan_begin[v] .. + m_fan_size[v]).
     // Pool 0 holds the set-up's fans and the serial walk's merged fans; pool 1 + p partition p's merged fans. A
-    // pool is compacted when it runs out of room.
-    void buildFans()
+    // pool is compacted when it runs out of room. The set-up's fans are the rings' (each vertex's triangles in
+    // ascending order, a triangle once per corner at the vertex), from the caller's rings when they fit the mesh.
+    void buildFans(const TriangleMesh& mesh, VertexRings rings)
     {
         const size_t vertex_count = m_positions.size();
+        if (rings.start.size() != vertex_count + 1 || rings.corners.size() != 3 * m_triangles.size())
+            rings = buildVertexRings(mesh);
         m_fan_begin.resize(vertex_count);
-        m_fan_size.assign(vertex_count, 0);
-        for (const auto& t : m_triangles)
-            for (const uint32_t v : t) ++m_fan_size[v];
-        uint32_t offset = 0;
-        for (size_t v = 0; v < vertex_count; ++v) {
-            m_fan_begin[v] = offset;
-            offset += m_fan_size[v];
-            m_fan_size[v] = 0;
-        }
+        m_fan_size.resize(vertex_count);
+        parallelFor(static_cast<int64_t>(vertex_count), [&](int64_t first, int64_t last) {
+            for (auto v = size_t(first); v < size_t(last); ++v) {
+                m_fan_begin[v] = rings.start[v];
+                m_fan_size[v] = rings.start[v + 1] - rings.start[v];
+            }
+        });
         m_pools.resize(1 + kMaxPartitions);
         FillLaterVector<uint32_t>& pool = m_pools[0];
-        pool.reserve(size_t(offset) + size_t(offset) / 2);
-        pool.resize(offset);
-        for (size_t t = 0; t < m_triangles.size(); ++t)
-            for (const uint32_t v : m_triangles[t]) pool[m_fan_begin[v] + m_fan_size[v]++] = static_cast<uint32_t>(t);
+        pool.reserve(rings.corners.size() + rings.corners.size() / 2);
+        pool.resize(rings.corners.size());
+        parallelFor(static_cast<int64_t>(pool.size()), [&](int64_t first, int64_t last) {
+            for (auto k = size_t(first); k < size_t(last); ++k) pool[k] = rings.corners[k] / 3;
+        });
     }
 
     const uint32_t* fanBegin(uint32_t v) const { return m_pools[m_fan_pool[v]].data() + m_fan_begin[v]; }
@@ -916,15 +903,16 @@ private:
     std::vector<int64_t> m_owned;        ///< per partition: the triangles whose first vertex is in it
     int64_t m_start = 0;
     int m_partitions_walked = 1;
-    double m_reported = 0.0;         ///< the last fraction the partition walks reported (on the calling thread)
+    double m_reported = 0.0;         ///< the last fraction partition 0's walk reported
     double m_partition_share = 0.0;  ///< the partitions' quotas as a share of the triangles to remove
 };
 
 }  // namespace
 
-QuadricCollapse collapseQuadrics(const TriangleMesh& mesh, int64_t target, double max_error, const Progress& progress)
+QuadricCollapse collapseQuadrics(const TriangleMesh& mesh, int64_t target, double max_error, const Progress& progress,
+                                 VertexRings rings)
 {
-    QuadricCollapser collapser(mesh, max_error, progress);
+    QuadricCollapser collapser(mesh, max_error, progress, std::move(rings));
     collapser.run(target, progress);
     QuadricCollapse result;
     result.worst_error = std::sqrt(collapser.worstCost());

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "core/mesh/triangle_mesh.h"
+#include "core/mesh/vertex_rings.h"
 #include "core/progress.h"
 
 namespace fp {
@@ -17,7 +18,10 @@ struct QuadricCollapse {
 /// Collapses edges until the mesh has at most target triangles or no further collapse keeps the quadric error
 /// within max_error; never breaks the link condition, flips or degenerates a triangle (see decimateMesh()). The
 /// result is the same for any thread count. Preconditions: mesh is a welded, closed, oriented 2-manifold with more
-/// than target triangles; target >= 4; max_error > 0. Throws CancelledError if progress is cancelled.
-QuadricCollapse collapseQuadrics(const TriangleMesh& mesh, int64_t target, double max_error, const Progress& progress);
+/// than target triangles; target >= 4; max_error > 0. rings: the mesh's own (buildVertexRings()) when the caller has
+/// them, for the triangle fans (freed once those are made); else built here. Throws CancelledError if progress is
+/// cancelled.
+QuadricCollapse collapseQuadrics(const TriangleMesh& mesh, int64_t target, double max_error, const Progress& progress,
+                                 VertexRings rings = {});
 
 }  // namespace fp

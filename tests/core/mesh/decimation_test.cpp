@@ -10,6 +10,7 @@
 #include "core/mesh/marching_tetrahedra.h"
 #include "core/mesh/mesh_check.h"
 #include "core/mesh/smoothing.h"
+#include "core/mesh/vertex_rings.h"
 #include "core/parallel_for.h"
 #include "core/segmentation/connected_components.h"
 #include "support/blobby_mask.h"
@@ -158,6 +159,25 @@ TEST(Decimation, IsDeterministic)
     const fp::TriangleMesh second = fp::decimateMesh(mesh, options, second_report);
     EXPECT_EQ(first.vertices, second.vertices);
     EXPECT_EQ(first.triangles, second.triangles);
+}
+
+// The caller's rings (smoothing's, in the pipeline) give the same result as rings built by the collapse; rings
+// that do not fit the mesh (another mesh's) are ignored.
+TEST(Decimation, GivenRingsGiveTheSameResult)
+{
+    const fp::TriangleMesh& mesh = samples()[2].mesh;
+    const fp::DecimationOptions options{static_cast<int64_t>(mesh.triangles.size() / 3), kBoundMm,
+                                        fp::DecimationMethod::Quadric};
+    fp::DecimationReport built_report, given_report, other_report;
+    const fp::TriangleMesh built = fp::decimateMesh(mesh, options, built_report);
+    const fp::TriangleMesh given = fp::decimateMesh(mesh, options, given_report, {}, fp::buildVertexRings(mesh));
+    const fp::TriangleMesh other =
+        fp::decimateMesh(mesh, options, other_report, {}, fp::buildVertexRings(samples()[0].mesh));
+    EXPECT_LT(built.triangles.size(), mesh.triangles.size());
+    EXPECT_EQ(given.vertices, built.vertices);
+    EXPECT_EQ(given.triangles, built.triangles);
+    EXPECT_EQ(other.vertices, built.vertices);
+    EXPECT_EQ(other.triangles, built.triangles);
 }
 
 // Decimates mesh to 1 / divisor of its triangles on one thread and on two, and expects the same bytes.
