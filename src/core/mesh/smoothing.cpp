@@ -56,36 +56,42 @@ struct SweepRings {
     }
 };
 
-// Counted per block, placed in block order and filled on all cores: the same for any thread count.
+// Each block on its own (its slots are its own vertex indices, its neighbours start where its rings do), on all
+// cores; the neighbours, as slots, once every slot is known. The same for any thread count.
 SweepRings buildSweepRings(const TriangleMesh& mesh, const VertexRings& rings)
 {
     constexpr size_t kGroups = SweepRings::kGroups;
     const auto valence = [&](int64_t v) { return rings.start[size_t(v) + 1] - rings.start[size_t(v)]; };
     SweepRings out;
     out.vertex.resize(rings.start.size() - 1);
-    out.groups.assign(size_t((int64_t(out.vertex.size()) + SweepRings::kBlock - 1) / SweepRings::kBlock) * kGroups + 1, {0, 0});
-    out.forEachBlock([&](int64_t first, int64_t last) {
-        for (int64_t v = first; v < last; ++v) {
-            auto& count = out.groups[size_t(v / SweepRings::kBlock) * kGroups + SweepRings::groupOf(valence(v)) + 1];
-            count[0] += 1;
-            count[1] += valence(v);
-        }
-    });
-    for (size_t k = 1; k < out.groups.size(); ++k)
-        for (int i = 0; i < 2; ++i) out.groups[k][i] += out.groups[k - 1][i];
+    const size_t blocks = size_t((int64_t(out.vertex.size()) + SweepRings::kBlock - 1) / SweepRings::kBlock);
+    out.groups.resize(blocks * kGroups + 1);
+    out.groups.back() = {static_cast<uint32_t>(out.vertex.size()), rings.start.back()};
     LargeVector<uint32_t> slot_of(out.vertex.size());
     out.forEachBlock([&](int64_t first, int64_t last) {
+        std::array<uint32_t, kGroups> count{}, neighbours{};
+        for (int64_t v = first; v < last; ++v) {
+            const size_t g = SweepRings::groupOf(valence(v));
+            count[g] += 1;
+            neighbours[g] += valence(v);
+        }
         std::array<uint32_t, kGroups> next{};
-        for (size_t g = 0; g < kGroups; ++g) next[g] = out.groups[size_t(first / SweepRings::kBlock) * kGroups + g][0];
+        std::array<uint32_t, 2> at{static_cast<uint32_t>(first), rings.start[size_t(first)]};
+        for (size_t g = 0; g < kGroups; ++g) {
+            out.groups[size_t(first / SweepRings::kBlock) * kGroups + g] = at;
+            next[g] = at[0];
+            at[0] += count[g];
+            at[1] += neighbours[g];
+        }
         for (int64_t v = first; v < last; ++v) {
             const uint32_t slot = next[SweepRings::groupOf(valence(v))]++;
             out.vertex[slot] = static_cast<uint32_t>(v);
             slot_of[size_t(v)] = slot;
         }
     });
-    out.neighbours.resize(out.groups.back()[1]);
+    out.neighbours.resize(rings.start.back());
     out.forEachBlock([&](int64_t first, int64_t last) {
-        uint32_t at = out.groups[size_t(first / SweepRings::kBlock) * kGroups][1];
+        uint32_t at = rings.start[size_t(first)];
         for (int64_t slot = first; slot < last; ++slot) {
             const uint32_t v = out.vertex[size_t(slot)];
             for (uint32_t k = rings.start[v]; k < rings.start[v + 1]; ++k) {
