@@ -69,7 +69,8 @@ QString ExportOutcome::describe() const
         extractor_text += QStringLiteral(" (%1)").arg(QString::fromStdString(surface.renderer));
     if (!surface.fallback_reason.empty())
         extractor_text += QObject::tr(" — the GPU extractor failed: %1").arg(QString::fromStdString(surface.fallback_reason));
-    const QString summary = (printSummaryLines(print) + thinPartLines(print, 10)).join(u'\n');
+    const SummaryFile file{exportFormatOf(path), QFileInfo(path).size()};
+    const QString summary = (printSummaryLines(print, file) + thinPartLines(print, 10)).join(u'\n');
     return QObject::tr("Saved %1\n\n"
                        "%2 triangles; print size %3\n"
                        "Mesh check: %4\n"

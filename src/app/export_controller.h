@@ -59,7 +59,11 @@ public:
     QString nextPath() const;
     /// The format exports into folder() are written in (a Save As path's extension decides for itself).
     ExportFormat format() const { return m_format; }
-    void setFormat(ExportFormat format) { m_format = format; }
+    void setFormat(ExportFormat format)
+    {
+        m_format = format;
+        emit formatChanged(format);
+    }
     /// Where a checked print comes from: an export whose inputs match its current result writes that mesh, and
     /// one started while it checks the current inputs waits for it. check must outlive this object.
     void setPrintCheck(const PrintCheck* check);
@@ -88,6 +92,8 @@ signals:
     /// The mesh is ready but could not be written to path; canRetryWrite() is true.
     void writeFailed(const QString& path, const QString& message);
     void cancelled();
+    /// setFormat() chose the format of the next export.
+    void formatChanged(fp::app::ExportFormat format);
 
 public:
     struct Job;  // one export's inputs and outputs, shared with its worker

@@ -2,6 +2,7 @@
 
 #include <QCheckBox>
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QProgressBar>
@@ -85,10 +86,12 @@ PrintCheckPanel::PrintCheckPanel(ScanDocument* document, PrintCheck* check, Expo
     });
     connect(m_exporter, &ExportController::finished, this, [this](const ExportOutcome& outcome) {
         m_shown_is_export = true;
+        m_shown_file = {exportFormatOf(outcome.path), QFileInfo(outcome.path).size()};
         m_shown = std::make_shared<const fp::PrintReport>(outcome.print);
         m_shown_options = outcome.options;
         refresh();
     });
+    connect(m_exporter, &ExportController::formatChanged, this, &PrintCheckPanel::refresh);
     connect(m_document, &ScanDocument::thresholdChanged, this, &PrintCheckPanel::refresh);
     for (auto signal : {&ScanDocument::optionsChanged, &ScanDocument::regionChanged, &ScanDocument::printSizeChanged,
                         &ScanDocument::baseCutChanged, &ScanDocument::printMaskChanged})
@@ -161,7 +164,7 @@ void PrintCheckPanel::refresh()
                      : m_shown_is_export ? tr("The file saved:")
                                          : tr("If you export now:"));
     m_report->setEnabled(!stale);
-    m_report->setText(printReportHtml(*m_shown));
+    m_report->setText(printReportHtml(*m_shown, 5, m_shown_is_export ? m_shown_file : SummaryFile{m_exporter->format(), -1}));
     settleLayout();
 }
 

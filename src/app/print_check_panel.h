@@ -8,6 +8,7 @@
 
 #include <memory>
 
+#include "app/print_report_text.h"
 #include "core/pipeline.h"
 
 class QCheckBox;
@@ -59,6 +60,7 @@ private:
     std::shared_ptr<const fp::PrintReport> m_shown;  // the report in m_report (its thin parts' links)
     fp::PipelineOptions m_shown_options;  // what m_shown was made with
     bool m_shown_is_export = false;
+    SummaryFile m_shown_file;  // when m_shown is an export's: the file it saved
 };
 
 }  // namespace fp::app

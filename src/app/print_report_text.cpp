@@ -37,7 +37,7 @@ QString thinPartsHeading(const fp::PrintReport& report)
 
 }  // namespace
 
-QStringList printSummaryLines(const fp::PrintReport& report)
+QStringList printSummaryLines(const fp::PrintReport& report, const SummaryFile& file)
 {
     const QLocale locale;
     const fp::PrintSummary& s = report.summary;
@@ -52,9 +52,16 @@ QStringList printSummaryLines(const fp::PrintReport& report)
                  .arg(s.filament_infill_g, 0, 'f', decimalsFor(s.filament_infill_g, 0))
                  .arg(filament.infill * 100.0, 0, 'f', 0)
                  .arg(s.filament_solid_g, 0, 'f', decimalsFor(s.filament_solid_g, 0));
-    lines << QObject::tr("%1 triangles, STL file %2 MB")
-                 .arg(locale.toString(static_cast<qlonglong>(s.triangles)))
-                 .arg(static_cast<double>(s.stl_bytes) / 1e6, 0, 'f', 1);
+    const QString triangles = locale.toString(static_cast<qlonglong>(s.triangles));
+    const auto megabytes = [](qint64 bytes) { return QString::number(static_cast<double>(bytes) / 1e6, 'f', 1); };
+    if (file.written_bytes >= 0)
+        lines << QObject::tr("%1 triangles, %2 file %3 MB")
+                     .arg(triangles, file.format == ExportFormat::Threemf ? QStringLiteral("3MF") : QStringLiteral("STL"),
+                          megabytes(file.written_bytes));
+    else if (file.format == ExportFormat::Threemf)
+        lines << QObject::tr("%1 triangles, 3MF file (zipped: under the %2 MB of an STL)").arg(triangles, megabytes(s.stl_bytes));
+    else
+        lines << QObject::tr("%1 triangles, STL file %2 MB").arg(triangles, megabytes(s.stl_bytes));
     if (report.base) {
         const double scale = report.frame.scale;
         lines << QObject::tr("Stands on a flat base of %1 cm²").arg(report.base->area_mm2 * scale * scale / 100.0, 0, 'f', 1);
@@ -85,10 +92,10 @@ QStringList thinPartLines(const fp::PrintReport& report, int max_shown)
     return lines;
 }
 
-QString printReportHtml(const fp::PrintReport& report, int max_shown)
+QString printReportHtml(const fp::PrintReport& report, int max_shown, const SummaryFile& file)
 {
     QStringList html;
-    for (const QString& line : printSummaryLines(report)) html << line.toHtmlEscaped();
+    for (const QString& line : printSummaryLines(report, file)) html << line.toHtmlEscaped();
     if (!report.thin_parts_checked || report.thin_parts.empty()) {
         html << thinPartLines(report, max_shown).front().toHtmlEscaped();
         return html.join(QStringLiteral("<br>"));

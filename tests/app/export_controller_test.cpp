@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -140,6 +141,9 @@ private slots:
         QVERIFY2(check.printable(), check.problems().c_str());
         QCOMPARE(check.shell_count, 1);
         QCOMPARE(check.triangle_count, outcome.check.triangle_count);
+        // The result's summary gives the 3MF's own size, not an STL's.
+        const QString size = QString::number(static_cast<double>(QFileInfo(outcome.path).size()) / 1e6, 'f', 1);
+        QVERIFY2(outcome.describe().contains(QStringLiteral(" triangles, 3MF file %1 MB").arg(size)), qPrintable(outcome.describe()));
         QCOMPARE(w.exporter()->nextPath(), out.filePath(exportFileBase(QStringLiteral("scan.mha")) + QStringLiteral("-2.3mf")));
     }
 

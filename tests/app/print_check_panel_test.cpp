@@ -2,8 +2,9 @@
 // volume, PLA, triangles, STL size) before anything is saved, is marked out of date when a setting changes,
 // warns of thin parts with a Show link that moves the crosshair there, can be cancelled, and an export right
 // after it writes the checked mesh without building it again.
-#include <QLabel>
+#include <QComboBox>
 #include <QDir>
+#include <QLabel>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -77,8 +78,24 @@ private slots:
               QString::number(static_cast<double>(s.stl_bytes) / 1e6, 'f', 1) + QStringLiteral(" MB")})
             QVERIFY2(text.contains(number), qPrintable(number + QStringLiteral(" not in: ") + text));
         QVERIFY2(text.contains(QStringLiteral("15 % infill")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("STL file")), qPrintable(text));
         QVERIFY(m_panel->stateLabel()->text().contains(QStringLiteral("If you export now")));
         shootWindow(*m_window->window, QStringLiteral("print-check"), m_panel);
+
+        // 3MF chosen: the size line names it; a zipped file's size is not known before it is written.
+        auto* format = m_window->window->findChild<QComboBox*>(QStringLiteral("exportFormatCombo"));
+        QVERIFY(format);
+        const auto choose = [format](const QString& name) {
+            format->setCurrentIndex(format->findText(name));
+            emit format->activated(format->currentIndex());
+        };
+        choose(QStringLiteral("3MF"));
+        const QString threemf = plainText(m_panel->reportLabel());
+        QVERIFY2(threemf.contains(QStringLiteral("3MF file (zipped: under the ")) && !threemf.contains(QStringLiteral("STL file")),
+                 qPrintable(threemf));
+        shootWindow(*m_window->window, QStringLiteral("print-check-3mf"), m_panel);
+        choose(QStringLiteral("STL"));
+        QVERIFY(plainText(m_panel->reportLabel()).contains(QStringLiteral("STL file")));
 
         doc.setThreshold(doc.threshold() + 2);
         QVERIFY(m_panel->stateLabel()->text().contains(QStringLiteral("check again")));
@@ -117,6 +134,20 @@ private slots:
         w.startExport();
         QVERIFY(exported.wait(60000));
         QVERIFY(!exported.takeFirst().at(0).value<ExportOutcome>().reused_check);
+    }
+
+    // The size line names the file: an STL's size is known before saving; a saved file's is its size on disk.
+    void summaryFileLineNamesTheFormatAndTheSizeSaved()
+    {
+        fp::PrintReport report;
+        report.summary.triangles = 1000;
+        report.summary.stl_bytes = 84 + 50 * 1000;
+        const auto line = [&](const SummaryFile& file) { return printSummaryLines(report, file).at(2); };
+        const QString triangles = QLocale().toString(1000);
+        QCOMPARE(line({}), triangles + QStringLiteral(" triangles, STL file 0.1 MB"));
+        QCOMPARE(line({ExportFormat::Threemf, -1}), triangles + QStringLiteral(" triangles, 3MF file (zipped: under the 0.1 MB of an STL)"));
+        QCOMPARE(line({ExportFormat::Threemf, 2'345'678}), triangles + QStringLiteral(" triangles, 3MF file 2.3 MB"));
+        QCOMPARE(line({ExportFormat::Stl, 50'084}), triangles + QStringLiteral(" triangles, STL file 0.1 MB"));
     }
 
     void thinPartsAreAWarningWithWhereTheyAre()
