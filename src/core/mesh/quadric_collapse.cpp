@@ -540,9 +540,11 @@ private:
         double offset = 0.0;
     };
     // The planes of the triangles last seen, by triangle index: each triangle is in three fans, mostly of vertices
-    // numbered close together, so two of its three planes come from here (the same values, computed once).
+    // numbered close together, so two of its three planes come from here (the same values, computed once). A
+    // triangle's three vertices can be a few thousand indices apart (two layers of the surface); on the 300³
+    // phantom 4096 slots computed 1.59 M planes for 1.26 M triangles, 16384 (~1 MB) each plane once.
     struct PlaneCache {
-        std::vector<Plane> slots = std::vector<Plane>(4096);
+        std::vector<Plane> slots = std::vector<Plane>(16384);
     };
 
     const Plane& planeOf(uint32_t f, PlaneCache& cache) const
