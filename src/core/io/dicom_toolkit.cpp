@@ -430,7 +430,8 @@ DicomPixels toolkitDecodeDicomPixels(std::span<const uint8_t> bytes, const Dicom
         image.SetPhotometricInterpretation(file.photometric == "MONOCHROME1" ? gdcm::PhotometricInterpretation::MONOCHROME1
                                                                                : gdcm::PhotometricInterpretation::MONOCHROME2);
         image.SetTransferSyntax(parsed.GetHeader().GetDataSetTransferSyntax());
-        image.SetDataElement(ds.GetDataElement(pixel_tag));
+        const gdcm::DataElement& pixel_element = ds.GetDataElement(pixel_tag);
+        image.SetDataElement(pixel_element);
         DicomPixels pixels;
         pixels.type = sampleTypeOf(image.GetPixelFormat(), file);
         const uint64_t expected = static_cast<uint64_t>(file.rows) * static_cast<uint64_t>(file.columns) *
@@ -440,6 +441,14 @@ DicomPixels toolkitDecodeDicomPixels(std::span<const uint8_t> bytes, const Dicom
                              "decodes to " + std::to_string(image.GetBufferLength()) + " bytes, expected " +
                                  std::to_string(expected) + " (" + std::to_string(file.columns) + " x " +
                                  std::to_string(file.rows) + " x " + std::to_string(file.frames) + " samples)");
+        // Unencapsulated pixels as the toolkit read them: a malformed file can read differently here than in the
+        // structure check above, and the toolkit's raw codec copies the whole image from the element without
+        // looking at its length (fuzz_dicom: 48 bytes read from a 27-byte element).
+        if (const gdcm::ByteValue* value = pixel_element.GetByteValue(); value != nullptr && value->GetLength() < expected)
+            throw InputError(file.name, field,
+                             "holds " + std::to_string(value->GetLength()) + " bytes as the DICOM toolkit reads the file; " +
+                                 std::to_string(file.columns) + " x " + std::to_string(file.rows) + " x " +
+                                 std::to_string(file.frames) + " samples need " + std::to_string(expected));
         pixels.bytes.resize(static_cast<size_t>(expected));
         if (!image.GetBuffer(reinterpret_cast<char*>(pixels.bytes.data())))
             throw InputError(file.name, field,

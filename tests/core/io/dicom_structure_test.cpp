@@ -107,13 +107,15 @@ namespace {
 // pixel data shorter than the image (its raw codec read past it), a rescale value of the wrong VR (an assertion in
 // its ImageReader, no longer used), a file ending after its meta group and a bare data set without preamble (both
 // GDCM assertions), and an enhanced file whose functional group sequence GDCM kept as bytes (its item was read
-// after the sequence parsed from them was freed). All but the rescale and sequence files are InputErrors now.
+// after the sequence parsed from them was freed), and an enhanced file whose native pixel data GDCM read as 28
+// bytes where the structure check had found the 48 the image needs (its raw codec read past them). All but the
+// rescale and sequence files are InputErrors now.
 TEST(DicomStructure, FuzzFindingsReadCleanlyOrAreInputErrors)
 {
     for (const char* name :
          {"dicom-delimiter-in-defined-sequence.dcm", "dicom-pixel-data-short.dcm", "dicom-rescale-wrong-vr.dcm",
           "dicom-no-data-set.dcm", "dicom-bare-data-set.dcm", "dicom-pixel-data-as-sequence.dcm",
-          "dicom-un-sequence-item.dcm"}) {
+          "dicom-un-sequence-item.dcm", "dicom-pixel-data-short-as-the-toolkit-reads-it.dcm"}) {
         const auto path = fp::test::sourceDir() / "tests/data/regressions" / name;
         const std::string f = fp::test::inputErrorField([&] { fp::readVolume(path); });
         // These two are readable volumes: the reader reads them.
