@@ -19,6 +19,7 @@ add_library(fetalprint_app_lib STATIC
   help_dialogs.cpp
   histogram_widget.cpp
   main_window.cpp
+  wheel_guard.cpp
   mesh_view.cpp
   placeholder_label.cpp
   automatic_print_check.cpp

@@ -34,6 +34,7 @@
 #include "app/user_dialogs.h"
 #include "app/volume_textures.h"
 #include "app/voxel_source.h"
+#include "app/wheel_guard.h"
 #include "core/io/volume_reader.h"
 #include "ui_main_window.h"
 
@@ -337,6 +338,7 @@ void MainWindow::setUpPrintPreparation()
     // panel is taller than the window, and Export must not be below the fold.
     side->removeWidget(m_ui->exportButton);
     side->removeWidget(m_ui->exportReasonLabel);
+    new WheelGuard(m_ui->sidePanelScroll);
     auto* column = new QWidget(m_ui->sidePanelScroll->parentWidget());
     column->setObjectName(QStringLiteral("sideColumn"));
     auto* column_layout = new QVBoxLayout(column);

@@ -1,12 +1,17 @@
 // MainWindow at the sizes of a clinic desk (1024×700 netbook to 1920×1080), before and after an export: no two
 // visible sibling widgets overlap, none is squeezed below its minimum or cut by its parent, and every label's
 // text fits its width (font metrics). FETALPRINT_LAYOUT_SHOTS=DIR saves a grab of each state for looking at.
+#include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QFontMetrics>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QWheelEvent>
 
 #include "app/elided_label.h"
 #include "app/export_controller.h"
@@ -64,6 +69,40 @@ private slots:
         auto* message = w.findChild<ElidedLabel*>(QStringLiteral("messageLabel"));
         QVERIFY(message->fullText().startsWith(QStringLiteral("Saved ")));
         QVERIFY(message->text() == message->fullText() || message->text().endsWith(QStringLiteral("…")));
+    }
+
+    // The wheel over a setting in the side panel scrolls the panel; the setting changes only once it has focus.
+    void wheelOverASettingScrollsThePanelInstead()
+    {
+        TestWindow t;
+        MainWindow& w = *t.window;
+        w.resize(1024, 700);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto* scroll = w.findChild<QScrollArea*>(QStringLiteral("sidePanelScroll"));
+        auto* smoothing = w.findChild<QComboBox*>(QStringLiteral("smoothingCombo"));
+        QVERIFY(scroll && smoothing);
+        scroll->ensureWidgetVisible(smoothing, 0, 0);
+        QTest::qWait(50);
+        const int index = smoothing->currentIndex();
+        const int position = scroll->verticalScrollBar()->value();
+        QVERIFY(position < scroll->verticalScrollBar()->maximum());
+        const auto wheelDown = [&] {
+            const QPoint at = smoothing->rect().center();
+            QWheelEvent wheel(at, smoothing->mapToGlobal(at), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier,
+                              Qt::NoScrollPhase, false);
+            QApplication::sendEvent(smoothing, &wheel);
+        };
+        wheelDown();
+        QCOMPARE(smoothing->currentIndex(), index);
+        QVERIFY(scroll->verticalScrollBar()->value() > position);
+        QCOMPARE(smoothing->focusPolicy(), Qt::StrongFocus);
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        smoothing->setFocus();
+        QVERIFY(smoothing->hasFocus());
+        wheelDown();
+        QVERIFY(smoothing->currentIndex() != index);  // focused: the wheel is the setting's
     }
 
     void elisionCutsAtAWord()
