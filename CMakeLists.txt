@@ -8,6 +8,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
+# The default build keeps its debug information (for crash reports) but optimises as Release does: at -O2 the
+# 300³ phantom's conversion took 0.556 s against 0.476 s at -O3 (median of 5, alternating).
+foreach(language C CXX)
+  string(REPLACE "-O2" "-O3" CMAKE_${language}_FLAGS_RELWITHDEBINFO "${CMAKE_${language}_FLAGS_RELWITHDEBINFO}")
+endforeach()
 
 option(FETALPRINT_WERROR "Treat warnings as errors" OFF)
 option(FETALPRINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

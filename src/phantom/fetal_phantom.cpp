@@ -136,6 +136,7 @@ std::vector<Stroke> fetusStrokes(double spacing)
     constexpr auto kBody = PhantomTissue::Fetus;
     constexpr auto kDraw = Op::Draw;
     std::vector<Stroke> s;
+    s.reserve(96);  // all of them (fewer than 96), so no push_back reallocates
     const auto cone = [](Vec3 a, double ra, Vec3 b, double rb) { return RoundCone{a, b, ra, rb}; };
 
     // Left arm: shoulder, elbow out to the side, forearm up to the hand beside the face (palm to the probe).

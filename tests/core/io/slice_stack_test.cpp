@@ -14,7 +14,11 @@ using Vec3 = std::array<double, 3>;
 std::vector<fp::SlicePlane> planes(const std::vector<Vec3>& positions, std::array<double, 6> orientation = {1, 0, 0, 0, 1, 0})
 {
     std::vector<fp::SlicePlane> out;
-    for (size_t i = 0; i < positions.size(); ++i) out.push_back({positions[i], orientation, "s" + std::to_string(i)});
+    for (size_t i = 0; i < positions.size(); ++i) {
+        std::string name(1, 's');  // not "s" + to_string(): GCC 12 at -O3 warns falsely there (-Wrestrict)
+        name += std::to_string(i);
+        out.push_back({positions[i], orientation, name});
+    }
     return out;
 }
 
