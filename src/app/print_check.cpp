@@ -17,9 +17,11 @@ bool samePrint(const fp::PipelineOptions& a, const fp::PipelineOptions& b)
 void findScanSizeThinParts(fp::PrintMesh& print, const fp::Progress& progress)
 {
     if (print.print.thin_parts_checked || print.mesh.empty()) return;
+    fp::StageClock clock(print.timings);
     for (const fp::ThinPart& part : fp::findThinParts(print.mesh, fp::PrintOptions{}.thin_parts, progress))
         print.print.thin_parts.push_back({part, part.centroid_mm});
     print.print.thin_parts_checked = true;
+    clock.finish(fp::Stage::Frame);  // the search reports progress as the frame stage: its time is counted there
 }
 
 struct PrintCheck::Job {

@@ -100,6 +100,7 @@ private slots:
         QVERIFY(!fp::ranStage(reused.timings, fp::Stage::Components));
         QVERIFY(!fp::ranStage(reused.timings, fp::Stage::Cavities));
         QVERIFY(fp::ranStage(reused.timings, fp::Stage::Surface));
+        QVERIFY(fp::ranStage(reused.timings, fp::Stage::Frame));  // the thin-part search at scan size is timed
         QVERIFY(fp::ranStage(reused.timings, fp::Stage::Verify));
         QCOMPARE(reused.segmentation.components.kept_voxels, w.document()->printMaskSummary().kept_voxels);
         QCOMPARE(w.document()->printMask(), preview_mask);  // the document keeps its mask

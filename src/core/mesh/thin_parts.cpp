@@ -1,6 +1,7 @@
 #include "core/mesh/thin_parts.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <cstddef>
@@ -24,6 +25,38 @@ struct BvhNode {
     uint32_t count = 0;  // triangles in a leaf; 0 for an inner node
 };
 
+// A closed box in double.
+struct Box {
+    Vec3 lo, hi;
+
+    static Box empty() { return {{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}}; }
+    void add(const Box& other)
+    {
+        for (int a = 0; a < 3; ++a) {
+            lo[a] = std::min(lo[a], other.lo[a]);
+            hi[a] = std::max(hi[a], other.hi[a]);
+        }
+    }
+    bool meets(const BvhNode& node) const
+    {
+        return node.lo[0] <= hi[0] && node.hi[0] >= lo[0] && node.lo[1] <= hi[1] && node.hi[1] >= lo[1] &&
+               node.lo[2] <= hi[2] && node.hi[2] >= lo[2];
+    }
+};
+
+// The box around a ray's segment origin + t dir, t in [0, reach], widened by far more than rounding.
+Box segmentBox(const Vec3& origin, const Vec3& dir, double reach)
+{
+    Box box{};
+    for (int a = 0; a < 3; ++a) {
+        const double end = origin[a] + reach * dir[a];
+        const double margin = 1e-9 * (1.0 + std::max(std::abs(origin[a]), std::abs(end)));
+        box.lo[a] = std::min(origin[a], end) - margin;
+        box.hi[a] = std::max(origin[a], end) + margin;
+    }
+    return box;
+}
+
 // A bounding-volume hierarchy over the triangles, split at the median centroid on the longest axis.
 class Bvh {
 public:
@@ -44,32 +77,45 @@ public:
         // The tree's shape depends only on the triangle count, so every subtree's nodes have a known place: the
         // top levels are split here, the subtrees below them are built on all cores.
         std::vector<Subtree> subtrees;
-        splitTop(0, static_cast<uint32_t>(n), 0, 0, subtrees);
+        splitTop(static_cast<uint32_t>(n), subtrees);
         parallelFor(static_cast<int64_t>(subtrees.size()), [&](int64_t begin, int64_t end) {
             for (int64_t i = begin; i < end; ++i) build(subtrees[size_t(i)].begin, subtrees[size_t(i)].end, subtrees[size_t(i)].node);
         }, 1);
         for (auto it = m_top.rbegin(); it != m_top.rend(); ++it) joinChildren(*it);  // deepest first
     }
 
-    // Nearest hit along origin + t dir, t in (0, t_max), skipping triangle `skip` and those `ignored` flags.
-    double nearestHit(const Vec3& origin, const Vec3& dir, double t_max, uint32_t skip,
-                      const std::vector<char>& ignored) const
+    /// The triangle at place k of the tree order (leaves left to right: triangles close together in space).
+    uint32_t triangleInTreeOrder(size_t k) const { return m_items[k].triangle; }
+
+    /// Appends the leaves whose boxes meet the closed box [lo, hi], in tree order (left to right).
+    void leavesMeeting(const Box& box, std::vector<uint32_t>& leaves) const
+    {
+        thread_local std::vector<uint32_t> stack;
+        stack.assign(1, 0);
+        while (!stack.empty()) {
+            const uint32_t index = stack.back();
+            stack.pop_back();
+            const BvhNode& node = m_nodes[index];
+            if (!box.meets(node)) continue;
+            if (node.count != 0) {
+                leaves.push_back(index);
+                continue;
+            }
+            stack.push_back(node.first);  // the right child, visited after the left one (which follows this node)
+            stack.push_back(index + 1);
+        }
+    }
+
+    // Nearest hit along origin + t dir, t in (0, t_max), among the triangles of the given leaves (in their order)
+    // whose boxes meet `segment` (the segment's box), skipping triangle `skip` and those `ignored` flags.
+    double nearestHitAmong(const std::vector<uint32_t>& leaves, const Box& segment, const Vec3& origin, const Vec3& dir,
+                           double t_max, uint32_t skip, const std::vector<char>& ignored) const
     {
         const Vec3 inv{1.0 / dir[0], 1.0 / dir[1], 1.0 / dir[2]};
         double best = t_max;
-        uint32_t stack[64];
-        int top = 0;
-        stack[top++] = 0;
-        while (top > 0) {
-            const BvhNode& node = m_nodes[stack[--top]];
-            if (!boxHit(node, origin, inv, best)) continue;
-            if (node.count == 0) {
-                const uint32_t self = static_cast<uint32_t>(&node - m_nodes.data());
-                if (top + 2 > 64) continue;  // cannot happen for a median split under 2^60 triangles
-                stack[top++] = node.first;
-                stack[top++] = self + 1;
-                continue;
-            }
+        for (const uint32_t leaf : leaves) {
+            const BvhNode& node = m_nodes[leaf];
+            if (!segment.meets(node) || !boxHit(node, origin, inv, best)) continue;
             for (uint32_t k = node.first; k < node.first + node.count; ++k) {
                 const uint32_t f = m_items[k].triangle;
                 if (f == skip || (!ignored.empty() && ignored[f])) continue;
@@ -101,20 +147,34 @@ private:
     }
     static uint32_t nodeCount(uint32_t m) { return nodeCounts(m).first; }
 
-    // Splits the top levels (until there are some 8 subtrees per thread) and lists the subtrees below them.
-    void splitTop(uint32_t begin, uint32_t end, uint32_t node, int depth, std::vector<Subtree>& subtrees)
+    // Splits the top levels (until there are some 8 subtrees per thread) and lists the subtrees below them. Level
+    // by level, the splits of one level on all cores (each orders its own items): the same tree as one by one.
+    void splitTop(uint32_t count, std::vector<Subtree>& subtrees)
     {
         const int64_t wanted = 8 * threadLimit();
-        if (end - begin <= uint32_t{kLeafSize} || (int64_t{1} << depth) >= wanted || end - begin < 4096) {
-            subtrees.push_back({begin, end, node});
-            return;
+        std::vector<Subtree> level{{0, count, 0}};
+        for (int depth = 0; !level.empty(); ++depth) {
+            std::vector<Subtree> splitting;
+            for (const Subtree& t : level) {
+                if (t.end - t.begin <= uint32_t{kLeafSize} || (int64_t{1} << depth) >= wanted || t.end - t.begin < 4096)
+                    subtrees.push_back(t);
+                else
+                    splitting.push_back(t);
+            }
+            std::vector<uint32_t> mids(splitting.size());
+            parallelFor(static_cast<int64_t>(splitting.size()), [&](int64_t first, int64_t last) {
+                for (auto i = size_t(first); i < size_t(last); ++i) mids[i] = split(splitting[i].begin, splitting[i].end);
+            }, 1);
+            level.clear();
+            for (size_t i = 0; i < splitting.size(); ++i) {
+                const Subtree& t = splitting[i];
+                const uint32_t right = t.node + 1 + nodeCount(mids[i] - t.begin);
+                m_nodes[t.node].first = right;
+                m_top.push_back(t.node);  // parents before children
+                level.push_back({t.begin, mids[i], t.node + 1});
+                level.push_back({mids[i], t.end, right});
+            }
         }
-        const uint32_t mid = split(begin, end);
-        const uint32_t right = node + 1 + nodeCount(mid - begin);
-        m_nodes[node].first = right;
-        m_top.push_back(node);
-        splitTop(begin, mid, node + 1, depth + 1, subtrees);
-        splitTop(mid, end, right, depth + 1, subtrees);
     }
 
     // Orders items [begin, end) so that the half below mid lies below the median centroid on the longest axis
@@ -228,10 +288,9 @@ uint32_t findRoot(std::vector<uint32_t>& parent, uint32_t v)
 
 }  // namespace
 
-std::vector<ThinPart> findThinParts(const TriangleMesh& mesh, const ThinPartOptions& options, const Progress& progress)
+std::vector<double> inwardThickness(const TriangleMesh& mesh, const ThinPartOptions& options, const Progress& progress)
 {
     const size_t n = mesh.triangles.size();
-    progress.report(kStage, 0.0);
     std::vector<char> on_base;
     if (options.ignore_base) {
         on_base.resize(n);
@@ -243,31 +302,72 @@ std::vector<ThinPart> findThinParts(const TriangleMesh& mesh, const ThinPartOpti
     }
     const Bvh bvh(mesh);
     progress.report(kStage, 0.2);
+    // Rays go in batches of a leaf's worth of consecutive triangles in tree order (close together): one walk down
+    // the tree per batch collects the leaves whose boxes meet the box around the batch's ray segments (each widened
+    // by far more than rounding), and each ray tests only those, first against its own segment's box. A ray meets
+    // a leaf's box only within its segment, so every leaf it meets is among them, tested in tree order: the same
+    // hits as a walk from the root per ray, for any batch. On the 300³ phantom a walk per ray made ~48 box tests,
+    // most of them cache misses, and took 1.7 times as long.
     std::vector<double> thickness(n, INFINITY);
-    constexpr int64_t kBlock = 1 << 16;
     const double start = 1e-4;  // start just inside, clear of the triangle itself
+    const double reach = options.min_thickness_mm;
+    struct Ray {
+        uint32_t triangle;
+        Vec3 origin, inward;
+    };
+    const auto rayOf = [&](uint32_t f, Ray& ray) {
+        if (options.ignore_base && on_base[f]) return false;
+        const auto& t = mesh.triangles[f];
+        Vec3 p[3];
+        for (int k = 0; k < 3; ++k) p[k] = {mesh.vertices[t[k]][0], mesh.vertices[t[k]][1], mesh.vertices[t[k]][2]};
+        const Vec3 normal = cross(sub(p[1], p[0]), sub(p[2], p[0]));
+        const double length = std::sqrt(dot(normal, normal));
+        if (!(length > 0.0)) return false;
+        ray.triangle = f;
+        ray.inward = {-normal[0] / length, -normal[1] / length, -normal[2] / length};
+        for (int k = 0; k < 3; ++k) ray.origin[k] = (p[0][k] + p[1][k] + p[2][k]) / 3.0 + start * ray.inward[k];
+        return true;
+    };
+    constexpr int64_t kBatch = kLeafSize;
+    constexpr int64_t kBlock = int64_t{1} << 16;  // a multiple of kBatch: progress and cancellation between blocks
     for (int64_t block = 0; block < static_cast<int64_t>(n); block += kBlock) {
         const int64_t count = std::min<int64_t>(kBlock, static_cast<int64_t>(n) - block);
-        parallelFor(count, [&](int64_t b, int64_t e) {
-            for (int64_t i = b; i < e; ++i) {
-                const auto f = static_cast<uint32_t>(block + i);
-                if (options.ignore_base && on_base[f]) continue;
-                const auto& t = mesh.triangles[f];
-                Vec3 p[3];
-                for (int k = 0; k < 3; ++k) p[k] = {mesh.vertices[t[k]][0], mesh.vertices[t[k]][1], mesh.vertices[t[k]][2]};
-                Vec3 normal = cross(sub(p[1], p[0]), sub(p[2], p[0]));
-                const double length = std::sqrt(dot(normal, normal));
-                if (!(length > 0.0)) continue;
-                const Vec3 inward{-normal[0] / length, -normal[1] / length, -normal[2] / length};
-                Vec3 origin{};
-                for (int k = 0; k < 3; ++k) origin[k] = (p[0][k] + p[1][k] + p[2][k]) / 3.0 + start * inward[k];
-                const double t_hit = bvh.nearestHit(origin, inward, options.min_thickness_mm, f, on_base);
-                if (t_hit < options.min_thickness_mm) thickness[f] = t_hit + start;
+        parallelFor((count + kBatch - 1) / kBatch, [&](int64_t first_batch, int64_t last_batch) {
+            std::array<Ray, kBatch> rays{};
+            std::array<Box, kBatch> segments{};
+            std::vector<uint32_t> leaves;
+            for (int64_t batch = first_batch; batch < last_batch; ++batch) {
+                size_t cast = 0;
+                Box around = Box::empty();
+                const int64_t begin = block + batch * kBatch;
+                for (int64_t k = begin; k < std::min(block + count, begin + kBatch); ++k) {
+                    if (!rayOf(bvh.triangleInTreeOrder(static_cast<size_t>(k)), rays[cast])) continue;
+                    segments[cast] = segmentBox(rays[cast].origin, rays[cast].inward, reach);
+                    around.add(segments[cast]);
+                    ++cast;
+                }
+                if (cast == 0) continue;
+                leaves.clear();
+                bvh.leavesMeeting(around, leaves);
+                for (size_t r = 0; r < cast; ++r) {
+                    const Ray& ray = rays[r];
+                    const double t_hit =
+                        bvh.nearestHitAmong(leaves, segments[r], ray.origin, ray.inward, reach, ray.triangle, on_base);
+                    if (t_hit < reach) thickness[ray.triangle] = t_hit + start;
+                }
             }
-        }, 1024);
+        }, 64);
         progress.report(kStage, 0.2 + 0.7 * static_cast<double>(block + count) / static_cast<double>(n));
     }
 
+    return thickness;
+}
+
+std::vector<ThinPart> findThinParts(const TriangleMesh& mesh, const ThinPartOptions& options, const Progress& progress)
+{
+    const size_t n = mesh.triangles.size();
+    progress.report(kStage, 0.0);
+    const std::vector<double> thickness = inwardThickness(mesh, options, progress);
     // Regions: thin triangles joined through shared edges.
     std::vector<uint32_t> parent(n);
     std::iota(parent.begin(), parent.end(), 0u);
