@@ -42,7 +42,7 @@ QString StageProgressWidget::stageTitle(const QString& name)
     case fp::Stage::Surface: return tr("Surface");
     case fp::Stage::Smoothing: return tr("Smoothing");
     case fp::Stage::Cut: return tr("Flat base");
-    case fp::Stage::Frame: return tr("Print size");
+    case fp::Stage::Frame: return tr("Print size, thin parts");  // also the search at scan size
     case fp::Stage::Decimate: return tr("Reduce file size");
     case fp::Stage::Check: return tr("Mesh check");
     case fp::Stage::Write: return tr("Write file");

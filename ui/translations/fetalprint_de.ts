@@ -1382,8 +1382,8 @@ Datei → Scan öffnen oder eine Scandatei auf dieses Fenster ziehen</translatio
       <translation>Flache Standfläche</translation>
     </message>
     <message>
-      <source>Print size</source>
-      <translation>Druckgröße</translation>
+      <source>Print size, thin parts</source>
+      <translation>Druckgröße, dünne Stellen</translation>
     </message>
     <message>
       <source>Reduce file size</source>
