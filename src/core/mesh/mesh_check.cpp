@@ -24,19 +24,6 @@ struct TriangleSums {
     int64_t degenerate = 0;
 };
 
-TriangleSums sumTriangles(const TriangleMesh& mesh, int64_t begin, int64_t end)
-{
-    TriangleSums sums;
-    for (int64_t f = begin; f < end; ++f) {
-        const auto& t = mesh.triangles[f];
-        const TriangleGeometry g = triangleGeometry(mesh, static_cast<size_t>(f));
-        sums.area += 0.5 * g.twice_area;
-        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || g.twice_area == 0.0) ++sums.degenerate;
-        sums.volume6 += g.volume6;
-    }
-    return sums;
-}
-
 // What the per-vertex pass counts; merged across threads by addition, min and max (order-independent).
 struct VertexCounts {
     int64_t vertices = 0;
@@ -237,22 +224,29 @@ void unite(LargeVector<std::atomic<uint32_t>>& parent, uint32_t a, uint32_t b)
     }
 }
 
-int64_t countShells(const TriangleMesh& mesh, const VertexRings& rings)
+// Triangles [begin, end) in one pass: their area and signed volume summed in order, degenerate ones counted,
+// and each one's vertices united (parent: every vertex its own root before the first pass).
+TriangleSums sumAndUniteTriangles(const TriangleMesh& mesh, int64_t begin, int64_t end,
+                                  LargeVector<std::atomic<uint32_t>>& parent)
 {
-    const auto vertex_count = static_cast<int64_t>(mesh.vertices.size());
-    LargeVector<std::atomic<uint32_t>> parent(mesh.vertices.size());
-    parallelFor(vertex_count, [&](int64_t begin, int64_t end) {
-        for (int64_t v = begin; v < end; ++v) parent[v].store(static_cast<uint32_t>(v), std::memory_order_relaxed);
-    });
-    parallelFor(static_cast<int64_t>(mesh.triangles.size()), [&](int64_t begin, int64_t end) {
-        for (int64_t f = begin; f < end; ++f) {
-            const auto& t = mesh.triangles[f];
-            unite(parent, t[0], t[1]);
-            unite(parent, t[0], t[2]);
-        }
-    });
+    TriangleSums sums;
+    for (int64_t f = begin; f < end; ++f) {
+        const auto& t = mesh.triangles[f];
+        const TriangleGeometry g = triangleGeometry(mesh, static_cast<size_t>(f));
+        sums.area += 0.5 * g.twice_area;
+        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || g.twice_area == 0.0) ++sums.degenerate;
+        sums.volume6 += g.volume6;
+        unite(parent, t[0], t[1]);
+        unite(parent, t[0], t[2]);
+    }
+    return sums;
+}
+
+// Shells: the roots among the referenced vertices once every triangle is united.
+int64_t countShells(const VertexRings& rings, const LargeVector<std::atomic<uint32_t>>& parent)
+{
     std::atomic<int64_t> shells{0};
-    parallelFor(vertex_count, [&](int64_t begin, int64_t end) {
+    parallelFor(static_cast<int64_t>(parent.size()), [&](int64_t begin, int64_t end) {
         int64_t local = 0;
         for (int64_t v = begin; v < end; ++v)
             if (rings.start[v] != rings.start[v + 1] && parent[v].load(std::memory_order_relaxed) == v) ++local;
@@ -379,33 +373,22 @@ MeshCheck checkMesh(const TriangleMesh& mesh, const Progress& progress, const Ve
     check.mesh_fingerprint = meshFingerprint(mesh);
     if (mesh.triangles.empty()) return check;
 
-    constexpr int64_t kBlock = 1 << 15;
-    const int64_t block_count = (check.triangle_count + kBlock - 1) / kBlock;
-    std::vector<TriangleSums> blocks(static_cast<size_t>(block_count));
-    parallelFor(block_count, [&](int64_t begin, int64_t end) {
-        for (int64_t b = begin; b < end; ++b)
-            blocks[b] = sumTriangles(mesh, b * kBlock, std::min(check.triangle_count, (b + 1) * kBlock));
-    }, 1);
-    double volume6 = 0.0;
-    for (const TriangleSums& sums : blocks) {
-        check.area_mm2 += sums.area;
-        volume6 += sums.volume6;
-        check.degenerate_triangles += sums.degenerate;
-    }
-    check.volume_mm3 = volume6 / 6.0;
-    stopIfCancelled();
-
     VertexRings built;
     if (known_rings == nullptr) built = buildVertexRings(mesh);
     const VertexRings& rings = known_rings != nullptr ? *known_rings : built;
     assert(rings.start.size() == mesh.vertices.size() + 1 && rings.corners.size() == 3 * mesh.triangles.size());
     stopIfCancelled();
+    // The vertex pass also makes every vertex its own root for the shells' union-find.
+    LargeVector<std::atomic<uint32_t>> parent(mesh.vertices.size());
     VertexCounts counts;
     std::mutex merge;
     parallelFor(static_cast<int64_t>(mesh.vertices.size()), [&](int64_t begin, int64_t end) {
         VertexScratch scratch;
         VertexCounts local;
-        for (int64_t v = begin; v < end; ++v) examineVertex(mesh, rings, static_cast<uint32_t>(v), scratch, local);
+        for (int64_t v = begin; v < end; ++v) {
+            parent[v].store(static_cast<uint32_t>(v), std::memory_order_relaxed);
+            examineVertex(mesh, rings, static_cast<uint32_t>(v), scratch, local);
+        }
         const std::lock_guard<std::mutex> lock(merge);
         counts.merge(local);
     });
@@ -418,7 +401,23 @@ MeshCheck checkMesh(const TriangleMesh& mesh, const Progress& progress, const Ve
     check.min = counts.min;
     check.max = counts.max;
     stopIfCancelled();
-    check.shell_count = countShells(mesh, rings);
+    // One pass over the triangles in fixed blocks on all cores: the sums of each block, added in block order (the
+    // same bits for any thread count), and the unions for the shells (whose roots are the same in any order).
+    constexpr int64_t kBlock = 1 << 15;
+    const int64_t block_count = (check.triangle_count + kBlock - 1) / kBlock;
+    std::vector<TriangleSums> blocks(static_cast<size_t>(block_count));
+    parallelFor(block_count, [&](int64_t begin, int64_t end) {
+        for (int64_t b = begin; b < end; ++b)
+            blocks[b] = sumAndUniteTriangles(mesh, b * kBlock, std::min(check.triangle_count, (b + 1) * kBlock), parent);
+    }, 1);
+    double volume6 = 0.0;
+    for (const TriangleSums& sums : blocks) {
+        check.area_mm2 += sums.area;
+        volume6 += sums.volume6;
+        check.degenerate_triangles += sums.degenerate;
+    }
+    check.volume_mm3 = volume6 / 6.0;
+    check.shell_count = countShells(rings, parent);
     check.euler_characteristic = check.vertex_count - check.edge_count + check.triangle_count;
     return check;
 }
