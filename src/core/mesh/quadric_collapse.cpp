@@ -318,7 +318,7 @@ public:
             for (size_t g = 0; g < m_groups; ++g) {  // the bucket's set-up edges, group by group
                 const size_t key = g * kBuckets + serial.current;
                 for (size_t i = m_bucket_begin[key]; i < m_bucket_begin[key + 1] && more(); ++i)
-                    visit(EdgeEntry{m_costed[i][0], m_costed[i][1], 0});
+                    visit(setUpEntry(i));
             }
             serial.later.walk(serial.current, visit, more);
         }
@@ -498,7 +498,7 @@ private:
         for (walk.current = 0; walk.current < kBuckets && more(); ++walk.current) {
             const size_t key = group * kBuckets + walk.current;
             for (size_t i = m_bucket_begin[key]; i < m_bucket_begin[key + 1] && more(); ++i)
-                visit(EdgeEntry{m_costed[i][0], m_costed[i][1], 0});
+                visit(setUpEntry(i));
             walk.later.walk(walk.current, visit, more);
         }
     }
@@ -531,6 +531,17 @@ private:
 
     const uint32_t* fanBegin(uint32_t v) const { return m_pools[m_fan_pool[v]].data() + m_fan_begin[v]; }
     const uint32_t* fanEnd(uint32_t v) const { return fanBegin(v) + m_fan_size[v]; }
+
+    // Set-up edge i (costed at time 0), from the corner that runs it from the lower index up: half the memory of
+    // storing both ends. Until a collapse changes its triangle the corner still gives those ends; once one has, one
+    // of the ends it gives has changed since time 0, so the entry is stale either way.
+    EdgeEntry setUpEntry(size_t i) const
+    {
+        const uint32_t corner = m_costed[i];
+        const auto& t = m_triangles[corner / 3];
+        const uint32_t u = t[corner % 3], v = t[(corner % 3 + 1) % 3];
+        return {std::min(u, v), std::max(u, v), 0};
+    }
 
     // A triangle's plane as the set-up uses it: the area-weighted normal, the unit normal and the offset.
     struct Plane {
@@ -600,15 +611,15 @@ private:
         const auto forEachOwnedEdge = [&](size_t block, auto&& body) {
             for (int64_t t = int64_t(block) * kBlock; t < std::min(count, int64_t(block + 1) * kBlock); ++t) {
                 const auto& tri = m_triangles[size_t(t)];
-                for (int k = 0; k < 3; ++k)
-                    if (tri[k] < tri[(k + 1) % 3]) body(tri[k], tri[(k + 1) % 3]);
+                for (uint32_t k = 0; k < 3; ++k)
+                    if (tri[k] < tri[(k + 1) % 3]) body(tri[k], tri[(k + 1) % 3], 3 * static_cast<uint32_t>(t) + k);
             }
         };
         std::vector<size_t> first_edge(blocks + 1, 0);
         parallelFor(int64_t(blocks), [&](int64_t first, int64_t last) {
             for (auto block = size_t(first); block < size_t(last); ++block) {
                 size_t owned = 0;
-                forEachOwnedEdge(block, [&](uint32_t, uint32_t) { ++owned; });
+                forEachOwnedEdge(block, [&](uint32_t, uint32_t, uint32_t) { ++owned; });
                 first_edge[block + 1] = owned;
             }
         }, 1);
@@ -619,7 +630,7 @@ private:
             for (auto block = size_t(first); block < size_t(last); ++block) {
                 if (progress.cancelled()) return;  // the caller's report throws
                 size_t edge = first_edge[block];
-                forEachOwnedEdge(block, [&](uint32_t a, uint32_t b) {
+                forEachOwnedEdge(block, [&](uint32_t a, uint32_t b, uint32_t) {
                     Candidate c{};
                     const uint16_t key =
                         cost(a, b, c) ? static_cast<uint16_t>(groupOf(a, b) * kBuckets + bucketOf(c.order)) : kOver;
@@ -644,9 +655,9 @@ private:
         parallelFor(int64_t(blocks), [&](int64_t first, int64_t last) {
             for (auto block = size_t(first); block < size_t(last); ++block) {
                 size_t edge = first_edge[block];
-                forEachOwnedEdge(block, [&](uint32_t a, uint32_t b) {
+                forEachOwnedEdge(block, [&](uint32_t, uint32_t, uint32_t corner) {
                     const uint16_t key = bucket[edge++];
-                    if (key != kOver) m_costed[start[block * keys + key]++] = {a, b};
+                    if (key != kOver) m_costed[start[block * keys + key]++] = corner;
                 });
             }
         }, 1);
@@ -891,7 +902,7 @@ private:
     FillLaterVector<uint32_t> m_fan_begin;
     LargeVector<uint32_t> m_fan_size;
     std::vector<FillLaterVector<uint32_t>> m_pools;  ///< see buildFans()
-    FillLaterVector<std::array<uint32_t, 2>> m_costed;  ///< the set-up's edges by bucket (costed at time 0)
+    FillLaterVector<uint32_t> m_costed;  ///< the set-up's edges by bucket (costed at time 0), as their corners
     std::vector<size_t> m_bucket_begin;  ///< group g's bucket k: m_costed[m_bucket_begin[g·kBuckets + k] .. + 1])
     LargeVector<uint32_t> m_changed_at;  ///< walk time when the vertex's edges were last costed; max once gone
     LargeVector<uint8_t> m_blocked;      ///< a collapse of one of its edges was refused since it was last costed
