@@ -126,15 +126,16 @@ uint32_t bucketOf(double order)
 // The entries re-costed during the run, by bucket, in the order pushed. Each bucket is a list of fixed-size
 // chunks, and a walked bucket's chunks are reused by the buckets after it (a re-cost goes to the bucket being
 // walked or a later one): the run holds only the entries still waiting, and growing a bucket never copies it
-// into fresh memory (per-bucket vectors did, ~40 MB of first-touch page faults on the 300³ phantom).
+// into fresh memory (per-bucket vectors did, ~40 MB of first-touch page faults on the 300³ phantom). What one
+// walk leaves waiting goes on to another by moving its chunks (append()), not by copying the entries.
 class LaterEntries {
 public:
     void push(size_t bucket, const EdgeEntry& entry)
     {
         Bucket& b = m_buckets[bucket];
-        if (b.size == b.chunks.size() * kChunk) b.chunks.push_back(freshChunk());
-        b.chunks[b.size / kChunk]->entries[b.size % kChunk] = entry;
-        ++b.size;
+        if (b.empty() || b.back().count == kChunk) b.push_back({freshChunk(), 0});
+        Filled& last = b.back();
+        last.chunk->entries[last.count++] = entry;
     }
 
     /// Visits the bucket's entries in order, also those that visit() pushes to it, while more() holds; then
@@ -143,32 +144,35 @@ public:
     void walk(size_t bucket, Visit&& visit, More&& more)
     {
         Bucket& b = m_buckets[bucket];
-        for (size_t i = 0; i < b.size && more(); ++i) visit(EdgeEntry(b.chunks[i / kChunk]->entries[i % kChunk]));
-        for (Chunk* chunk : b.chunks) m_free.push_back(chunk);
+        for (size_t c = 0; c < b.size() && more(); ++c)
+            for (uint32_t i = 0; i < b[c].count && more(); ++i) visit(EdgeEntry(b[c].chunk->entries[i]));
+        for (const Filled& filled : b) m_free.push_back(filled.chunk);
         b = Bucket{};
     }
 
-    /// Calls each(bucket, entry) for every entry still waiting, bucket by bucket, in push order; then empties all.
-    template <typename Each>
-    void drain(Each&& each)
+    /// Puts every entry waiting in `other` after this one's, bucket by bucket, in its order; `other` is left empty.
+    void append(LaterEntries&& other)
     {
         for (size_t k = 0; k < m_buckets.size(); ++k) {
-            Bucket& b = m_buckets[k];
-            for (size_t i = 0; i < b.size; ++i) each(k, b.chunks[i / kChunk]->entries[i % kChunk]);
-            for (Chunk* chunk : b.chunks) m_free.push_back(chunk);
-            b = Bucket{};
+            m_buckets[k].insert(m_buckets[k].end(), other.m_buckets[k].begin(), other.m_buckets[k].end());
+            other.m_buckets[k] = Bucket{};
         }
+        for (auto& chunk : other.m_all) m_all.push_back(std::move(chunk));
+        m_free.insert(m_free.end(), other.m_free.begin(), other.m_free.end());
+        other.m_all.clear();
+        other.m_free.clear();
     }
 
 private:
-    static constexpr size_t kChunk = 4096;
+    static constexpr uint32_t kChunk = 4096;
     struct Chunk {
         std::array<EdgeEntry, kChunk> entries;
     };
-    struct Bucket {
-        std::vector<Chunk*> chunks;
-        size_t size = 0;
+    struct Filled {
+        Chunk* chunk;
+        uint32_t count;  ///< entries in use (full, but for the last of a walk's own and those handed over)
     };
+    using Bucket = std::vector<Filled>;
 
     Chunk* freshChunk()
     {
@@ -296,7 +300,7 @@ public:
                 serial.seen_stamp = std::max(serial.seen_stamp, walk.seen_stamp);
                 // What the partitions left waiting (theirs, and the edges at the frozen bands they re-costed)
                 // goes to the serial walk, partition by partition.
-                walk.later.drain([&](size_t bucket, const EdgeEntry& e) { serial.later.push(bucket, e); });
+                serial.later.append(std::move(walk.later));
                 for (const auto& [bucket, e] : walk.deferred) serial.later.push(bucket, e);
             }
             m_walks.clear();
