@@ -77,7 +77,7 @@ public:
         // The tree's shape depends only on the triangle count, so every subtree's nodes have a known place: the
         // top levels are split here, the subtrees below them are built on all cores.
         std::vector<Subtree> subtrees;
-        splitTop(static_cast<uint32_t>(n), subtrees);
+        splitTop(0, static_cast<uint32_t>(n), 0, 0, subtrees);
         parallelFor(static_cast<int64_t>(subtrees.size()), [&](int64_t begin, int64_t end) {
             for (int64_t i = begin; i < end; ++i) build(subtrees[size_t(i)].begin, subtrees[size_t(i)].end, subtrees[size_t(i)].node);
         }, 1);
@@ -147,34 +147,20 @@ private:
     }
     static uint32_t nodeCount(uint32_t m) { return nodeCounts(m).first; }
 
-    // Splits the top levels (until there are some 8 subtrees per thread) and lists the subtrees below them. Level
-    // by level, the splits of one level on all cores (each orders its own items): the same tree as one by one.
-    void splitTop(uint32_t count, std::vector<Subtree>& subtrees)
+    // Splits the top levels (until there are some 8 subtrees per thread) and lists the subtrees below them.
+    void splitTop(uint32_t begin, uint32_t end, uint32_t node, int depth, std::vector<Subtree>& subtrees)
     {
         const int64_t wanted = 8 * threadLimit();
-        std::vector<Subtree> level{{0, count, 0}};
-        for (int depth = 0; !level.empty(); ++depth) {
-            std::vector<Subtree> splitting;
-            for (const Subtree& t : level) {
-                if (t.end - t.begin <= uint32_t{kLeafSize} || (int64_t{1} << depth) >= wanted || t.end - t.begin < 4096)
-                    subtrees.push_back(t);
-                else
-                    splitting.push_back(t);
-            }
-            std::vector<uint32_t> mids(splitting.size());
-            parallelFor(static_cast<int64_t>(splitting.size()), [&](int64_t first, int64_t last) {
-                for (auto i = size_t(first); i < size_t(last); ++i) mids[i] = split(splitting[i].begin, splitting[i].end);
-            }, 1);
-            level.clear();
-            for (size_t i = 0; i < splitting.size(); ++i) {
-                const Subtree& t = splitting[i];
-                const uint32_t right = t.node + 1 + nodeCount(mids[i] - t.begin);
-                m_nodes[t.node].first = right;
-                m_top.push_back(t.node);  // parents before children
-                level.push_back({t.begin, mids[i], t.node + 1});
-                level.push_back({mids[i], t.end, right});
-            }
+        if (end - begin <= uint32_t{kLeafSize} || (int64_t{1} << depth) >= wanted || end - begin < 4096) {
+            subtrees.push_back({begin, end, node});
+            return;
         }
+        const uint32_t mid = split(begin, end);
+        const uint32_t right = node + 1 + nodeCount(mid - begin);
+        m_nodes[node].first = right;
+        m_top.push_back(node);
+        splitTop(begin, mid, node + 1, depth + 1, subtrees);
+        splitTop(mid, end, right, depth + 1, subtrees);
     }
 
     // Orders items [begin, end) so that the half below mid lies below the median centroid on the longest axis

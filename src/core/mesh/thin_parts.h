@@ -37,7 +37,7 @@ std::vector<ThinPart> findThinParts(const TriangleMesh& mesh, const ThinPartOpti
 
 /// Each triangle's inward ray thickness where it is under options.min_thickness_mm, else infinity (also for a
 /// degenerate triangle and, with ignore_base, one on the base): what findThinParts() groups into regions. Reports
-/// stage "frame" from 0 to 0.9; throws CancelledError if cancelled.
+/// stage "frame" from 0.2 to 0.9 (findThinParts() reports 0 before it); throws CancelledError if cancelled.
 std::vector<double> inwardThickness(const TriangleMesh& mesh, const ThinPartOptions& options = {},
                                     const Progress& progress = {});
 
