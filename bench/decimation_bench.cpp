@@ -45,7 +45,10 @@ void BM_Decimate(benchmark::State& state)
     fp::DecimationReport report;
     fp::TriangleMesh out;
     for (auto _ : state) {
-        out = fp::decimateMesh(mesh, options, report);
+        state.PauseTiming();
+        fp::TriangleMesh input = mesh;  // the pipeline moves its mesh in: the copy is not decimation's time
+        state.ResumeTiming();
+        out = fp::decimateMesh(std::move(input), options, report);
         benchmark::DoNotOptimize(out.triangles.data());
     }
     state.SetLabel(std::string(fp::decimationMethodName(options.method)) + (report.reason.empty() ? "" : ": " + report.reason));
@@ -68,7 +71,10 @@ void BM_DecimateDefault(benchmark::State& state)
     const fp::DecimationOptions options{state.range(0), fp::kDefaultDecimationErrorMm, fp::DecimationMethod::Quadric};
     fp::DecimationReport report;
     for (auto _ : state) {
-        fp::TriangleMesh out = fp::decimateMesh(mesh, options, report);
+        state.PauseTiming();
+        fp::TriangleMesh input = mesh;  // the pipeline moves its mesh in: the copy is not decimation's time
+        state.ResumeTiming();
+        fp::TriangleMesh out = fp::decimateMesh(std::move(input), options, report);
         benchmark::DoNotOptimize(out.triangles.data());
     }
     state.counters["input"] = static_cast<double>(mesh.triangles.size());

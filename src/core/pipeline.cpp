@@ -254,7 +254,7 @@ void finishPrintMesh(const PipelineOptions& options, const Progress& progress, P
     if (target > 0 && static_cast<int64_t>(result.mesh.triangles.size()) > target) {
         const DecimationOptions decimation{target, options.max_decimation_error, DecimationMethod::Quadric};
         // Smoothing's rings become decimation's triangle fans (freed there before the collapses, its peak).
-        result.mesh = decimateMesh(result.mesh, decimation, result.decimation, progress, std::move(rings));
+        result.mesh = decimateMesh(std::move(result.mesh), decimation, result.decimation, progress, std::move(rings));
         rings = VertexRings();
         result.print.summary.triangles = static_cast<int64_t>(result.mesh.triangles.size());
         result.print.summary.stl_bytes = stlFileBytes(result.print.summary.triangles);

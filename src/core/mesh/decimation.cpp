@@ -102,7 +102,7 @@ const char* decimationMethodName(DecimationMethod method)
     return method == DecimationMethod::Quadric ? "quadric" : "meshoptimizer";
 }
 
-TriangleMesh decimateMesh(const TriangleMesh& mesh, const DecimationOptions& options, DecimationReport& report,
+TriangleMesh decimateMesh(TriangleMesh mesh, const DecimationOptions& options, DecimationReport& report,
                           const Progress& progress, VertexRings rings)
 {
     assert(options.target_triangles >= 4 && options.max_error > 0.0);
@@ -117,7 +117,8 @@ TriangleMesh decimateMesh(const TriangleMesh& mesh, const DecimationOptions& opt
     if (options.method == DecimationMethod::Meshoptimizer) {
         out = decimateWithMeshoptimizer(mesh, options, report, progress);
     } else {
-        // The collapser is gone before the check: the check's memory takes its place.
+        // The collapses work on `mesh` itself; the collapser is gone before the check: the check's memory takes
+        // its place.
         QuadricCollapse collapse =
             collapseQuadrics(mesh, options.target_triangles, options.max_error, progress, std::move(rings));
         out = std::move(collapse.mesh);
@@ -131,6 +132,7 @@ TriangleMesh decimateMesh(const TriangleMesh& mesh, const DecimationOptions& opt
             report.output_triangles = report.input_triangles;
             report.error_estimate = 0.0;
             report.reason = "decimation broke the mesh (" + check.problems() + "); the mesh was kept as it was";
+            restoreCollapsedInput(mesh, collapse);
             return mesh;
         }
         report.check = check;

@@ -57,11 +57,13 @@ struct DecimationReport {
 /// The result is the same for any thread count and on every run. A mesh already at or below the target is
 /// returned unchanged.
 /// Preconditions: mesh passes checkMesh().printable(); target_triangles >= 4; max_error > 0.
-/// On failure (the meshoptimizer result failing the safety checks) the input is returned unchanged and the
-/// report says why. Throws CancelledError if progress is cancelled (reports as stage "decimate").
+/// On failure (the meshoptimizer result failing the safety checks, or a quadric result failing checkMesh(), which
+/// the invariants rule out) the input is returned unchanged and the report says why. Throws CancelledError if progress is cancelled (reports as stage "decimate").
 /// rings: the mesh's own (buildVertexRings(), e.g. smoothing's), when the caller has them: the quadric collapse
 /// takes them for its triangle fans instead of building its own (ignored when they do not fit the mesh).
-TriangleMesh decimateMesh(const TriangleMesh& mesh, const DecimationOptions& options, DecimationReport& report,
+/// mesh is taken by value: a caller that needs it no more moves it in, and the collapses then work on it in place
+/// instead of on a copy (the stage's peak memory).
+TriangleMesh decimateMesh(TriangleMesh mesh, const DecimationOptions& options, DecimationReport& report,
                           const Progress& progress = {}, VertexRings rings = {});
 
 const char* decimationMethodName(DecimationMethod method);

@@ -31,20 +31,38 @@ constexpr double kMinQuality = 0.1;
 // A collapse is refused when the merged vertex would have more triangles than this (keeps every fan short).
 constexpr uint32_t kMaxFan = 40;
 
-// Sum of squared distances to a set of planes n·x + d = 0 (|n| = 1): the upper triangle of the 4×4 matrix.
+// Sum of squared distances to a set of planes n·y + d = 0 (|n| = 1), y measured from the point the quadric is kept
+// about: the upper triangle of the 4×4 matrix (A, b, c in yᵀAy + 2bᵀy + c).
 struct Quadric {
     std::array<double, 10> q;  // xx xy xz xd yy yz yd zz zd dd; Quadric{} is zero
 
-    void addPlane(const Vec3& n, double d)
+    /// A plane through the point the quadric is kept about (d = 0).
+    void addPlaneThroughOrigin(const Vec3& n)
     {
-        const double p[4] = {n[0], n[1], n[2], d};
         size_t k = 0;
-        for (int i = 0; i < 4; ++i)
-            for (int j = i; j < 4; ++j) q[k++] += p[i] * p[j];
+        for (int i = 0; i < 3; ++i) {
+            for (int j = i; j < 3; ++j) q[k++] += n[i] * n[j];
+            ++k;  // the d column stays as it is
+        }
     }
     void add(const Quadric& other)
     {
         for (size_t k = 0; k < q.size(); ++k) q[k] += other.q[k];
+    }
+    /// The same quadric kept about a point `delta` further on (y = y' + delta): A stays, b' = b + A·delta,
+    /// c' = c + 2 b·delta + deltaᵀA·delta.
+    Quadric movedBy(const Vec3& delta) const
+    {
+        const double ax = q[0] * delta[0] + q[1] * delta[1] + q[2] * delta[2];
+        const double ay = q[1] * delta[0] + q[4] * delta[1] + q[5] * delta[2];
+        const double az = q[2] * delta[0] + q[5] * delta[1] + q[7] * delta[2];
+        Quadric out = *this;
+        out.q[3] += ax;
+        out.q[6] += ay;
+        out.q[8] += az;
+        out.q[9] += 2.0 * (q[3] * delta[0] + q[6] * delta[1] + q[8] * delta[2]) +
+                    (ax * delta[0] + ay * delta[1] + az * delta[2]);
+        return out;
     }
     double evaluate(const Vec3& v) const
     {
@@ -65,6 +83,27 @@ struct Quadric {
         v[1] = (a * (r1 * i - f * r2) - r0 * (b * i - f * c) + c * (b * r2 - r1 * c)) * inverse;
         v[2] = (a * (e * r2 - r1 * f) - b * (b * r2 - r1 * c) + r0 * (b * f - e * c)) * inverse;
         return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+    }
+};
+
+// A vertex's quadric as kept between collapses: float32, about the vertex's own position. Measured from there, the
+// entries are sums of products of unit normals and of the small offsets of planes nearby, which float32 holds to
+// ~1e-7 of their size, and the 3×3 solve and the costs stay in double: half the memory of the double quadric
+// (25 MB less on the 300³ phantom's 631 k vertices).
+struct StoredQuadric {
+    std::array<float, 10> q;
+
+    static StoredQuadric of(const Quadric& quadric)
+    {
+        StoredQuadric out{};
+        for (size_t k = 0; k < out.q.size(); ++k) out.q[k] = static_cast<float>(quadric.q[k]);
+        return out;
+    }
+    Quadric load() const
+    {
+        Quadric out{};
+        for (size_t k = 0; k < q.size(); ++k) out.q[k] = q[k];
+        return out;
     }
 };
 
@@ -253,21 +292,14 @@ void forEachBlock(const std::vector<uint32_t>& starts, size_t count, Visit&& vis
 // (edges at the frozen bands included) until the target is reached, or goes all the way on a small mesh.
 class QuadricCollapser {
 public:
-    QuadricCollapser(const TriangleMesh& mesh, double max_error, const Progress& progress, VertexRings rings)
-        : m_positions(mesh.vertices.size()), m_quadrics(mesh.vertices.size()), m_normals(mesh.vertices.size()),
-          m_triangles(mesh.triangles.size()), m_alive(mesh.triangles.size(), 1),
+    QuadricCollapser(TriangleMesh& mesh, double max_error, const Progress& progress, VertexRings rings)
+        : m_positions(mesh.vertices), m_quadrics(mesh.vertices.size()), m_normals(mesh.vertices.size()),
+          m_triangles(mesh.triangles), m_alive(mesh.triangles.size(), 1),
           m_alive_count(static_cast<int64_t>(mesh.triangles.size())), m_max_cost(max_error * max_error),
           m_changed_at(mesh.vertices.size(), 0), m_blocked(mesh.vertices.size(), 0), m_seen(mesh.vertices.size(), 0),
           m_fan_pool(mesh.vertices.size(), 0)
     {
         const auto vertex_count = static_cast<int64_t>(mesh.vertices.size());
-        parallelFor(vertex_count, [&](int64_t first, int64_t last) {
-            for (int64_t v = first; v < last; ++v)
-                m_positions[size_t(v)] = mesh.vertices[size_t(v)];
-        });
-        parallelFor(static_cast<int64_t>(m_triangles.size()), [&](int64_t first, int64_t last) {
-            std::copy(mesh.triangles.begin() + first, mesh.triangles.begin() + last, m_triangles.begin() + first);
-        });
         buildFans(mesh, std::move(rings));
         progress.report(kStage, 0.0);
         parallelFor(vertex_count, [&](int64_t first, int64_t last) {
@@ -289,7 +321,9 @@ public:
     void run(int64_t target, const Progress& progress)
     {
         m_start = m_alive_count;
+        m_logs.assign(m_partitions > 1 ? m_partitions + 1 : 1, CollapseLog{});
         Walk serial;
+        serial.log = &m_logs.back();
         if (m_partitions > 1 && m_alive_count > target) {
             walkPartitions(m_alive_count - target, progress);
             m_partitions_walked = static_cast<int>(m_partitions);
@@ -308,6 +342,7 @@ public:
             progress.report(kStage, doneFraction(target));  // throws if a walk stopped because the user cancelled
         }
         const int64_t alive_before = m_alive_count;
+        reserveLog(*serial.log, alive_before - target);
         uint32_t visited = 0;
         const auto visit = [&](const EdgeEntry& e) {
             if ((++visited & 0xFFF) == 0) {
@@ -338,6 +373,7 @@ public:
         return std::min(1.0, std::max(m_reported, done));  // never below what a partition walk reported
     }
     double worstCost() const { return m_worst_cost; }
+    std::vector<CollapseLog> takeLogs() { return std::move(m_logs); }
 
     /// The decimated mesh, unused vertices dropped, order kept. Frees the collapse's own arrays first, so the
     /// result takes their place rather than adding to the stage's peak; the collapser is spent afterwards.
@@ -362,7 +398,6 @@ public:
             remap[v] = next;
             out.vertices[next++] = m_positions[v];
         });
-        m_positions = {};
         m_fan_size = LargeVector<uint32_t>();
         const auto triangle_blocks = blockStarts(m_alive.size(), [&](size_t t) { return m_alive[t] != 0; });
         assert(triangle_blocks.back() == static_cast<uint64_t>(m_alive_count));
@@ -396,6 +431,7 @@ private:
         int64_t removed = 0;               ///< triangles removed
         double worst_cost = 0.0;
         uint8_t pool = 0;                  ///< where its merged fans go: m_pools[pool]
+        CollapseLog* log = nullptr;        ///< where its collapses are written down (one of m_logs)
         bool cancelled = false;
         LaterEntries later;
         std::vector<std::pair<size_t, EdgeEntry>> deferred;  ///< (bucket, entry) at frozen vertices, for the serial walk
@@ -418,6 +454,8 @@ private:
             walk.partitioned = true;
             walk.quota = to_remove * m_owned[p] / static_cast<int64_t>(m_triangles.size());
             walk.pool = static_cast<uint8_t>(1 + p);
+            walk.log = &m_logs[p];
+            reserveLog(*walk.log, walk.quota);
             m_pools[walk.pool].reserve(size_t(m_fan_begin[walk.hi - 1] - m_fan_begin[walk.lo]) / 2 + 4096);
         }
         int64_t quotas = 0;
@@ -426,6 +464,14 @@ private:
         parallelFor(m_partitions, [&](int64_t first, int64_t last) {
             for (auto p = static_cast<size_t>(first); p < static_cast<size_t>(last); ++p) walkPartition(m_walks[p], progress);
         }, 1);
+    }
+
+    // Room in a log for the collapses that remove `triangles` (two each; a merged vertex's fan turns ~4 corners).
+    static void reserveLog(CollapseLog& log, int64_t triangles)
+    {
+        const auto collapses = static_cast<size_t>(std::max<int64_t>(0, triangles) / 2 + 16);
+        log.collapses.reserve(collapses);
+        log.corners.reserve(5 * collapses);
     }
 
     // Levels 0 .. kFrozenLevels - 1 from the other partitions: a vertex with a neighbour in another partition is
@@ -547,12 +593,12 @@ private:
         return {std::min(u, v), std::max(u, v), 0};
     }
 
-    // A triangle's plane as the set-up uses it: the area-weighted normal, the unit normal and the offset.
+    // A triangle's plane as the set-up uses it: the area-weighted normal and the unit normal (each of its
+    // vertices' quadrics is kept about the vertex, which lies in the plane: the offset there is 0).
     struct Plane {
         uint32_t triangle = UINT32_MAX;
         bool degenerate = false;
         Vec3 weighted, unit;
-        double offset = 0.0;
     };
     // The planes of the triangles last seen, by triangle index: each triangle is in three fans, mostly of vertices
     // numbered close together, so two of its three planes come from here (the same values, computed once). A
@@ -577,11 +623,10 @@ private:
         const double inverse = 1.0 / length;
         for (double& c : n) c *= inverse;
         plane.unit = n;
-        plane.offset = -dot(n, p0);
         return plane;
     }
 
-    // Quadric and area-weighted normal of a vertex, summed over its fan in triangle order.
+    // Quadric (about the vertex) and area-weighted normal of a vertex, summed over its fan in triangle order.
     void initialiseVertex(uint32_t v, PlaneCache& planes)
     {
         Quadric sum{};
@@ -590,9 +635,9 @@ private:
             const Plane& plane = planeOf(*f, planes);
             if (plane.degenerate) continue;
             for (int k = 0; k < 3; ++k) normal[k] += plane.weighted[k];
-            sum.addPlane(plane.unit, plane.offset);
+            sum.addPlaneThroughOrigin(plane.unit);
         }
-        m_quadrics[v] = sum;
+        m_quadrics[v] = StoredQuadric::of(sum);
         m_normals[v] = toFloat(normal);
     }
 
@@ -667,14 +712,23 @@ private:
         }, 1);
     }
 
+    // Both ends' quadrics about a's position.
+    Quadric merged(uint32_t a, uint32_t b, const Vec3& edge) const
+    {
+        Quadric q = m_quadrics[a].load();
+        q.add(m_quadrics[b].load().movedBy(sub(Vec3{0, 0, 0}, edge)));
+        return q;
+    }
+
+    // The cost of merging b into a, worked out about a's position (y = x − a): both quadrics there, the
+    // candidates (minimiser, midpoint, ends) as offsets from a.
     bool cost(uint32_t a, uint32_t b, Candidate& candidate) const
     {
-        Quadric q = m_quadrics[a];
-        q.add(m_quadrics[b]);
         const Vec3 pa = position(a);
-        const Vec3 pb = position(b);
-        const Vec3 mid = lerp(pa, pb, 0.5);
-        const double edge2 = dot(sub(pb, pa), sub(pb, pa));
+        const Vec3 edge = sub(position(b), pa);
+        const Vec3 mid = lerp(Vec3{0, 0, 0}, edge, 0.5);
+        const Quadric q = merged(a, b, edge);
+        const double edge2 = dot(edge, edge);
         Vec3 best{};
         double best_cost = 0.0;
         // The minimiser counts only when it lies near the edge: far away means an ill-posed, nearly flat quadric.
@@ -684,7 +738,8 @@ private:
         } else {
             best = mid;
             best_cost = q.evaluate(mid);
-            for (const Vec3* end : {&pa, &pb}) {
+            const Vec3 zero{0, 0, 0};
+            for (const Vec3* end : {&zero, &edge}) {
                 const double c = q.evaluate(*end);
                 if (c < best_cost) best = *end, best_cost = c;
             }
@@ -692,7 +747,8 @@ private:
         best_cost = std::max(0.0, best_cost);
         if (!(best_cost <= m_max_cost)) return false;
         // Where the vertex will be kept (float32, as written), so that the checks see the collapse as it will be.
-        candidate = {best_cost, toDouble(toFloat(best)), best_cost + kLengthWeight * edge2};
+        const Vec3 at{pa[0] + best[0], pa[1] + best[1], pa[2] + best[2]};
+        candidate = {best_cost, toDouble(toFloat(at)), best_cost + kLengthWeight * edge2};
         return true;
     }
 
@@ -817,6 +873,8 @@ private:
     // b merges into a at the candidate's position: the two triangles on the edge go, b's others turn to a.
     void collapse(Walk& walk, uint32_t a, uint32_t b, const Candidate& c)
     {
+        CollapseLog& log = *walk.log;
+        log.collapses.push_back({a, b, m_positions[a], 0});
         reservePool(walk, size_t(m_fan_size[a]) + m_fan_size[b]);
         FillLaterVector<uint32_t>& pool = m_pools[walk.pool];
         const auto start = static_cast<uint32_t>(pool.size());
@@ -831,17 +889,23 @@ private:
                 for (const uint32_t v : tri)
                     if (v != a && v != b) removeFromFan(v, t);
             } else {
-                for (uint32_t& v : tri)
-                    if (v == b) v = a;
+                for (uint32_t k = 0; k < 3; ++k)
+                    if (tri[k] == b) {
+                        tri[k] = a;
+                        log.corners.push_back(3 * t + k);
+                    }
                 pool.push_back(t);
             }
         }
+        log.collapses.back().corners_end = static_cast<uint32_t>(log.corners.size());
         m_fan_begin[a] = start;
         m_fan_pool[a] = walk.pool;
         m_fan_size[a] = static_cast<uint32_t>(pool.size()) - start;
         m_fan_size[b] = 0;
+        // The merged quadric, kept about the merged vertex's (float32) position from now on.
+        const Vec3 pa = position(a);
+        m_quadrics[a] = StoredQuadric::of(merged(a, b, sub(position(b), pa)).movedBy(sub(c.position, pa)));
         m_positions[a] = toFloat(c.position);
-        m_quadrics[a].add(m_quadrics[b]);
         for (int k = 0; k < 3; ++k) m_normals[a][k] += m_normals[b][k];
         walk.worst_cost = std::max(walk.worst_cost, c.cost);
         ++walk.time;
@@ -893,12 +957,13 @@ private:
         }
     }
 
-    // Positions and normals in float32, as the mesh holds them (the arithmetic is in double): 15 MB less at 1.26 M
-    // triangles. Quadrics in float32 about each vertex (26 MB less again) cost ~10 % more time and were not kept.
-    FillLaterVector<Point> m_positions;
-    FillLaterVector<Quadric> m_quadrics;
+    // The positions and triangles are the input mesh's own, changed in place (m_logs can undo that); normals and
+    // quadrics are float32 (the arithmetic is in double).
+    LargeVector<Point>& m_positions;
+    FillLaterVector<StoredQuadric> m_quadrics;
     FillLaterVector<Point> m_normals;  ///< sum of the original area-weighted normals of the vertices merged into each
-    FillLaterVector<std::array<uint32_t, 3>> m_triangles;
+    LargeVector<std::array<uint32_t, 3>>& m_triangles;
+    std::vector<CollapseLog> m_logs;  ///< one per walk: the partitions' (by partition), then the serial walk's
     LargeVector<uint8_t> m_alive;
     int64_t m_alive_count;
     double m_max_cost;
@@ -926,16 +991,40 @@ private:
 
 }  // namespace
 
-QuadricCollapse collapseQuadrics(const TriangleMesh& mesh, int64_t target, double max_error, const Progress& progress,
+QuadricCollapse collapseQuadrics(TriangleMesh& mesh, int64_t target, double max_error, const Progress& progress,
                                  VertexRings rings)
 {
-    QuadricCollapser collapser(mesh, max_error, progress, std::move(rings));
-    collapser.run(target, progress);
+    QuadricCollapser collapser(mesh, max_error, progress, std::move(rings));  // changes nothing in mesh yet
     QuadricCollapse result;
-    result.worst_error = std::sqrt(collapser.worstCost());
-    result.partitions = collapser.partitionsWalked();
-    result.mesh = collapser.takeResult();
+    try {
+        collapser.run(target, progress);
+        result.worst_error = std::sqrt(collapser.worstCost());
+        result.partitions = collapser.partitionsWalked();
+        result.mesh = collapser.takeResult();
+        result.logs = collapser.takeLogs();
+    } catch (...) {
+        result.logs = collapser.takeLogs();
+        restoreCollapsedInput(mesh, result);
+        throw;
+    }
     return result;
+}
+
+void restoreCollapsedInput(TriangleMesh& mesh, const QuadricCollapse& collapse)
+{
+    // Partitions changed disjoint triangles and vertices, so only each log's own order matters, and the serial
+    // walk's (last) came after them all.
+    for (auto log = collapse.logs.rbegin(); log != collapse.logs.rend(); ++log) {
+        for (size_t i = log->collapses.size(); i-- > 0;) {
+            const CollapseLog::Collapse& c = log->collapses[i];
+            const uint32_t begin = i == 0 ? 0 : log->collapses[i - 1].corners_end;
+            for (uint32_t k = begin; k < c.corners_end; ++k) {
+                const uint32_t corner = log->corners[k];
+                mesh.triangles[corner / 3][corner % 3] = c.b;
+            }
+            mesh.vertices[c.a] = c.position;
+        }
+    }
 }
 
 }  // namespace fp

@@ -9,6 +9,7 @@
 
 #include "core/mesh/marching_tetrahedra.h"
 #include "core/mesh/mesh_check.h"
+#include "core/mesh/quadric_collapse.h"
 #include "core/mesh/smoothing.h"
 #include "core/mesh/vertex_rings.h"
 #include "core/parallel_for.h"
@@ -253,6 +254,45 @@ TEST(Decimation, HonoursCancellation)
     fp::DecimationReport report;
     EXPECT_THROW(fp::decimateMesh(samples()[0].mesh, {100, kBoundMm, fp::DecimationMethod::Quadric}, report, progress),
                  fp::CancelledError);
+}
+
+// The collapses work on the caller's mesh in place; their logs put it back bit for bit (decimateMesh()'s fallback
+// when its check refuses a result): on a small mesh (the serial walk alone) and on one walked in partitions.
+TEST(Decimation, CollapsesInPlaceAreUndoneBitForBit)
+{
+    const fp::TriangleMesh partitioned = surfaceOf(fp::test::blobbyMask(96, 5));
+    for (const fp::TriangleMesh* original : {&samples()[2].mesh, &partitioned}) {
+        fp::TriangleMesh mesh = *original;
+        const auto target = static_cast<int64_t>(mesh.triangles.size() / 2);
+        fp::QuadricCollapse collapse = fp::collapseQuadrics(mesh, target, kBoundMm, {});
+        EXPECT_LE(static_cast<int64_t>(collapse.mesh.triangles.size()), target);
+        EXPECT_EQ(collapse.partitions, original == &partitioned ? 8 : 1);
+        size_t logged = 0;
+        for (const fp::CollapseLog& log : collapse.logs) logged += log.collapses.size();
+        EXPECT_EQ(logged, (original->triangles.size() - collapse.mesh.triangles.size()) / 2);  // two per collapse
+        EXPECT_NE(mesh.vertices, original->vertices);  // changed in place
+        EXPECT_NE(mesh.triangles, original->triangles);
+        fp::restoreCollapsedInput(mesh, collapse);
+        EXPECT_EQ(mesh.vertices, original->vertices);
+        EXPECT_EQ(mesh.triangles, original->triangles);
+    }
+}
+
+// Cancelled in the middle of the collapses, the caller's mesh is put back before the error leaves.
+TEST(Decimation, CancelledCollapsesLeaveTheInputAsItWas)
+{
+    std::atomic<bool> cancel{false};
+    int reports = 0;
+    const fp::Progress progress{[&](std::string_view, double) {
+                                    if (++reports == 4) cancel = true;
+                                },
+                                &cancel};
+    const fp::TriangleMesh& original = samples()[2].mesh;
+    fp::TriangleMesh mesh = original;
+    EXPECT_THROW(fp::collapseQuadrics(mesh, 4, 5.0, progress), fp::CancelledError);
+    EXPECT_EQ(reports, 4);
+    EXPECT_EQ(mesh.vertices, original.vertices);
+    EXPECT_EQ(mesh.triangles, original.triangles);
 }
 
 TEST(Decimation, DistanceMeasureSeesAKnownShift)
