@@ -15,6 +15,7 @@ add_executable(fetalprint_core_tests
   core/error_test.cpp
   core/conversion_memory_test.cpp
   core/huge_page_allocator_test.cpp
+  core/parallel_for_test.cpp
   core/segmentation/threshold_test.cpp
   core/segmentation/connected_components_test.cpp
   core/segmentation/mask_runs_test.cpp

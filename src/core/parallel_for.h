@@ -57,4 +57,36 @@ void parallelFor(int64_t count, Body&& body, int64_t min_per_thread = 4096)
     for (auto& thread : pool) thread.join();
 }
 
+/// parallelFor() for a body whose work is proportional to its range, cut into pieces that the threads take first
+/// come, first served, so that a thread on a slower or busier core takes fewer (a static split waits for the
+/// slowest: on the 2-core VM one core often ran a third slower than the other). The pieces, of at least
+/// min_per_piece and at most kPiecesPerThread per thread, depend only on count, min_per_piece and threadLimit(); the
+/// calling thread runs the first. A body whose result depends only on its range and whose merges do not depend on
+/// their order gives the same result whichever thread runs which piece.
+constexpr int64_t kPiecesPerThread = 4;
+
+template <typename Body>
+void parallelForPieces(int64_t count, Body&& body, int64_t min_per_piece = 4096)
+{
+    const int64_t hardware = threadLimit();
+    const int64_t most = count / std::max<int64_t>(1, min_per_piece);
+    const int64_t threads = std::clamp<int64_t>(most, 1, hardware);
+    if (threads <= 1) {
+        body(int64_t{0}, count);
+        return;
+    }
+    const int64_t pieces = std::min(most, threads * kPiecesPerThread);
+    const int64_t piece = (count + pieces - 1) / pieces;
+    std::atomic<int64_t> next{1};  // piece 0 is the calling thread's
+    const auto run = [&](int64_t p) {
+        for (; p * piece < count; p = next.fetch_add(1, std::memory_order_relaxed))
+            body(p * piece, std::min(count, (p + 1) * piece));
+    };
+    std::vector<std::thread> pool;
+    pool.reserve(static_cast<size_t>(threads - 1));
+    for (int64_t t = 1; t < threads; ++t) pool.emplace_back([&run, &next] { run(next.fetch_add(1, std::memory_order_relaxed)); });
+    run(0);
+    for (auto& thread : pool) thread.join();
+}
+
 }  // namespace fp

@@ -461,7 +461,7 @@ private:
         int64_t quotas = 0;
         for (const Walk& walk : m_walks) quotas += walk.quota;
         m_partition_share = double(quotas) / double(std::max<int64_t>(1, to_remove));
-        parallelFor(m_partitions, [&](int64_t first, int64_t last) {
+        parallelForPieces(m_partitions, [&](int64_t first, int64_t last) {
             for (auto p = static_cast<size_t>(first); p < static_cast<size_t>(last); ++p) walkPartition(m_walks[p], progress);
         }, 1);
     }
@@ -523,7 +523,7 @@ private:
     // One partition's walk, up to its quota: its own edges among the set-up's, and what it re-costs.
     void walkPartition(Walk& walk, const Progress& progress)
     {
-        // Partition 0 runs on the calling thread (parallelFor's first range), so it tells the progress sink how far
+        // Partition 0 runs on the calling thread (parallelForPieces()' first piece), so it tells the progress sink how far
         // it is, as a share of its quota, without report(): that throws on cancel, which a worker must not.
         const bool reporter = &walk == m_walks.data();
         uint32_t visited = 0;
