@@ -675,7 +675,7 @@ private:
         std::partial_sum(first_edge.begin(), first_edge.end(), first_edge.begin());
         FillLaterVector<uint16_t> bucket(first_edge.back());
         std::vector<size_t> start(blocks * keys, 0);  // entries of each key in each block, then where they go
-        parallelFor(int64_t(blocks), [&](int64_t first, int64_t last) {
+        parallelForPieces(int64_t(blocks), [&](int64_t first, int64_t last) {
             for (auto block = size_t(first); block < size_t(last); ++block) {
                 if (progress.cancelled()) return;  // the caller's report throws
                 size_t edge = first_edge[block];

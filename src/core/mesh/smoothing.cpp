@@ -134,7 +134,7 @@ void umbrellaStep(const SweepRings& rings, const LargeVector<uint32_t>& start, c
     constexpr size_t kGroups = SweepRings::kGroups;
     const Float4* from = in.data();
     Float4* to = out.data();
-    parallelFor(rings.blocks(), [&](int64_t first, int64_t last) {
+    parallelForPieces(rings.blocks(), [&](int64_t first, int64_t last) {
         for (auto block = size_t(first); block < size_t(last); ++block)
             for (size_t g = 0; g < kGroups; ++g) {
                 const auto [slot, neighbour] = rings.groups[block * kGroups + g];
