@@ -324,6 +324,7 @@ public:
         m_logs.assign(m_partitions > 1 ? m_partitions + 1 : 1, CollapseLog{});
         Walk serial;
         serial.log = &m_logs.back();
+        serial.pool = kSerialPool;
         if (m_partitions > 1 && m_alive_count > target) {
             walkPartitions(m_alive_count - target, progress);
             m_partitions_walked = static_cast<int>(m_partitions);
@@ -343,6 +344,8 @@ public:
         }
         const int64_t alive_before = m_alive_count;
         reserveLog(*serial.log, alive_before - target);
+        // Room for its merged fans (~5 entries per triangle removed) before the first compaction.
+        m_pools[kSerialPool].reserve(5 * static_cast<size_t>(std::max<int64_t>(0, alive_before - target)) + 4096);
         uint32_t visited = 0;
         const auto visit = [&](const EdgeEntry& e) {
             if ((++visited & 0xFFF) == 0) {
@@ -415,6 +418,8 @@ private:
     // result is the same on any machine).
     static constexpr size_t kVerticesPerPartition = 4096;
     static constexpr size_t kMaxPartitions = 8;
+    // The pools: 0 the set-up's fans, 1 + p partition p's merged fans, then the serial walk's.
+    static constexpr uint8_t kSerialPool = kMaxPartitions + 1;
     // Vertices this many edges or fewer from another partition stay as they are while partitions are walked.
     static constexpr int kFrozenLevels = 3;
     // Partitions collapse edges costing at most this share of the bound's (squared error: half the distance).
@@ -554,7 +559,7 @@ private:
     }
 
     // Fans in flat pools: vertex v's triangles are m_pools[m_fan_pool[v]][m_fan_begin[v] .. + m_fan_size[v]).
-    // Pool 0 holds the set-up's fans and the serial walk's merged fans; pool 1 + p partition p's merged fans. A
+    // Pool 0 holds the set-up's fans, pool 1 + p partition p's merged fans, pool kSerialPool the serial walk's. A
     // pool is compacted when it runs out of room. The set-up's fans are the rings' (each vertex's triangles in
     // ascending order, a triangle once per corner at the vertex), from the caller's rings when they fit the mesh.
     void buildFans(const TriangleMesh& mesh, VertexRings rings)
@@ -570,12 +575,13 @@ private:
                 m_fan_size[v] = rings.start[v + 1] - rings.start[v];
             }
         });
-        m_pools.resize(1 + kMaxPartitions);
-        FillLaterVector<uint32_t>& pool = m_pools[0];
-        pool.reserve(rings.corners.size() + rings.corners.size() / 2);
-        pool.resize(rings.corners.size());
+        // Pool 0 is the rings' corner array itself, each corner turned into its triangle in place: no second
+        // array of 3 entries per triangle. It has no room to spare, so the serial walk's first merge compacts it.
+        m_pools.resize(kSerialPool + 1);
+        LargeVector<uint32_t>& pool = m_pools[0];
+        pool = std::move(rings.corners);
         parallelFor(static_cast<int64_t>(pool.size()), [&](int64_t first, int64_t last) {
-            for (auto k = size_t(first); k < size_t(last); ++k) pool[k] = rings.corners[k] / 3;
+            for (auto k = size_t(first); k < size_t(last); ++k) pool[k] /= 3;
         });
     }
 
@@ -838,16 +844,16 @@ private:
     }
 
     // Room for `count` more entries in the walk's pool; when there is none, the fans of the walk's vertices move
-    // to a fresh pool of its own, in vertex order (the serial walk's: every fan, into pool 0, the others freed).
+    // to a fresh pool of its own, in vertex order (the serial walk's: every fan, the other pools freed).
     void reservePool(Walk& walk, size_t count)
     {
-        FillLaterVector<uint32_t>& current = m_pools[walk.pool];
+        LargeVector<uint32_t>& current = m_pools[walk.pool];
         if (current.size() + count <= current.capacity()) return;
         const uint32_t lo = walk.lo;
         const auto hi = static_cast<uint32_t>(std::min<size_t>(walk.hi, m_fan_size.size()));
         size_t live = 0;
         for (uint32_t v = lo; v < hi; ++v) live += m_fan_size[v];
-        FillLaterVector<uint32_t> pool;
+        LargeVector<uint32_t> pool;
         pool.reserve(live + live / 2 + count);
         for (uint32_t v = lo; v < hi; ++v) {
             const uint32_t* fan = fanBegin(v);
@@ -857,7 +863,8 @@ private:
         }
         m_pools[walk.pool] = std::move(pool);
         if (!walk.partitioned)
-            for (size_t k = 1; k < m_pools.size(); ++k) m_pools[k] = {};
+            for (size_t k = 0; k < m_pools.size(); ++k)
+                if (k != walk.pool) m_pools[k] = {};
     }
 
     void removeFromFan(uint32_t v, uint32_t triangle)
@@ -876,7 +883,7 @@ private:
         CollapseLog& log = *walk.log;
         log.collapses.push_back({a, b, m_positions[a], 0});
         reservePool(walk, size_t(m_fan_size[a]) + m_fan_size[b]);
-        FillLaterVector<uint32_t>& pool = m_pools[walk.pool];
+        LargeVector<uint32_t>& pool = m_pools[walk.pool];
         const auto start = static_cast<uint32_t>(pool.size());
         for (const uint32_t* f = fanBegin(a); f != fanEnd(a); ++f)
             if (!hasVertex(m_triangles[*f], b)) pool.push_back(*f);
@@ -970,7 +977,7 @@ private:
     double m_worst_cost = 0.0;
     FillLaterVector<uint32_t> m_fan_begin;
     LargeVector<uint32_t> m_fan_size;
-    std::vector<FillLaterVector<uint32_t>> m_pools;  ///< see buildFans()
+    std::vector<LargeVector<uint32_t>> m_pools;  ///< see buildFans()
     FillLaterVector<uint32_t> m_costed;  ///< the set-up's edges by bucket (costed at time 0), as their corners
     std::vector<size_t> m_bucket_begin;  ///< group g's bucket k: m_costed[m_bucket_begin[g·kBuckets + k] .. + 1])
     LargeVector<uint32_t> m_changed_at;  ///< walk time when the vertex's edges were last costed; max once gone
