@@ -880,8 +880,9 @@ private:
     // b merges into a at the candidate's position: the two triangles on the edge go, b's others turn to a.
     void collapse(Walk& walk, uint32_t a, uint32_t b, const Candidate& c)
     {
+        // Written down before each change, so that even a failed allocation part way leaves a log that undoes all.
         CollapseLog& log = *walk.log;
-        log.collapses.push_back({a, b, m_positions[a], 0});
+        log.collapses.push_back({a, b, m_positions[a], static_cast<uint32_t>(log.corners.size())});
         reservePool(walk, size_t(m_fan_size[a]) + m_fan_size[b]);
         LargeVector<uint32_t>& pool = m_pools[walk.pool];
         const auto start = static_cast<uint32_t>(pool.size());
@@ -898,13 +899,13 @@ private:
             } else {
                 for (uint32_t k = 0; k < 3; ++k)
                     if (tri[k] == b) {
-                        tri[k] = a;
                         log.corners.push_back(3 * t + k);
+                        log.collapses.back().corners_end = static_cast<uint32_t>(log.corners.size());
+                        tri[k] = a;
                     }
                 pool.push_back(t);
             }
         }
-        log.collapses.back().corners_end = static_cast<uint32_t>(log.corners.size());
         m_fan_begin[a] = start;
         m_fan_pool[a] = walk.pool;
         m_fan_size[a] = static_cast<uint32_t>(pool.size()) - start;
