@@ -7,6 +7,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 
 #include "core/mesh/decimation.h"
 #include "core/mesh/mesh_check.h"
@@ -36,6 +37,16 @@ const fp::TriangleMesh& phantomSurface(int threshold = 0)
     return it->second;
 }
 
+// decimateMesh() on a copy of mesh, the copy made outside the timing: the pipeline moves its mesh in.
+fp::TriangleMesh decimateCopy(benchmark::State& state, const fp::TriangleMesh& mesh,
+                              const fp::DecimationOptions& options, fp::DecimationReport& report)
+{
+    state.PauseTiming();
+    fp::TriangleMesh input = mesh;
+    state.ResumeTiming();
+    return fp::decimateMesh(std::move(input), options, report);
+}
+
 // range(0): 0 = quadric, 1 = meshoptimizer; range(1): target triangles.
 void BM_Decimate(benchmark::State& state)
 {
@@ -45,10 +56,7 @@ void BM_Decimate(benchmark::State& state)
     fp::DecimationReport report;
     fp::TriangleMesh out;
     for (auto _ : state) {
-        state.PauseTiming();
-        fp::TriangleMesh input = mesh;  // the pipeline moves its mesh in: the copy is not decimation's time
-        state.ResumeTiming();
-        out = fp::decimateMesh(std::move(input), options, report);
+        out = decimateCopy(state, mesh, options, report);
         benchmark::DoNotOptimize(out.triangles.data());
     }
     state.SetLabel(std::string(fp::decimationMethodName(options.method)) + (report.reason.empty() ? "" : ": " + report.reason));
@@ -71,10 +79,7 @@ void BM_DecimateDefault(benchmark::State& state)
     const fp::DecimationOptions options{state.range(0), fp::kDefaultDecimationErrorMm, fp::DecimationMethod::Quadric};
     fp::DecimationReport report;
     for (auto _ : state) {
-        state.PauseTiming();
-        fp::TriangleMesh input = mesh;  // the pipeline moves its mesh in: the copy is not decimation's time
-        state.ResumeTiming();
-        fp::TriangleMesh out = fp::decimateMesh(std::move(input), options, report);
+        fp::TriangleMesh out = decimateCopy(state, mesh, options, report);
         benchmark::DoNotOptimize(out.triangles.data());
     }
     state.counters["input"] = static_cast<double>(mesh.triangles.size());

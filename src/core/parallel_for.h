@@ -19,6 +19,25 @@ inline std::atomic<int>& threadLimitSetting()
 
 /// Caps the threads parallelFor() uses (front ends' --threads, determinism tests); 0 restores the default
 /// ($FETALPRINT_THREADS when it is a positive number, else every hardware thread). Results never depend on it.
+namespace detail {
+// How many threads parallelFor() and parallelForPieces() use for count items of at least min_per_thread each.
+inline int64_t threadsFor(int64_t count, int64_t min_per_thread, int64_t limit)
+{
+    return std::clamp<int64_t>(count / std::max<int64_t>(1, min_per_thread), 1, limit);
+}
+
+// Runs work(t) for each t in [1, threads) on a thread of its own and work(0) on the calling thread, then waits.
+template <typename Work>
+void onThreads(int64_t threads, const Work& work)
+{
+    std::vector<std::thread> pool;
+    pool.reserve(static_cast<size_t>(threads - 1));
+    for (int64_t t = 1; t < threads; ++t) pool.emplace_back([&work, t] { work(t); });
+    work(int64_t{0});
+    for (auto& thread : pool) thread.join();
+}
+}  // namespace detail
+
 inline void setThreadLimit(int threads) { detail::threadLimitSetting().store(std::max(0, threads)); }
 
 /// The threads parallelFor() may use now (at least 1).
@@ -39,22 +58,16 @@ inline int64_t threadLimit()
 template <typename Body>
 void parallelFor(int64_t count, Body&& body, int64_t min_per_thread = 4096)
 {
-    const int64_t hardware = threadLimit();
-    const int64_t threads = std::clamp<int64_t>(count / std::max<int64_t>(1, min_per_thread), 1, hardware);
+    const int64_t threads = detail::threadsFor(count, min_per_thread, threadLimit());
     if (threads <= 1) {
         body(int64_t{0}, count);
         return;
     }
-    std::vector<std::thread> pool;
-    pool.reserve(static_cast<size_t>(threads - 1));
     const int64_t chunk = (count + threads - 1) / threads;
-    for (int64_t t = 1; t < threads; ++t) {
+    detail::onThreads(threads, [&](int64_t t) {
         const int64_t begin = std::min(count, t * chunk);
-        const int64_t end = std::min(count, begin + chunk);
-        pool.emplace_back([&body, begin, end] { body(begin, end); });
-    }
-    body(int64_t{0}, std::min(count, chunk));
-    for (auto& thread : pool) thread.join();
+        body(begin, std::min(count, begin + chunk));
+    });
 }
 
 /// parallelFor() for a body whose work is proportional to its range, cut into pieces that the threads take first
@@ -68,9 +81,8 @@ constexpr int64_t kPiecesPerThread = 4;
 template <typename Body>
 void parallelForPieces(int64_t count, Body&& body, int64_t min_per_piece = 4096)
 {
-    const int64_t hardware = threadLimit();
     const int64_t most = count / std::max<int64_t>(1, min_per_piece);
-    const int64_t threads = std::clamp<int64_t>(most, 1, hardware);
+    const int64_t threads = detail::threadsFor(count, min_per_piece, threadLimit());
     if (threads <= 1) {
         body(int64_t{0}, count);
         return;
@@ -82,11 +94,7 @@ void parallelForPieces(int64_t count, Body&& body, int64_t min_per_piece = 4096)
         for (; p * piece < count; p = next.fetch_add(1, std::memory_order_relaxed))
             body(p * piece, std::min(count, (p + 1) * piece));
     };
-    std::vector<std::thread> pool;
-    pool.reserve(static_cast<size_t>(threads - 1));
-    for (int64_t t = 1; t < threads; ++t) pool.emplace_back([&run, &next] { run(next.fetch_add(1, std::memory_order_relaxed)); });
-    run(0);
-    for (auto& thread : pool) thread.join();
+    detail::onThreads(threads, [&](int64_t t) { run(t == 0 ? 0 : next.fetch_add(1, std::memory_order_relaxed)); });
 }
 
 }  // namespace fp
