@@ -57,6 +57,12 @@ add_executable(fetalprint_core_tests
 )
 target_link_libraries(fetalprint_core_tests PRIVATE fetalprint_core fetalprint_phantom fetalprint_test_support GTest::gtest_main ZLIB::ZLIB fetalprint_warnings)
 target_compile_definitions(fetalprint_core_tests PRIVATE ${FETALPRINT_TEST_DEFS})
+# The GDCM half of the DICOM reader is tested through files, and its sequence parsing also directly: in the
+# default build that code lives in the module, so the test compiles its source.
+target_sources(fetalprint_core_tests PRIVATE core/io/dicom_sequence_test.cpp
+  $<$<BOOL:${FETALPRINT_DICOM_MODULE}>:${PROJECT_SOURCE_DIR}/src/core/io/dicom_sequence.cpp>)
+target_link_libraries(fetalprint_core_tests PRIVATE gdcmMSFF)
+target_include_directories(fetalprint_core_tests SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
 gtest_discover_tests(fetalprint_core_tests PROPERTIES LABELS core TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
 add_executable(fetalprint_cli_tests cli/cli_options_test.cpp)

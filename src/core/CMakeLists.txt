@@ -46,11 +46,11 @@ target_include_directories(fetalprint_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fetalprint_core PUBLIC Threads::Threads
   PRIVATE ZLIB::ZLIB meshoptimizer::meshoptimizer PkgConfig::MINIZIP fetalprint_warnings)
 
-# DICOM through GDCM (io/dicom_toolkit.cpp). By default a module the core opens on the first DICOM file, so that
+# DICOM through GDCM (io/dicom_toolkit.cpp, io/dicom_sequence.cpp). By default a module the core opens on the first DICOM file, so that
 # no other process loads GDCM (~25 ms and ~13 MB at every start); linked into the core when the option is off.
 include(GNUInstallDirs)
 if(FETALPRINT_DICOM_MODULE)
-  add_library(fetalprint_dicom MODULE io/dicom_toolkit.cpp io/dicom_structure.cpp io/header_text.cpp
+  add_library(fetalprint_dicom MODULE io/dicom_toolkit.cpp io/dicom_sequence.cpp io/dicom_structure.cpp io/header_text.cpp
                                       io/sample_conversion.cpp io/data_file.cpp io/inflate.cpp error.cpp)
   target_include_directories(fetalprint_dicom PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_include_directories(fetalprint_dicom SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
@@ -67,7 +67,7 @@ if(FETALPRINT_DICOM_MODULE)
   add_dependencies(fetalprint_core fetalprint_dicom)  # every program of the build finds it built
   install(TARGETS fetalprint_dicom LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/fetalprint)
 else()
-  target_sources(fetalprint_core PRIVATE io/dicom_toolkit.cpp)
+  target_sources(fetalprint_core PRIVATE io/dicom_toolkit.cpp io/dicom_sequence.cpp)
   target_link_libraries(fetalprint_core PRIVATE gdcmMSFF)
   # GDCM's headers are not ours to keep warning-free.
   target_include_directories(fetalprint_core SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})

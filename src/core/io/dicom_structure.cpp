@@ -62,6 +62,11 @@ public:
                 if (element == kItemEnd && until_item_end && u32(pos + 4, encoding.big_endian) == 0) return pos + 8;
                 throw InputError(m_file, tagName(group, element), "an item tag or delimiter out of place");
             }
+            // GDCM reads this tag, in explicit VR, as the start of pixel data running to the end of the file (its
+            // workaround for one broken writer), and then asserts on what follows (fuzz finding).
+            if (group == 0x00FF && element == 0x4AA5 && encoding.explicit_vr)
+                throw InputError(m_file, tagName(group, element),
+                                 "a tag the DICOM toolkit takes for pixel data; not a valid element here");
             const Header header = readHeader(pos, encoding, end);
             if (depth == 0 && header.group == 0x7FE0 && (header.element == 0x0010 || header.element == 0x0008 ||
                                                          header.element == 0x0009))
@@ -89,6 +94,9 @@ public:
         if (until_item_end) throw InputError(m_file, "", "an item with undefined length never ends (truncated file)");
         return pos;
     }
+
+    // Walks a sequence's value of defined length that spans all the bytes.
+    void walkSequenceValue() { walkItems(0, m_bytes.size(), 1, false, false); }
 
 private:
     struct Header {
@@ -239,6 +247,20 @@ DicomStructure checkDicomStructure(std::span<const uint8_t> bytes, const std::st
     if (pos >= bytes.size()) throw InputError(file, "", "the file ends after its meta information: no data set (truncated)");
     walker.walk(pos, bytes.size(), 0, false);
     return walker.encoding;
+}
+
+bool sequenceItemsFit(std::span<const uint8_t> bytes, bool explicit_vr, bool big_endian)
+{
+    const std::string no_file;
+    Walker walker(bytes, no_file);
+    walker.encoding.explicit_vr = explicit_vr;
+    walker.encoding.big_endian = big_endian;
+    try {
+        walker.walkSequenceValue();
+    } catch (const InputError&) {
+        return false;
+    }
+    return true;
 }
 
 }  // namespace fp

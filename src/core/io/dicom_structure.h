@@ -30,4 +30,9 @@ bool hasDicomMagic(std::span<const uint8_t> bytes);
 /// sequence or item that never ends, nesting deeper than 32 levels, or a deflated data set (not supported).
 DicomStructure checkDicomStructure(std::span<const uint8_t> bytes, const std::string& file);
 
+/// True when bytes are the items of a sequence of defined length (PS3.5 7.5) in the given encoding, every element,
+/// item and nested sequence in them fitting, as checkDicomStructure() checks a file. For a value the file gives as
+/// bytes (VR UN), which checkDicomStructure() cannot know to be a sequence, before a toolkit parses it as one.
+bool sequenceItemsFit(std::span<const uint8_t> bytes, bool explicit_vr, bool big_endian);
+
 }  // namespace fp

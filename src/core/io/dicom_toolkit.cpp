@@ -15,40 +15,14 @@
 #include <istream>
 #include <mutex>
 #include <new>
-#include <streambuf>
 
 #include "core/error.h"
+#include "core/io/dicom_sequence.h"
 #include "core/io/dicom_structure.h"
 #include "core/io/header_text.h"
 
 namespace fp {
 namespace {
-
-// An istream over bytes in memory, seekable (GDCM seeks), without copying them.
-class SpanBuffer : public std::streambuf {
-public:
-    explicit SpanBuffer(std::span<const uint8_t> bytes)
-    {
-        char* begin = const_cast<char*>(reinterpret_cast<const char*>(bytes.data()));
-        setg(begin, begin, begin + bytes.size());
-    }
-
-protected:
-    pos_type seekoff(off_type offset, std::ios_base::seekdir dir, std::ios_base::openmode) override
-    {
-        off_type base = 0;
-        if (dir == std::ios_base::cur) base = gptr() - eback();
-        if (dir == std::ios_base::end) base = egptr() - eback();
-        return seekpos(pos_type(base + offset), std::ios_base::in);
-    }
-    pos_type seekpos(pos_type position, std::ios_base::openmode) override
-    {
-        const off_type at = off_type(position);
-        if (at < 0 || at > egptr() - eback()) return pos_type(off_type(-1));
-        setg(eback(), eback() + at, egptr());
-        return position;
-    }
-};
 
 // GDCM reports through its own streams; the core never prints.
 void silenceToolkit()
@@ -134,15 +108,15 @@ int64_t unsignedValue(const gdcm::DataSet& ds, uint16_t group, uint16_t element,
                      "has " + std::to_string(value->GetLength()) + " bytes, expected a 2- or 4-byte binary number");
 }
 
-// The first item of a sequence. It holds the sequence: for a value GDCM has kept as bytes (VR UN, or a tag its
-// dictionary lacks), GetValueAsSQ() parses a new sequence that lives only as long as the pointer it returns.
+// The first item of a sequence. It holds the sequence, which for a value GDCM kept as bytes is parsed here and
+// lives only as long as this.
 class FirstItem {
 public:
     FirstItem(const gdcm::DataSet& ds, uint16_t group, uint16_t element)
     {
         const gdcm::Tag tag(group, element);
         if (!ds.FindDataElement(tag)) return;
-        sequence_ = ds.GetDataElement(tag).GetValueAsSQ();
+        sequence_ = sequenceOf(ds.GetDataElement(tag));
         if (sequence_ && sequence_->GetNumberOfItems() > 0) item_ = &sequence_->GetItem(1).GetNestedDataSet();
     }
     explicit operator bool() const { return item_ != nullptr; }
@@ -180,7 +154,7 @@ void readEnhancedFrames(const gdcm::DataSet& ds, const std::string& file, DicomF
 {
     const gdcm::Tag per_frame_tag(0x5200, 0x9230);
     if (!ds.FindDataElement(per_frame_tag)) return;
-    const gdcm::SmartPointer<gdcm::SequenceOfItems> per_frame = ds.GetDataElement(per_frame_tag).GetValueAsSQ();
+    const gdcm::SmartPointer<gdcm::SequenceOfItems> per_frame = sequenceOf(ds.GetDataElement(per_frame_tag));
     if (!per_frame) return;
     out.enhanced = true;
     DicomFrame shared = out.frame;

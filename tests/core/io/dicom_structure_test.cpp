@@ -93,6 +93,57 @@ TEST(DicomStructure, RefusesDeflateAndEndlessSequences)
 namespace {
 
 // Fuzz finding: an unknown VR ("U@") in the meta group made GDCM guess a length and zero-fill megabytes per element.
+// One item holding ImagePositionPatient (0020,0032) "1\\2\\3 ", little or big endian, implicit or explicit VR.
+std::vector<uint8_t> positionItem(bool explicit_vr, bool big_endian)
+{
+    std::vector<uint8_t> out;
+    auto put16 = [&](uint16_t v) {
+        out.push_back(static_cast<uint8_t>(big_endian ? v >> 8 : v & 0xFF));
+        out.push_back(static_cast<uint8_t>(big_endian ? v & 0xFF : v >> 8));
+    };
+    auto put32 = [&](uint32_t v) {
+        put16(static_cast<uint16_t>(big_endian ? v >> 16 : v & 0xFFFF));
+        put16(static_cast<uint16_t>(big_endian ? v & 0xFFFF : v >> 16));
+    };
+    const std::string value = "1\\2\\3 ";
+    put16(0xFFFE);
+    put16(0xE000);
+    put32(static_cast<uint32_t>(value.size() + 8));
+    put16(0x0020);
+    put16(0x0032);
+    if (explicit_vr) {
+        out.push_back('D');
+        out.push_back('S');
+        put16(static_cast<uint16_t>(value.size()));
+    } else {
+        put32(static_cast<uint32_t>(value.size()));
+    }
+    out.insert(out.end(), value.begin(), value.end());
+    return out;
+}
+
+TEST(DicomStructure, SequenceItemsFitOnlyInTheirOwnEncoding)
+{
+    for (const bool explicit_vr : {false, true}) {
+        for (const bool big_endian : {false, true}) {
+            const std::vector<uint8_t> item = positionItem(explicit_vr, big_endian);
+            for (const bool as_explicit : {false, true}) {
+                for (const bool as_big : {false, true}) {
+                    EXPECT_EQ(fp::sequenceItemsFit(item, as_explicit, as_big), as_explicit == explicit_vr && as_big == big_endian)
+                        << explicit_vr << big_endian << as_explicit << as_big;
+                }
+            }
+            // Every cut leaves an item or an element longer than what is left.
+            for (size_t size = 1; size < item.size(); ++size)
+                EXPECT_FALSE(fp::sequenceItemsFit(std::span(item).first(size), explicit_vr, big_endian)) << size;
+        }
+    }
+    std::vector<uint8_t> huge = positionItem(false, false);
+    huge[4] = huge[5] = huge[6] = 0x7F;  // the item claims ~2 GB
+    EXPECT_FALSE(fp::sequenceItemsFit(huge, false, false));
+    EXPECT_TRUE(fp::sequenceItemsFit({}, false, false));  // an empty sequence
+}
+
 TEST(DicomStructure, UnknownValueRepresentationIsRefused)
 {
     const auto bytes = fp::test::readFile(fp::test::sourceDir() / "tests/data/regressions/dicom-unknown-vr-in-meta.dcm");
@@ -115,7 +166,8 @@ TEST(DicomStructure, FuzzFindingsReadCleanlyOrAreInputErrors)
     for (const char* name :
          {"dicom-delimiter-in-defined-sequence.dcm", "dicom-pixel-data-short.dcm", "dicom-rescale-wrong-vr.dcm",
           "dicom-no-data-set.dcm", "dicom-bare-data-set.dcm", "dicom-pixel-data-as-sequence.dcm",
-          "dicom-un-sequence-item.dcm", "dicom-pixel-data-short-as-the-toolkit-reads-it.dcm"}) {
+          "dicom-un-sequence-item.dcm", "dicom-pixel-data-short-as-the-toolkit-reads-it.dcm",
+          "dicom-digitex-pixel-data-tag.dcm"}) {
         const auto path = fp::test::sourceDir() / "tests/data/regressions" / name;
         const std::string f = fp::test::inputErrorField([&] { fp::readVolume(path); });
         // These two are readable volumes: the reader reads them.
