@@ -14,6 +14,19 @@
 #include "support/test_support.h"
 
 namespace fp::test {
+
+void appendU16(std::string& out, uint16_t value)
+{
+    out += static_cast<char>(value & 0xFF);
+    out += static_cast<char>(value >> 8);
+}
+
+void appendU32(std::string& out, uint32_t value)
+{
+    appendU16(out, static_cast<uint16_t>(value & 0xFFFF));
+    appendU16(out, static_cast<uint16_t>(value >> 16));
+}
+
 namespace {
 
 std::string numbersText(const double* values, size_t count)
@@ -79,18 +92,6 @@ void putSequence(gdcm::DataSet& ds, uint16_t group, uint16_t element, const std:
     de.SetValue(*sq);
     de.SetVLToUndefined();
     ds.Replace(de);
-}
-
-void appendU16(std::string& out, uint16_t value)
-{
-    out += static_cast<char>(value & 0xFF);
-    out += static_cast<char>(value >> 8);
-}
-
-void appendU32(std::string& out, uint32_t value)
-{
-    appendU16(out, static_cast<uint16_t>(value & 0xFFFF));
-    appendU16(out, static_cast<uint16_t>(value >> 16));
 }
 
 // A sequence of one item holding one text element, as VR UN: the item's bytes in implicit VR little endian.

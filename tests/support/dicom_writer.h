@@ -47,6 +47,10 @@ struct DicomTestImage {
     bool un_plane_position = false;
 };
 
+/// Appends value little endian (DICOM's byte order), for tests that encode elements by hand.
+void appendU16(std::string& out, uint16_t value);
+void appendU32(std::string& out, uint32_t value);
+
 /// The file's bytes: preamble, "DICM", meta information, explicit VR little endian data set.
 std::vector<uint8_t> encodeDicom(const DicomTestImage& image);
 /// encodeDicom() written to path.

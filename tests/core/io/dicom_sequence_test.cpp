@@ -11,19 +11,12 @@
 #include <cstdint>
 #include <string>
 
+#include "support/dicom_writer.h"
+
 namespace {
 
-void appendU16(std::string& out, uint16_t value)
-{
-    out += static_cast<char>(value & 0xFF);
-    out += static_cast<char>(value >> 8);
-}
-
-void appendU32(std::string& out, uint32_t value)
-{
-    appendU16(out, static_cast<uint16_t>(value & 0xFFFF));
-    appendU16(out, static_cast<uint16_t>(value >> 16));
-}
+using fp::test::appendU16;
+using fp::test::appendU32;
 
 // ImagePositionPatient (0020,0032) "1\2\3 " in implicit VR or explicit VR little endian.
 std::string positionElement(bool explicit_vr)
