@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -27,7 +28,11 @@ void check(bool condition)
 // per process.
 std::filesystem::path scratchRoot()
 {
-    const std::string name = "fetalprint-fuzz-" + std::to_string(::getpid());
+    // The pid zero-padded: a path whose length changes from run to run changes the coverage of code that walks
+    // it, and with it which inputs a fixed seed keeps.
+    char pid[24];
+    std::snprintf(pid, sizeof pid, "%010ld", static_cast<long>(::getpid()));
+    const std::string name = std::string("fetalprint-fuzz-") + pid;
     if (const char* parent = std::getenv("FETALPRINT_FUZZ_SCRATCH"); parent != nullptr && *parent != '\0')
         return std::filesystem::path(parent) / name;
     std::error_code ec;
