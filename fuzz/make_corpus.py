@@ -224,6 +224,19 @@ def dicom():
     float_pixels = dicom_element(0x7FE0, 0x0008, b"OF", floats([0.5 * i for i in range(rows * cols * frames - 1)] +
                                                                [math.nan]))
     write("dicom", "enhanced-float", dicom_file(head + float_image + [shared, per_frame, float_pixels]))
+    # The per-frame PlanePositionSequence as VR UN holding its item in implicit VR (as anonymisers leave it): the
+    # reader parses those bytes as a sequence itself (dicom_sequence.cpp).
+    def implicit_element(group, element, value):
+        return struct.pack("<HHI", group, element, len(value)) + value
+
+    def un_sequence(group, element, items):
+        body = b"".join(struct.pack("<HHI", 0xFFFE, 0xE000, len(item)) + item for item in items)
+        return dicom_element(group, element, b"UN", body)
+
+    per_frame_un = dicom_sequence(0x5200, 0x9230, [
+        un_sequence(0x0020, 0x9113, [implicit_element(0x0020, 0x0032, b"0\\0\\%d " % (2 * f))]) +
+        dicom_sequence(0x0020, 0x9111, [dicom_element(0x0020, 0x9056, b"SH", b"1")]) for f in range(frames)])
+    write("dicom", "enhanced-un-groups", dicom_file(head + image + [shared, per_frame_un, pixels]))
     magic = b"KRETZFILE 1.0   "
     cartesian = [kretz_item(0xC000, 1, struct.pack("<H", 4)), kretz_item(0xC000, 2, struct.pack("<H", 3)),
                  kretz_item(0xC000, 3, struct.pack("<H", 2)), kretz_item(0x0010, 0x0022, struct.pack("<d", 0.0006)),
