@@ -4,9 +4,9 @@
 # build-fuzz/corpus/<target>/ (the checked-in seeds are never changed); a crash, leak, timeout or out-of-memory
 # input goes to build-fuzz/findings/<target>/. Prints executions and findings per target; exits 1 on any finding.
 # FUZZ_SEED fixes libFuzzer's seed (the test command uses 1) and makes a run repeat: no corpus reloading, one thread,
-# and address space randomisation off (setarch -R), since trace-cmp feeds stack addresses into the mutations. A run then tries the
-# same inputs in the same order on every machine, a slower one a prefix of a faster one's (from an empty
-# build-fuzz/corpus/, as in CI). Unset, every run explores from a new random seed.
+# and address space randomisation off (setarch -R), since trace-cmp feeds stack addresses into the mutations. A run
+# then tries the same inputs in the same order on every machine, a slower one a prefix of a faster one's (from an
+# empty build-fuzz/corpus/, as in CI). Unset, every run explores from a new random seed.
 #   scripts/fuzz.sh [SECONDS]        FUZZ_TARGETS="nrrd stl" scripts/fuzz.sh 600        FUZZ_SEED=1 scripts/fuzz.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."

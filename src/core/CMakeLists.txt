@@ -46,12 +46,14 @@ target_include_directories(fetalprint_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fetalprint_core PUBLIC Threads::Threads
   PRIVATE ZLIB::ZLIB meshoptimizer::meshoptimizer PkgConfig::MINIZIP fetalprint_warnings)
 
-# DICOM through GDCM (io/dicom_toolkit.cpp, io/dicom_sequence.cpp). By default a module the core opens on the first DICOM file, so that
-# no other process loads GDCM (~25 ms and ~13 MB at every start); linked into the core when the option is off.
+# DICOM through GDCM (io/dicom_toolkit.cpp, io/dicom_sequence.cpp). By default a module the core opens on the first
+# DICOM file, so that no other process loads GDCM (~25 ms and ~13 MB at every start); linked into the core when the
+# option is off.
 include(GNUInstallDirs)
 if(FETALPRINT_DICOM_MODULE)
-  add_library(fetalprint_dicom MODULE io/dicom_toolkit.cpp io/dicom_sequence.cpp io/dicom_structure.cpp io/header_text.cpp
-                                      io/sample_conversion.cpp io/data_file.cpp io/inflate.cpp error.cpp)
+  add_library(fetalprint_dicom MODULE io/dicom_toolkit.cpp io/dicom_sequence.cpp io/dicom_structure.cpp
+                                      io/header_text.cpp io/sample_conversion.cpp io/data_file.cpp io/inflate.cpp
+                                      error.cpp)
   target_include_directories(fetalprint_dicom PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_include_directories(fetalprint_dicom SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
   target_compile_definitions(fetalprint_dicom PRIVATE FETALPRINT_DICOM_MODULE_BUILD)

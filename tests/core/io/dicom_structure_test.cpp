@@ -129,7 +129,8 @@ TEST(DicomStructure, SequenceItemsFitOnlyInTheirOwnEncoding)
             const std::vector<uint8_t> item = positionItem(explicit_vr, big_endian);
             for (const bool as_explicit : {false, true}) {
                 for (const bool as_big : {false, true}) {
-                    EXPECT_EQ(fp::sequenceItemsFit(item, as_explicit, as_big), as_explicit == explicit_vr && as_big == big_endian)
+                    const bool own = as_explicit == explicit_vr && as_big == big_endian;
+                    EXPECT_EQ(fp::sequenceItemsFit(item, as_explicit, as_big), own)
                         << explicit_vr << big_endian << as_explicit << as_big;
                 }
             }
