@@ -15,11 +15,7 @@ inline std::atomic<int>& threadLimitSetting()
     static std::atomic<int> limit{0};  // 0: not set, use $FETALPRINT_THREADS or the hardware
     return limit;
 }
-}  // namespace detail
 
-/// Caps the threads parallelFor() uses (front ends' --threads, determinism tests); 0 restores the default
-/// ($FETALPRINT_THREADS when it is a positive number, else every hardware thread). Results never depend on it.
-namespace detail {
 // How many threads parallelFor() and parallelForPieces() use for count items of at least min_per_thread each.
 inline int64_t threadsFor(int64_t count, int64_t min_per_thread, int64_t limit)
 {
@@ -38,6 +34,8 @@ void onThreads(int64_t threads, const Work& work)
 }
 }  // namespace detail
 
+/// Caps the threads parallelFor() uses (front ends' --threads, determinism tests); 0 restores the default
+/// ($FETALPRINT_THREADS when it is a positive number, else every hardware thread). Results never depend on it.
 inline void setThreadLimit(int threads) { detail::threadLimitSetting().store(std::max(0, threads)); }
 
 /// The threads parallelFor() may use now (at least 1).

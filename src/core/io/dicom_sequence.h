@@ -22,9 +22,10 @@ protected:
 
 /// The sequence of items element holds, or null when it holds none (empty, fragments, other values, or bytes
 /// that are a sequence in none of the encodings below).
-/// A value GDCM kept as bytes (VR UN, or in implicit VR a tag its dictionary lacks) is parsed here, as
-/// GDCM's own GetValueAsSQ() does: implicit VR little endian (PS3.5 6.2.2), then explicit VR byte-swapped, then
-/// explicit VR little endian. The returned pointer owns such a parse; nothing leaks whatever the bytes are.
+/// A value GDCM kept as bytes (VR UN, or in implicit VR a tag its dictionary lacks) is parsed here, in the
+/// encodings GDCM's own GetValueAsSQ() tries for VR UN: implicit VR little endian (PS3.5 6.2.2), then explicit VR
+/// byte-swapped, then explicit VR little endian; only bytes whose every length fits (sequenceItemsFit()) reach
+/// GDCM. The returned pointer owns such a parse; nothing leaks whatever the bytes are.
 /// Throws what GDCM throws other than its parse errors (std::bad_alloc).
 gdcm::SmartPointer<gdcm::SequenceOfItems> sequenceOf(const gdcm::DataElement& element);
 

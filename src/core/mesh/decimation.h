@@ -58,7 +58,8 @@ struct DecimationReport {
 /// returned unchanged.
 /// Preconditions: mesh passes checkMesh().printable(); target_triangles >= 4; max_error > 0.
 /// On failure (the meshoptimizer result failing the safety checks, or a quadric result failing checkMesh(), which
-/// the invariants rule out) the input is returned unchanged and the report says why. Throws CancelledError if progress is cancelled (reports as stage "decimate").
+/// the invariants rule out) the input is returned unchanged and the report says why. Throws CancelledError if
+/// progress is cancelled (reports as stage "decimate").
 /// rings: the mesh's own (buildVertexRings(), e.g. smoothing's), when the caller has them: the quadric collapse
 /// takes them for its triangle fans instead of building its own (ignored when they do not fit the mesh).
 /// mesh is taken by value: a caller that needs it no more moves it in, and the collapses then work on it in place
