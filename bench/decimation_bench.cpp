@@ -78,13 +78,15 @@ void BM_DecimateDefault(benchmark::State& state)
     const fp::TriangleMesh& mesh = phantomSurface(60);
     const fp::DecimationOptions options{state.range(0), fp::kDefaultDecimationErrorMm, fp::DecimationMethod::Quadric};
     fp::DecimationReport report;
+    fp::TriangleMesh out;
     for (auto _ : state) {
-        fp::TriangleMesh out = decimateCopy(state, mesh, options, report);
+        out = decimateCopy(state, mesh, options, report);
         benchmark::DoNotOptimize(out.triangles.data());
     }
     state.counters["input"] = static_cast<double>(mesh.triangles.size());
     state.counters["triangles"] = static_cast<double>(report.output_triangles);
     state.counters["estimate_mm"] = report.error_estimate;
+    state.counters["hausdorff_mm"] = fp::test::hausdorffDistance(mesh, out, 1);
 }
 BENCHMARK(BM_DecimateDefault)
     ->Arg(fp::stlTrianglesForBytes(fp::kDefaultMaxStlBytes))
