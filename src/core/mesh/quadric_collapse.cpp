@@ -382,12 +382,13 @@ public:
     /// result takes their place rather than adding to the stage's peak; the collapser is spent afterwards.
     TriangleMesh takeResult()
     {
-        m_quadrics = {};
-        m_normals = {};
+        // Assigned empty vectors, not `= {}` (that keeps the capacity): freed before the result is allocated.
+        m_quadrics = FillLaterVector<StoredQuadric>();
+        m_normals = FillLaterVector<Point>();
         m_pools.clear();
-        m_fan_begin = {};
+        m_fan_begin = FillLaterVector<uint32_t>();
         m_fan_pool = LargeVector<uint8_t>();
-        m_costed = {};
+        m_costed = FillLaterVector<uint32_t>();
         m_seen = LargeVector<uint32_t>();
         m_blocked = LargeVector<uint8_t>();
         // A vertex is kept when its fan still holds a triangle; m_changed_at becomes the map from old to new
@@ -892,7 +893,7 @@ private:
         m_pools[walk.pool] = std::move(pool);
         if (!walk.partitioned)
             for (size_t k = 0; k < m_pools.size(); ++k)
-                if (k != walk.pool) m_pools[k] = {};
+                if (k != walk.pool) m_pools[k] = LargeVector<uint32_t>();  // freed (`= {}` keeps the capacity)
     }
 
     void removeFromFan(uint32_t v, uint32_t triangle)
