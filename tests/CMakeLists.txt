@@ -72,14 +72,15 @@ gtest_discover_tests(fetalprint_cli_tests PROPERTIES LABELS core TIMEOUT 60 DISC
 add_executable(fetalprint_e2e_tests e2e/cli_e2e_test.cpp e2e/cli_print_e2e_test.cpp e2e/phantom_e2e_test.cpp
   e2e/cancellation_test.cpp e2e/dicom_e2e_test.cpp)
 target_link_libraries(fetalprint_e2e_tests PRIVATE fetalprint_core fetalprint_phantom fetalprint_test_support GTest::gtest_main fetalprint_warnings)
-target_compile_definitions(fetalprint_e2e_tests PRIVATE ${FETALPRINT_TEST_DEFS} FETALPRINT_CLI_PATH="$<TARGET_FILE:fetalprint-cli>")
+target_compile_definitions(fetalprint_e2e_tests PRIVATE ${FETALPRINT_TEST_DEFS} FETALPRINT_CLI_PATH="$<TARGET_FILE:fetalprint-cli>"
+  FETALPRINT_PHANTOM_TOOL_PATH="$<TARGET_FILE:fetalprint-phantom>")
 if(FETALPRINT_SANITIZE)
   target_compile_definitions(fetalprint_e2e_tests PRIVATE FETALPRINT_SANITIZED_BUILD)  # smaller phantoms
 endif()
 if(FETALPRINT_BUILD_GL AND TARGET fetalprint_gpu_backend)
   target_compile_definitions(fetalprint_e2e_tests PRIVATE FETALPRINT_CLI_HAS_GL)  # the CLI has --backend gpu
 endif()
-add_dependencies(fetalprint_e2e_tests fetalprint-cli)
+add_dependencies(fetalprint_e2e_tests fetalprint-cli fetalprint-phantom)
 gtest_discover_tests(fetalprint_e2e_tests PROPERTIES LABELS e2e TIMEOUT 600 DISCOVERY_TIMEOUT 60)
 
 add_executable(fetalprint_phantom_tests

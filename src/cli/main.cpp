@@ -155,10 +155,17 @@ void printMemoryEstimate(const fp::Volume& volume)
     const fp::ConversionMemory m =
         fp::estimateConversionMemory(volume.dims, sourceSampleBytes(volume.mapping.source_type));
     auto mb = [](int64_t bytes) { return static_cast<double>(bytes) / 1e6; };
-    std::printf("memory to convert: about %.0f MB at the peak (volume %.0f MB, mask %.0f MB, segmentation %.0f MB; "
-                "for a mesh of ~%.2f M triangles: %.0f MB + %.0f MB for smoothing, check and write)\n",
-                mb(m.peakBytes()), mb(m.volume_bytes), mb(m.mask_bytes), mb(m.segmentation_bytes),
-                static_cast<double>(m.expected_triangles) / 1e6, mb(m.mesh_bytes), mb(m.mesh_stage_bytes));
+    std::string mesh_stage = "smoothing";
+    if (m.decimated_to > 0) {
+        char to[64];
+        std::snprintf(to, sizeof to, "decimating it to %.2f M", static_cast<double>(m.decimated_to) / 1e6);
+        mesh_stage = to;
+    }
+    std::printf("memory to convert: about %.0f MB at the peak, in %s (segmentation: volume %.0f MB, mask %.0f MB, "
+                "runs %.0f MB; a mesh of ~%.2f M triangles: %.0f MB + %.0f MB %s)\n",
+                mb(m.peakBytes()), m.peakStage(), mb(m.volume_bytes), mb(m.mask_bytes), mb(m.segmentation_bytes),
+                static_cast<double>(m.expected_triangles) / 1e6, mb(m.mesh_bytes), mb(m.mesh_stage_bytes),
+                mesh_stage.c_str());
 }
 
 // Files holding several volumes (Voluson 4D): which one this is and how to choose another.

@@ -2,6 +2,8 @@
 // outsider would (exit codes, messages, the STL as PrusaSlicer sees it).
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -83,6 +85,64 @@ TEST(CliEndToEnd, InfoPrintsGeometryAndSuggestedThreshold)
     EXPECT_NE(r.output.find("suggested threshold"), std::string::npos);
     EXPECT_NE(r.output.find("p50="), std::string::npos);
     EXPECT_NE(r.output.find("memory to convert: about "), std::string::npos);
+}
+
+// The peak resident memory (bytes) of the command-line program run with these arguments (output discarded), from
+// wait4(); -1 when it could not be run or did not exit 0. The kernel counts into it what the child held when it
+// exec'd, a fork of this process (posix_spawn's shared address space would count this process's own peak), so the
+// caller keeps its own memory small: it never holds the volume.
+int64_t peakResidentBytes(const std::vector<std::string>& arguments)
+{
+    std::vector<std::string> words{FETALPRINT_CLI_PATH};
+    words.insert(words.end(), arguments.begin(), arguments.end());
+    std::vector<char*> argv;
+    for (std::string& word : words) argv.push_back(word.data());
+    argv.push_back(nullptr);
+    const pid_t pid = ::fork();
+    if (pid < 0) return -1;
+    if (pid == 0) {
+        const int null = ::open("/dev/null", O_WRONLY);
+        ::dup2(null, 1);
+        ::dup2(null, 2);
+        ::execv(argv[0], argv.data());
+        ::_exit(127);
+    }
+    int status = 0;
+    struct rusage usage{};
+    if (::wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1;
+    return int64_t{usage.ru_maxrss} * 1024;  // KiB
+}
+
+// Issue 9: `info` says how much memory the conversion will need; the conversion as run must need about that. On
+// the 300³ phantom (1.23 M triangles, decimated to the 50 MB default: the peak is decimation's) and on a 160³ one
+// (0.32 M, not decimated: smoothing's).
+TEST(CliEndToEnd, InfoSaysTheMemoryTheConversionNeeds)
+{
+#ifdef FETALPRINT_SANITIZED_BUILD
+    GTEST_SKIP() << "the sanitizers' shadow memory and quarantine are not the program's memory; the release build "
+                    "runs this test";
+#else
+    for (const int size : {300, 160}) {
+        SCOPED_TRACE(size);
+        fp::test::TempDir dir;
+        const auto volume = dir / "phantom.mha";
+        const RunResult made = runCommand(std::string(FETALPRINT_PHANTOM_TOOL_PATH) + " --raw --size " +
+                                          std::to_string(size) + " -o " + quoted(volume));
+        ASSERT_EQ(made.exit_code, 0) << made.output;
+        const RunResult info = run("info " + quoted(volume));
+        ASSERT_EQ(info.exit_code, 0) << info.output;
+        std::smatch said;
+        ASSERT_TRUE(std::regex_search(info.output, said, std::regex("memory to convert: about ([0-9]+) MB at the peak, in "
+                                                                    "(decimation|smoothing)")))
+            << info.output;
+        const double estimate = std::stod(said[1].str()) * 1e6;
+        EXPECT_EQ(said[2].str(), size == 300 ? "decimation" : "smoothing");
+        const int64_t peak = peakResidentBytes({"convert", volume.string(), "-q", "-o", (dir / "out.stl").string()});
+        ASSERT_GT(peak, 0) << "the conversion failed";
+        EXPECT_NEAR(estimate, static_cast<double>(peak), 0.2 * static_cast<double>(peak))
+            << "info said " << said[1] << " MB; the conversion's peak was " << peak / 1000000 << " MB";
+    }
+#endif
 }
 
 // Issue 9: libOSMesa, and libLLVM under it, cost a process about 0.1 s and 50 MB just to load. The command line
