@@ -72,8 +72,8 @@ gtest_discover_tests(fetalprint_cli_tests PROPERTIES LABELS core TIMEOUT 60 DISC
 add_executable(fetalprint_e2e_tests e2e/cli_e2e_test.cpp e2e/cli_print_e2e_test.cpp e2e/phantom_e2e_test.cpp
   e2e/cancellation_test.cpp e2e/dicom_e2e_test.cpp)
 target_link_libraries(fetalprint_e2e_tests PRIVATE fetalprint_core fetalprint_phantom fetalprint_test_support GTest::gtest_main fetalprint_warnings)
-target_compile_definitions(fetalprint_e2e_tests PRIVATE ${FETALPRINT_TEST_DEFS} FETALPRINT_CLI_PATH="$<TARGET_FILE:fetalprint-cli>"
-  FETALPRINT_PHANTOM_TOOL_PATH="$<TARGET_FILE:fetalprint-phantom>")
+target_compile_definitions(fetalprint_e2e_tests PRIVATE ${FETALPRINT_TEST_DEFS}
+  FETALPRINT_CLI_PATH="$<TARGET_FILE:fetalprint-cli>" FETALPRINT_PHANTOM_TOOL_PATH="$<TARGET_FILE:fetalprint-phantom>")
 if(FETALPRINT_SANITIZE)
   target_compile_definitions(fetalprint_e2e_tests PRIVATE FETALPRINT_SANITIZED_BUILD)  # smaller phantoms
 endif()

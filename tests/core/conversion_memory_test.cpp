@@ -58,8 +58,8 @@ TEST(ConversionMemory, ThePeakIsTheLargestStage)
     // the samples and the converted volume.
     const fp::ConversionMemory segmentation = fp::estimateConversionMemory({512, 512, 512}, 1, 1000);
     EXPECT_STREQ(segmentation.peakStage(), "segmentation");
-    EXPECT_EQ(segmentation.peakBytes(), segmentation.process_bytes + segmentation.volume_bytes + segmentation.mask_bytes +
-                                            segmentation.segmentation_bytes);
+    EXPECT_EQ(segmentation.peakBytes(), segmentation.process_bytes + segmentation.volume_bytes +
+                                            segmentation.mask_bytes + segmentation.segmentation_bytes);
     const fp::ConversionMemory wide = fp::estimateConversionMemory({512, 512, 512}, 8, 1000);
     EXPECT_STREQ(wide.peakStage(), "reading");
     EXPECT_EQ(wide.peakBytes(), wide.process_bytes + wide.read_bytes);

@@ -132,9 +132,8 @@ TEST(CliEndToEnd, InfoSaysTheMemoryTheConversionNeeds)
         const RunResult info = run("info " + quoted(volume));
         ASSERT_EQ(info.exit_code, 0) << info.output;
         std::smatch said;
-        ASSERT_TRUE(std::regex_search(info.output, said, std::regex("memory to convert: about ([0-9]+) MB at the peak, in "
-                                                                    "(decimation|smoothing)")))
-            << info.output;
+        const std::regex estimate_line("memory to convert: about ([0-9]+) MB at the peak, in (decimation|smoothing)");
+        ASSERT_TRUE(std::regex_search(info.output, said, estimate_line)) << info.output;
         const double estimate = std::stod(said[1].str()) * 1e6;
         EXPECT_EQ(said[2].str(), size == 300 ? "decimation" : "smoothing");
         const int64_t peak = peakResidentBytes({"convert", volume.string(), "-q", "-o", (dir / "out.stl").string()});

@@ -688,8 +688,9 @@ private:
                 size_t edge = first_edge[block];
                 forEachOwnedEdge(block, [&](uint32_t a, uint32_t b, uint32_t) {
                     double order = 0.0;
-                    const uint16_t key =
-                        setUpOrder(a, b, order) ? static_cast<uint16_t>(groupOf(a, b) * kBuckets + bucketOf(order)) : kOver;
+                    const uint16_t key = setUpOrder(a, b, order)
+                                             ? static_cast<uint16_t>(groupOf(a, b) * kBuckets + bucketOf(order))
+                                             : kOver;
                     bucket[edge++] = key;
                     if (key != kOver) ++start[block * keys + key];
                 });
@@ -761,12 +762,13 @@ private:
 
     // Where a set-up edge waits: the merged quadric's smallest value on the edge itself, plus kLengthWeight ·
     // length². There every quadric is still kept about its own vertex with b = c = 0, so at a + t·e it is
-    // fa t² + fb (1 − t)² (fa = eᵀAa e, fb = eᵀAb e), smallest at t = fb / (fa + fb): fa fb / (fa + fb). No merge, no
-    // 3×3 solve: cost() spent 60 % of the set-up on edges that are never collapsed, and gives what an edge's turn
-    // needs when it comes (tryCollapse()). cost() may be lower (its minimiser lies off the edge) or higher (where it
-    // refuses the minimiser, the cheapest of the midpoint and the ends). On the 300³ phantom to 1 M and to 200 k
-    // triangles this order gave a smaller error (estimate and Hausdorff distance) than cost()'s. False when the edge
-    // would break the bound: past it, cost() decides.
+    // fa t² + fb (1 − t)² (fa = eᵀAa e, fb = eᵀAb e), smallest at t = fb / (fa + fb): fa fb / (fa + fb). No merge
+    // and no 3×3 solve for the 1.9 M edges of the 300³ phantom, most of which are never collapsed: costing them
+    // with cost() took 63 ms, this 26–38 ms. cost() may be lower (its minimiser lies off the edge) or higher (where
+    // it refuses the minimiser, the cheapest of the midpoint and the ends); it is worked out when the edge's turn
+    // comes (tryCollapse()), and decides there, also on the bound. Every re-cost after a collapse is a cost().
+    // On the phantom to 1 M and to 200 k triangles this order gave a smaller error (estimate and Hausdorff
+    // distance) than cost()'s. False when the edge would break the bound: past it, cost() decides.
     bool setUpOrder(uint32_t a, uint32_t b, double& order) const
     {
         const Vec3 e = sub(position(b), position(a));
