@@ -28,10 +28,6 @@ constexpr int64_t kSmoothingBytesPerTriangle = 48;  // rings, sweep buffers, saf
 constexpr int64_t kDecimationBytesPerTriangle = 72;
 constexpr int64_t kDecimationBytesPerRemovedTriangle = 66;
 
-}  // namespace
-
-namespace {
-
 struct Footprint {
     const char* stage;
     int64_t bytes;
