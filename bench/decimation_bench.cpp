@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "bench_memory.h"
 #include "core/mesh/decimation.h"
 #include "core/mesh/mesh_check.h"
 #include "core/pipeline.h"
@@ -79,6 +80,11 @@ void BM_DecimateDefault(benchmark::State& state)
     const fp::DecimationOptions options{state.range(0), fp::kDefaultDecimationErrorMm, fp::DecimationMethod::Quadric};
     fp::DecimationReport report;
     fp::TriangleMesh out;
+    // What decimation adds to the mesh it is given, once (the input copy made outside the measurement). It builds
+    // the rings itself here (17.5 MB on this mesh); a conversion hands over smoothing's.
+    fp::TriangleMesh input = mesh;
+    state.counters["peak_extra_MB"] =
+        fp::bench::peakExtraMegabytes([&] { out = fp::decimateMesh(std::move(input), options, report); });
     for (auto _ : state) {
         out = decimateCopy(state, mesh, options, report);
         benchmark::DoNotOptimize(out.triangles.data());

@@ -2,12 +2,10 @@
 #include <benchmark/benchmark.h>
 
 #include <fcntl.h>
-#include <malloc.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -22,9 +20,12 @@
 #include "core/segmentation/threshold.h"
 #include "core/io/metaimage_writer.h"
 #include "core/io/volume_reader.h"
+#include "bench_memory.h"
 #include "phantom/fetal_phantom.h"
 
 namespace {
+
+using fp::bench::peakExtraMegabytes;
 
 const fp::Phantom& phantom(int64_t size)
 {
@@ -67,27 +68,6 @@ void BM_ReadMetaImage(benchmark::State& state)
     fp::writeMetaImage(path, phantom(state.range(0)).volume, compress);
     for (auto _ : state) benchmark::DoNotOptimize(fp::readVolume(path).voxels.data());
     std::filesystem::remove(path);
-}
-
-// Kernel's resident-set counters of this process, in MB: "VmRSS" (now) or "VmHWM" (peak since the last reset).
-double statusMegabytes(const std::string& field)
-{
-    std::ifstream status("/proc/self/status");
-    for (std::string line; std::getline(status, line);)
-        if (line.rfind(field + ":", 0) == 0) return std::stod(line.substr(field.size() + 1)) / 1024.0;
-    return 0.0;
-}
-
-// Peak memory that body adds on top of what the process holds now: free heap memory goes back to the system
-// first, then the kernel's high-water mark is reset.
-template <typename Body>
-double peakExtraMegabytes(Body&& body)
-{
-    ::malloc_trim(0);
-    std::ofstream("/proc/self/clear_refs") << "5";
-    const double before = statusMegabytes("VmRSS");
-    body();
-    return statusMegabytes("VmHWM") - before;
 }
 
 void BM_Threshold(benchmark::State& state)
