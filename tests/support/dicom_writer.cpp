@@ -27,6 +27,32 @@ void appendU32(std::string& out, uint32_t value)
     appendU16(out, static_cast<uint16_t>(value >> 16));
 }
 
+std::string positionItemBytes(bool explicit_vr, bool big_endian)
+{
+    std::string out;
+    auto put16 = [&](uint16_t v) {
+        out += static_cast<char>(big_endian ? v >> 8 : v & 0xFF);
+        out += static_cast<char>(big_endian ? v & 0xFF : v >> 8);
+    };
+    auto put32 = [&](uint32_t v) {
+        put16(static_cast<uint16_t>(big_endian ? v >> 16 : v & 0xFFFF));
+        put16(static_cast<uint16_t>(big_endian ? v & 0xFFFF : v >> 16));
+    };
+    const std::string value = "1\\2\\3 ";
+    put16(0xFFFE);
+    put16(0xE000);
+    put32(static_cast<uint32_t>(value.size() + 8));
+    put16(0x0020);
+    put16(0x0032);
+    if (explicit_vr) {
+        out += "DS";
+        put16(static_cast<uint16_t>(value.size()));
+    } else {
+        put32(static_cast<uint32_t>(value.size()));
+    }
+    return out + value;
+}
+
 namespace {
 
 std::string numbersText(const double* values, size_t count)

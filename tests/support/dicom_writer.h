@@ -50,6 +50,9 @@ struct DicomTestImage {
 /// Appends value little endian (DICOM's byte order), for tests that encode elements by hand.
 void appendU16(std::string& out, uint16_t value);
 void appendU32(std::string& out, uint32_t value);
+/// The bytes of one sequence item of defined length holding ImagePositionPatient (0020,0032) "1\2\3 ", in implicit
+/// or explicit VR, little or big endian: a sequence's value, for tests that parse such bytes themselves.
+std::string positionItemBytes(bool explicit_vr, bool big_endian = false);
 
 /// The file's bytes: preamble, "DICM", meta information, explicit VR little endian data set.
 std::vector<uint8_t> encodeDicom(const DicomTestImage& image);

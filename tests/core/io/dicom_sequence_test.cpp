@@ -18,32 +18,6 @@ namespace {
 using fp::test::appendU16;
 using fp::test::appendU32;
 
-// ImagePositionPatient (0020,0032) "1\2\3 " in implicit VR or explicit VR little endian.
-std::string positionElement(bool explicit_vr)
-{
-    const std::string value = "1\\2\\3 ";
-    std::string out;
-    appendU16(out, 0x0020);
-    appendU16(out, 0x0032);
-    if (explicit_vr) {
-        out += "DS";
-        appendU16(out, static_cast<uint16_t>(value.size()));
-    } else {
-        appendU32(out, static_cast<uint32_t>(value.size()));
-    }
-    return out + value;
-}
-
-// One item of defined length holding content, little endian.
-std::string itemOf(const std::string& content)
-{
-    std::string out;
-    appendU16(out, 0xFFFE);
-    appendU16(out, 0xE000);
-    appendU32(out, static_cast<uint32_t>(content.size()));
-    return out + content;
-}
-
 gdcm::DataElement elementWithBytes(gdcm::VR vr, const std::string& bytes)
 {
     gdcm::DataElement element(gdcm::Tag(0x0020, 0x9113));
@@ -75,19 +49,20 @@ TEST(DicomSequence, ASequenceTheElementHoldsIsReturnedItself)
 
 TEST(DicomSequence, BytesInImplicitVrAreParsedForVrUnAndForAnUnknownVr)
 {
-    const std::string bytes = itemOf(positionElement(false));
+    const std::string bytes = fp::test::positionItemBytes(false);
     EXPECT_EQ(positionIn(fp::sequenceOf(elementWithBytes(gdcm::VR::UN, bytes))), "1\\2\\3 ");
     EXPECT_EQ(positionIn(fp::sequenceOf(elementWithBytes(gdcm::VR::INVALID, bytes))), "1\\2\\3 ");
 }
 
 TEST(DicomSequence, BytesInExplicitVrAreParsedWhenImplicitFails)
 {
-    EXPECT_EQ(positionIn(fp::sequenceOf(elementWithBytes(gdcm::VR::UN, itemOf(positionElement(true))))), "1\\2\\3 ");
+    const std::string bytes = fp::test::positionItemBytes(true);
+    EXPECT_EQ(positionIn(fp::sequenceOf(elementWithBytes(gdcm::VR::UN, bytes))), "1\\2\\3 ");
 }
 
 TEST(DicomSequence, OtherValuesAreNoSequence)
 {
-    EXPECT_FALSE(fp::sequenceOf(elementWithBytes(gdcm::VR::OB, itemOf(positionElement(false)))));
+    EXPECT_FALSE(fp::sequenceOf(elementWithBytes(gdcm::VR::OB, fp::test::positionItemBytes(false))));
     EXPECT_FALSE(fp::sequenceOf(gdcm::DataElement(gdcm::Tag(0x0020, 0x9113))));
 }
 
@@ -107,7 +82,7 @@ TEST(DicomSequence, BytesThatAreNoSequenceGiveNullAndLeakNothing)
 {
     EXPECT_FALSE(fp::sequenceOf(elementWithBytes(gdcm::VR::INVALID, swappedItemThenGarbage())));
     EXPECT_FALSE(fp::sequenceOf(elementWithBytes(gdcm::VR::UN, swappedItemThenGarbage())));
-    std::string longer_item = itemOf(positionElement(false));
+    std::string longer_item = fp::test::positionItemBytes(false);
     longer_item[4] = static_cast<char>(longer_item[4] + 2);  // GDCM throws a bare string for this one
     longer_item += "  ";
     EXPECT_FALSE(fp::sequenceOf(elementWithBytes(gdcm::VR::UN, longer_item)));
@@ -142,7 +117,8 @@ TEST(DicomSequence, LengthsPastTheBytesAreNoSequenceAndCostNoMemory)
 TEST(DicomSequence, EveryTruncationParsesOrGivesNull)
 {
     for (const bool explicit_vr : {false, true}) {
-        const std::string bytes = itemOf(positionElement(explicit_vr)) + itemOf(positionElement(explicit_vr));
+        const std::string item = fp::test::positionItemBytes(explicit_vr);
+        const std::string bytes = item + item;
         for (const gdcm::VR vr : {gdcm::VR::UN, gdcm::VR::INVALID}) {
             for (size_t length = 2; length < bytes.size(); length += 2) {
                 const auto sequence = fp::sequenceOf(elementWithBytes(vr, bytes.substr(0, length)));

@@ -92,34 +92,10 @@ TEST(DicomStructure, RefusesDeflateAndEndlessSequences)
 
 namespace {
 
-// Fuzz finding: an unknown VR ("U@") in the meta group made GDCM guess a length and zero-fill megabytes per element.
-// One item holding ImagePositionPatient (0020,0032) "1\\2\\3 ", little or big endian, implicit or explicit VR.
 std::vector<uint8_t> positionItem(bool explicit_vr, bool big_endian)
 {
-    std::vector<uint8_t> out;
-    auto put16 = [&](uint16_t v) {
-        out.push_back(static_cast<uint8_t>(big_endian ? v >> 8 : v & 0xFF));
-        out.push_back(static_cast<uint8_t>(big_endian ? v & 0xFF : v >> 8));
-    };
-    auto put32 = [&](uint32_t v) {
-        put16(static_cast<uint16_t>(big_endian ? v >> 16 : v & 0xFFFF));
-        put16(static_cast<uint16_t>(big_endian ? v & 0xFFFF : v >> 16));
-    };
-    const std::string value = "1\\2\\3 ";
-    put16(0xFFFE);
-    put16(0xE000);
-    put32(static_cast<uint32_t>(value.size() + 8));
-    put16(0x0020);
-    put16(0x0032);
-    if (explicit_vr) {
-        out.push_back('D');
-        out.push_back('S');
-        put16(static_cast<uint16_t>(value.size()));
-    } else {
-        put32(static_cast<uint32_t>(value.size()));
-    }
-    out.insert(out.end(), value.begin(), value.end());
-    return out;
+    const std::string bytes = fp::test::positionItemBytes(explicit_vr, big_endian);
+    return {bytes.begin(), bytes.end()};
 }
 
 TEST(DicomStructure, SequenceItemsFitOnlyInTheirOwnEncoding)
@@ -145,6 +121,7 @@ TEST(DicomStructure, SequenceItemsFitOnlyInTheirOwnEncoding)
     EXPECT_TRUE(fp::sequenceItemsFit({}, false, false));  // an empty sequence
 }
 
+// Fuzz finding: an unknown VR ("U@") in the meta group made GDCM guess a length and zero-fill megabytes per element.
 TEST(DicomStructure, UnknownValueRepresentationIsRefused)
 {
     const auto bytes = fp::test::readFile(fp::test::sourceDir() / "tests/data/regressions/dicom-unknown-vr-in-meta.dcm");
