@@ -1,8 +1,11 @@
 #include "core/huge_page_allocator.h"
 
 #include <gtest/gtest.h>
+#include <sys/mman.h>
 
+#include <cerrno>
 #include <cstdint>
+#include <cstring>
 #include <numeric>
 
 namespace {
@@ -25,6 +28,31 @@ TEST(HugePageAllocator, SmallBlocksComeFromTheHeapWithTheirAlignment)
     EXPECT_EQ(reinterpret_cast<uintptr_t>(small.data()) % 16, 0u);
     small[99] = Float4{1, 2, 3, 4};
     EXPECT_EQ(small[99][2], 3.0f);
+}
+
+// A block a little over 2 MiB holds only its own pages: the part past its whole huge page is not mapped (nor made
+// resident) up to the next 2 MiB, which rounding the mapping up to huge pages did (4 MiB for this one's 2.1).
+TEST(HugePageAllocator, ABlockHoldsNoMemoryPastItsEnd)
+{
+    constexpr size_t kBytes = (size_t{2} << 20) + 100 * 1024;
+    fp::HugePageAllocator<uint8_t> allocator;
+    uint8_t* block = allocator.allocate(kBytes);
+    std::memset(block, 1, kBytes);
+    const size_t end = (kBytes + 4095) / 4096 * 4096;  // the block's last small page ends here
+    unsigned char resident = 0;
+    ASSERT_EQ(mincore(block + end - 4096, 4096, &resident), 0) << std::strerror(errno);
+    EXPECT_EQ(resident & 1, 1);
+    for (size_t offset = end; offset < (size_t{4} << 20); offset += 4096) {
+        const int rc = mincore(block + offset, 4096, &resident);
+        if (rc != 0) {
+            EXPECT_EQ(errno, ENOMEM) << "mincore at " << offset << ": " << std::strerror(errno);
+        } else {
+            EXPECT_EQ(resident & 1, 0) << "the page " << offset << " bytes into a " << kBytes << "-byte block is resident";
+        }
+        if (rc != 0 || (resident & 1) != 0) break;
+    }
+    EXPECT_EQ(block[kBytes - 1], 1);
+    allocator.deallocate(block, kBytes);
 }
 
 }  // namespace
