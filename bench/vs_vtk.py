@@ -16,7 +16,7 @@ import time
 
 
 def run(command):
-    """Runs command; returns (wall seconds, peak RSS MB, stdout)."""
+    """Runs command; returns (wall seconds, peak RSS MiB, stdout)."""
     start = time.perf_counter()
     process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
     out = process.stdout.read()
@@ -75,7 +75,7 @@ def main():
                     size = os.path.getsize(vtk_out)
                 results[name].append({"wall": wall, "rss": rss, "stages": stages, "triangles": triangles,
                                       "bytes": size})
-                print(f"run {i + 1} {name:10s} {wall:6.3f} s  {rss:6.0f} MB", file=sys.stderr)
+                print(f"run {i + 1} {name:10s} {wall:6.3f} s  {rss:6.0f} MiB", file=sys.stderr)
 
     def median(name, key):
         return statistics.median(r[key] for r in results[name])
@@ -86,7 +86,7 @@ def main():
     print("| | whole process (median) | peak RSS | triangles | file |")
     print("|---|---|---|---|---|")
     for name, label in (("vtk", "VTK 9.1 reference"), ("fetalprint", "fetalprint-cli convert")):
-        print(f"| {label} | {median(name, 'wall'):.3f} s | {median(name, 'rss'):.0f} MB | "
+        print(f"| {label} | {median(name, 'wall'):.3f} s | {median(name, 'rss'):.0f} MiB | "
               f"{results[name][0]['triangles']} | {results[name][0]['bytes'] / 1e6:.1f} MB |")
     print(f"ratio VTK / FetalPrint (whole process): {median('vtk', 'wall') / median('fetalprint', 'wall'):.2f}x")
     for name in ("fetalprint", "vtk"):

@@ -88,21 +88,19 @@ struct Quadric {
 
 // A vertex's quadric as kept between collapses: float32, about the vertex's own position. Measured from there, the
 // entries are sums of products of unit normals and of the small offsets of planes nearby, which float32 holds to
-// ~1e-7 of their size, and the 3×3 solve and the costs stay in double: half the memory of the double quadric
-// (25 MB less on the 300³ phantom's 631 k vertices).
+// ~1e-7 of their size, and the 3×3 solve and the costs stay in double: half the memory of the double quadric.
+// Every vertex keeps its 3×3 part A here; b and c are 0 until it is merged into (the set-up's planes pass through
+// the vertex), and then live in front of its fan (see QuadricCollapser::quadricOf()): 24 bytes a vertex instead of
+// 40, 10 MB less on the 300³ phantom's 631 k vertices, for 16 bytes per collapse.
 struct StoredQuadric {
-    std::array<float, 10> q;
+    static constexpr std::array<size_t, 6> kA{0, 1, 2, 4, 5, 7};  // xx xy xz yy yz zz in Quadric::q
+    static constexpr std::array<size_t, 4> kBC{3, 6, 8, 9};       // xd yd zd dd
+    std::array<float, 6> a;
 
     static StoredQuadric of(const Quadric& quadric)
     {
         StoredQuadric out{};
-        for (size_t k = 0; k < out.q.size(); ++k) out.q[k] = static_cast<float>(quadric.q[k]);
-        return out;
-    }
-    Quadric load() const
-    {
-        Quadric out{};
-        for (size_t k = 0; k < q.size(); ++k) out.q[k] = q[k];
+        for (size_t k = 0; k < kA.size(); ++k) out.a[k] = static_cast<float>(quadric.q[kA[k]]);
         return out;
     }
 };
@@ -138,10 +136,20 @@ struct FillLaterAllocator : HugePageAllocator<T> {
 template <typename T>
 using FillLaterVector = std::vector<T, FillLaterAllocator<T>>;
 
-// An edge waiting in a cost bucket: stale once either end changed after it was costed.
+// An edge to try: stale once either end changed after it was costed.
 struct EdgeEntry {
     uint32_t a, b;  // a < b; b collapses into a
     uint32_t time;  // collapses done when it was costed
+};
+
+// An edge waiting in a cost bucket, as a corner of a triangle that ran along it when it was costed (3 · triangle + k:
+// from corner k to the next) and that time. Until a collapse changes that triangle the corner gives the same ends;
+// once one has, it gives an end that collapse merged into (costed later) or one it removed, so the entry is
+// stale either way. 8 bytes where both ends and the time took 12: 785 k of them wait at the end of the 300³
+// phantom's partition walks.
+struct WaitingEdge {
+    uint32_t corner;
+    uint32_t time;
 };
 
 // Collapses go in order of cost buckets, each a factor 2 wide (a float's exponent), and within a bucket in the
@@ -169,7 +177,7 @@ uint32_t bucketOf(double order)
 // walk leaves waiting goes on to another by moving its chunks (append()), not by copying the entries.
 class LaterEntries {
 public:
-    void push(size_t bucket, const EdgeEntry& entry)
+    void push(size_t bucket, const WaitingEdge& entry)
     {
         Bucket& b = m_buckets[bucket];
         if (b.empty() || b.back().count == kChunk) b.push_back({freshChunk(), 0});
@@ -184,9 +192,17 @@ public:
     {
         Bucket& b = m_buckets[bucket];
         for (size_t c = 0; c < b.size() && more(); ++c)
-            for (uint32_t i = 0; i < b[c].count && more(); ++i) visit(EdgeEntry(b[c].chunk->entries[i]));
+            for (uint32_t i = 0; i < b[c].count && more(); ++i) visit(WaitingEdge(b[c].chunk->entries[i]));
         for (const Filled& filled : b) m_free.push_back(filled.chunk);
         b = Bucket{};
+    }
+
+    /// The first bucket with an entry waiting (kBuckets if none).
+    size_t firstWaiting() const
+    {
+        for (size_t k = 0; k < m_buckets.size(); ++k)
+            if (!m_buckets[k].empty()) return k;
+        return m_buckets.size();
     }
 
     /// Puts every entry waiting in `other` after this one's, bucket by bucket, in its order; `other` is left empty.
@@ -205,7 +221,7 @@ public:
 private:
     static constexpr uint32_t kChunk = 4096;
     struct Chunk {
-        std::array<EdgeEntry, kChunk> entries;
+        std::array<WaitingEdge, kChunk> entries;
     };
     struct Filled {
         Chunk* chunk;
@@ -227,6 +243,12 @@ private:
     std::vector<Bucket> m_buckets = std::vector<Bucket>(kBuckets);
     std::vector<std::unique_ptr<Chunk>> m_all;
     std::vector<Chunk*> m_free;
+};
+
+// A neighbour in a ring, with a corner along the edge to it (a WaitingEdge's).
+struct RingVertex {
+    uint32_t vertex;
+    uint32_t corner;
 };
 
 struct Candidate {
@@ -294,9 +316,9 @@ class QuadricCollapser {
 public:
     QuadricCollapser(TriangleMesh& mesh, double max_error, const Progress& progress, VertexRings rings)
         : m_positions(mesh.vertices), m_quadrics(mesh.vertices.size()), m_normals(mesh.vertices.size()),
-          m_triangles(mesh.triangles), m_alive(mesh.triangles.size(), 1),
+          m_triangles(mesh.triangles),
           m_alive_count(static_cast<int64_t>(mesh.triangles.size())), m_max_cost(max_error * max_error),
-          m_changed_at(mesh.vertices.size(), 0), m_blocked(mesh.vertices.size(), 0), m_seen(mesh.vertices.size(), 0),
+          m_changed_at(mesh.vertices.size(), 0), m_flags(mesh.vertices.size(), 0), m_seen(mesh.vertices.size(), 0),
           m_fan_pool(mesh.vertices.size(), 0)
     {
         const auto vertex_count = static_cast<int64_t>(mesh.vertices.size());
@@ -325,6 +347,7 @@ public:
         Walk serial;
         serial.log = &m_logs.back();
         serial.pool = kSerialPool;
+        size_t refill_at = kBuckets;  // where the serial walk needs the edges the partitions left waiting
         if (m_partitions > 1 && m_alive_count > target) {
             walkPartitions(m_alive_count - target, progress);
             m_partitions_walked = static_cast<int>(m_partitions);
@@ -333,19 +356,20 @@ public:
                 m_worst_cost = std::max(m_worst_cost, walk.worst_cost);
                 serial.time = std::max(serial.time, walk.time);
                 serial.seen_stamp = std::max(serial.seen_stamp, walk.seen_stamp);
-                // What the partitions left waiting (theirs, and the edges at the frozen bands they re-costed)
-                // goes to the serial walk, partition by partition.
-                serial.later.append(std::move(walk.later));
+                refill_at = std::min(refill_at, walk.left_from);
+                // The edges at the frozen bands the partitions re-costed go to the serial walk, partition by
+                // partition.
                 for (const auto& [bucket, e] : walk.deferred) serial.later.push(bucket, e);
             }
+            m_partitions_time = serial.time;
             m_walks.clear();
             m_frozen = LargeVector<uint8_t>();
             progress.report(kStage, doneFraction(target));  // throws if a walk stopped because the user cancelled
         }
         const int64_t alive_before = m_alive_count;
         reserveLog(*serial.log, alive_before - target);
-        // Room for its merged fans (~5 entries per triangle removed) before the first compaction.
-        m_pools[kSerialPool].reserve(5 * static_cast<size_t>(std::max<int64_t>(0, alive_before - target)) + 4096);
+        // Room for its merged fans (~5 entries per triangle removed, and a header per two) before the first compaction.
+        m_pools[kSerialPool].reserve(7 * static_cast<size_t>(std::max<int64_t>(0, alive_before - target)) + 4096);
         uint32_t visited = 0;
         const auto visit = [&](const EdgeEntry& e) {
             if ((++visited & 0xFFF) == 0) {
@@ -357,12 +381,13 @@ public:
         };
         const auto more = [&] { return alive_before - serial.removed > target && alive_before - serial.removed > 4; };
         for (serial.current = 0; serial.current < kBuckets && more(); ++serial.current) {
+            if (serial.current == refill_at) recostPartitionEdges(serial, progress, doneFraction(target));
             for (size_t g = 0; g < m_groups; ++g) {  // the bucket's set-up edges, group by group
                 const size_t key = g * kBuckets + serial.current;
                 for (size_t i = m_bucket_begin[key]; i < m_bucket_begin[key + 1] && more(); ++i)
                     visit(setUpEntry(i));
             }
-            serial.later.walk(serial.current, visit, more);
+            serial.later.walk(serial.current, [&](const WaitingEdge& w) { visit(edgeOf(w)); }, more);
         }
         m_alive_count = alive_before - serial.removed;
         m_worst_cost = std::max(m_worst_cost, serial.worst_cost);
@@ -370,6 +395,7 @@ public:
 
     int64_t aliveCount() const { return m_alive_count; }
     int partitionsWalked() const { return m_partitions_walked; }
+    int64_t recostedEdges() const { return m_recosted_edges; }
     double doneFraction(int64_t target) const
     {
         const double done = double(m_start - m_alive_count) / double(std::max<int64_t>(1, m_start - target));
@@ -389,8 +415,8 @@ public:
         m_fan_begin = FillLaterVector<uint32_t>();
         m_fan_pool = LargeVector<uint8_t>();
         m_costed = FillLaterVector<uint32_t>();
-        m_seen = LargeVector<uint32_t>();
-        m_blocked = LargeVector<uint8_t>();
+        m_seen = LargeVector<uint16_t>();
+        m_flags = LargeVector<uint8_t>();
         // A vertex is kept when its fan still holds a triangle; m_changed_at becomes the map from old to new
         // indices. Counted per fixed block, offsets in block order, filled on all cores: the same for any threads.
         LargeVector<uint32_t>& remap = m_changed_at;
@@ -402,12 +428,17 @@ public:
             remap[v] = next;
             out.vertices[next++] = m_positions[v];
         });
-        m_fan_size = LargeVector<uint32_t>();
-        const auto triangle_blocks = blockStarts(m_alive.size(), [&](size_t t) { return m_alive[t] != 0; });
+        // A removed triangle keeps the vertex merged away, whose fan is empty; every other one is in its vertices'
+        // fans (no per-triangle flag needed).
+        const auto alive = [&](size_t t) {
+            const auto& tri = m_triangles[t];
+            return m_fan_size[tri[0]] > 0 && m_fan_size[tri[1]] > 0 && m_fan_size[tri[2]] > 0;
+        };
+        const auto triangle_blocks = blockStarts(m_triangles.size(), alive);
         assert(triangle_blocks.back() == static_cast<uint64_t>(m_alive_count));
         out.triangles.resize(static_cast<size_t>(m_alive_count));
-        forEachBlock(triangle_blocks, m_alive.size(), [&](size_t t, uint32_t& next) {
-            if (!m_alive[t]) return;
+        forEachBlock(triangle_blocks, m_triangles.size(), [&](size_t t, uint32_t& next) {
+            if (!alive(t)) return;
             const auto& tri = m_triangles[t];
             out.triangles[next++] = {remap[tri[0]], remap[tri[1]], remap[tri[2]]};
         });
@@ -432,7 +463,7 @@ private:
         bool partitioned = false;          ///< frozen vertices do not collapse; edges at them are deferred
         int64_t quota = 0;                 ///< a partition's share of the triangles to remove
         uint32_t time = 0;                 ///< collapses done (for m_changed_at), counted from the walks before
-        uint32_t seen_stamp = 0;           ///< the last m_seen mark
+        uint16_t seen_stamp = 0;           ///< the last m_seen mark
         size_t current = 0;                ///< the bucket being walked
         int64_t removed = 0;               ///< triangles removed
         double worst_cost = 0.0;
@@ -440,8 +471,10 @@ private:
         CollapseLog* log = nullptr;        ///< where its collapses are written down (one of m_logs)
         bool cancelled = false;
         LaterEntries later;
-        std::vector<std::pair<size_t, EdgeEntry>> deferred;  ///< (bucket, entry) at frozen vertices, for the serial walk
-        std::vector<uint32_t> ring, retry;
+        std::vector<std::pair<size_t, WaitingEdge>> deferred;  ///< (bucket, entry) at frozen vertices, for the serial walk
+        size_t left_from = kBuckets;  ///< a partition's: the first bucket where it left an edge waiting
+        std::vector<RingVertex> ring;
+        std::vector<uint32_t> retry;
     };
 
     // Partition p's vertices: [lo, hi) of equal index ranges.
@@ -462,7 +495,7 @@ private:
             walk.pool = static_cast<uint8_t>(1 + p);
             walk.log = &m_logs[p];
             reserveLog(*walk.log, walk.quota);
-            m_pools[walk.pool].reserve(size_t(m_fan_begin[walk.hi - 1] - m_fan_begin[walk.lo]) / 2 + 4096);
+            m_pools[walk.pool].reserve(size_t(m_fan_begin[walk.hi - 1] - m_fan_begin[walk.lo]) + 4096);
         }
         int64_t quotas = 0;
         for (const Walk& walk : m_walks) quotas += walk.quota;
@@ -555,8 +588,59 @@ private:
             const size_t key = group * kBuckets + walk.current;
             for (size_t i = m_bucket_begin[key]; i < m_bucket_begin[key + 1] && more(); ++i)
                 visit(setUpEntry(i));
-            walk.later.walk(walk.current, visit, more);
+            walk.later.walk(walk.current, [&](const WaitingEdge& w) { visit(edgeOf(w)); }, more);
         }
+        // What it leaves waiting is freed now, not handed to the serial walk: see recostPartitionEdges().
+        walk.left_from = walk.later.firstWaiting();
+        walk.later = LaterEntries();
+    }
+
+    // The edges the partitions left waiting, costed again for the serial walk when it reaches the first bucket
+    // where one was left: those of every vertex a partition changed last (its older entries are stale, so this
+    // is the entry it would have had), each edge once, into the bucket it costs or the current one. On the 300³
+    // phantom the default target's serial walk ends before that bucket: the 785 k entries (6.3 MB) the partitions
+    // left were never read, and held at the stage's peak. Lower targets pay a pass over the mesh here. In fixed
+    // blocks of vertices on all cores, appended in block order: the same for any thread count.
+    void recostPartitionEdges(Walk& serial, const Progress& progress, double done)
+    {
+        const uint32_t partitions_time = m_partitions_time;
+        const auto byPartition = [&](uint32_t v) { return m_changed_at[v] > 0 && m_changed_at[v] <= partitions_time; };
+        constexpr size_t kBlock = size_t{1} << 15;
+        const size_t vertex_count = m_positions.size();
+        std::vector<LaterEntries> blocks((vertex_count + kBlock - 1) / kBlock);
+        std::vector<int64_t> pushed(blocks.size(), 0);
+        parallelFor(static_cast<int64_t>(blocks.size()), [&](int64_t first, int64_t last) {
+            std::vector<uint32_t> ring;
+            for (auto block = size_t(first); block < size_t(last); ++block) {
+                if (progress.cancelled()) return;  // the caller's report throws
+                for (size_t i = block * kBlock; i < std::min(vertex_count, (block + 1) * kBlock); ++i) {
+                    const auto v = static_cast<uint32_t>(i);
+                    if (!byPartition(v)) continue;
+                    ring.clear();
+                    for (const uint32_t* f = fanBegin(v); f != fanEnd(v); ++f) {
+                        const auto& t = m_triangles[*f];
+                        const uint32_t k = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+                        for (uint32_t j = 0; j < 3; ++j) {
+                            const uint32_t u = t[j];
+                            // Each edge from one end: an unchanged neighbour's from here, a partition-changed one's
+                            // from the lower index; one the serial walk changed has its entry already.
+                            if (u == v || (m_changed_at[u] != 0 && !(byPartition(u) && v < u))) continue;
+                            if (std::find(ring.begin(), ring.end(), u) != ring.end()) continue;
+                            ring.push_back(u);
+                            Candidate c{};
+                            if (!cost(std::min(u, v), std::max(u, v), c)) continue;
+                            const WaitingEdge entry{3 * *f + (j == (k + 1) % 3 ? k : j), serial.time};
+                            assert(edgeOf(entry).a == std::min(u, v) && edgeOf(entry).b == std::max(u, v));
+                            blocks[block].push(std::max<size_t>(bucketOf(c.order), serial.current), entry);
+                            ++pushed[block];
+                        }
+                    }
+                }
+            }
+        }, 1);
+        progress.report(kStage, done);  // throws if cancelled
+        for (LaterEntries& block : blocks) serial.later.append(std::move(block));
+        m_recosted_edges += std::accumulate(pushed.begin(), pushed.end(), int64_t{0});
     }
 
     // Fans in flat pools: vertex v's triangles are m_pools[m_fan_pool[v]][m_fan_begin[v] .. + m_fan_size[v]).
@@ -589,16 +673,35 @@ private:
     const uint32_t* fanBegin(uint32_t v) const { return m_pools[m_fan_pool[v]].data() + m_fan_begin[v]; }
     const uint32_t* fanEnd(uint32_t v) const { return fanBegin(v) + m_fan_size[v]; }
 
-    // Set-up edge i (costed at time 0), from the corner that runs it from the lower index up: half the memory of
-    // storing both ends. Until a collapse changes its triangle the corner still gives those ends; once one has, one
-    // of the ends it gives has changed since time 0, so the entry is stale either way.
-    EdgeEntry setUpEntry(size_t i) const
+    // A merged vertex's b and c, as float32 bits, take the kHeader pool entries in front of its fan.
+    static constexpr uint32_t kHeader = 4;
+    bool isMerged(uint32_t v) const { return (m_flags[v] & kMerged) != 0; }
+
+    Quadric quadricOf(uint32_t v) const
     {
-        const uint32_t corner = m_costed[i];
-        const auto& t = m_triangles[corner / 3];
-        const uint32_t u = t[corner % 3], v = t[(corner % 3 + 1) % 3];
-        return {std::min(u, v), std::max(u, v), 0};
+        Quadric out{};
+        for (size_t k = 0; k < StoredQuadric::kA.size(); ++k) out.q[StoredQuadric::kA[k]] = m_quadrics[v].a[k];
+        if (isMerged(v)) {
+            const uint32_t* header = fanBegin(v) - kHeader;
+            for (size_t k = 0; k < kHeader; ++k) {
+                float value = 0.0f;
+                std::memcpy(&value, header + k, sizeof value);
+                out.q[StoredQuadric::kBC[k]] = value;
+            }
+        }
+        return out;
     }
+
+    // The edge a waiting entry names (see WaitingEdge), ends in order.
+    EdgeEntry edgeOf(const WaitingEdge& w) const
+    {
+        const auto& t = m_triangles[w.corner / 3];
+        const uint32_t u = t[w.corner % 3], v = t[(w.corner % 3 + 1) % 3];
+        return {std::min(u, v), std::max(u, v), w.time};
+    }
+
+    // Set-up edge i (costed at time 0), from the corner that runs it from the lower index up.
+    EdgeEntry setUpEntry(size_t i) const { return edgeOf({m_costed[i], 0}); }
 
     // A triangle's plane as the set-up uses it: the area-weighted normal and the unit normal (each of its
     // vertices' quadrics is kept about the vertex, which lies in the plane: the offset there is 0).
@@ -723,8 +826,8 @@ private:
     // Both ends' quadrics about a's position.
     Quadric merged(uint32_t a, uint32_t b, const Vec3& edge) const
     {
-        Quadric q = m_quadrics[a].load();
-        q.add(m_quadrics[b].load().movedBy(sub(Vec3{0, 0, 0}, edge)));
+        Quadric q = quadricOf(a);
+        q.add(quadricOf(b).movedBy(sub(Vec3{0, 0, 0}, edge)));
         return q;
     }
 
@@ -772,11 +875,11 @@ private:
     bool setUpOrder(uint32_t a, uint32_t b, double& order) const
     {
         const Vec3 e = sub(position(b), position(a));
+        assert(!isMerged(a) && !isMerged(b));  // set-up quadrics only
         const auto form = [&e](const StoredQuadric& quadric) {
-            const auto& q = quadric.q;
-            assert(q[3] == 0.0f && q[6] == 0.0f && q[8] == 0.0f && q[9] == 0.0f);  // set-up quadrics only
-            return double(q[0]) * e[0] * e[0] + double(q[4]) * e[1] * e[1] + double(q[7]) * e[2] * e[2] +
-                   2.0 * (double(q[1]) * e[0] * e[1] + double(q[2]) * e[0] * e[2] + double(q[5]) * e[1] * e[2]);
+            const auto& q = quadric.a;  // xx xy xz yy yz zz
+            return double(q[0]) * e[0] * e[0] + double(q[3]) * e[1] * e[1] + double(q[5]) * e[2] * e[2] +
+                   2.0 * (double(q[1]) * e[0] * e[1] + double(q[2]) * e[0] * e[2] + double(q[4]) * e[1] * e[2]);
         };
         const double fa = std::max(0.0, form(m_quadrics[a])), fb = std::max(0.0, form(m_quadrics[b]));
         double smallest = fa + fb > 0.0 ? fa * fb / (fa + fb) : 0.0;
@@ -789,8 +892,10 @@ private:
         return true;
     }
 
-    // A fresh stamp for m_seen (marks the vertices of one ring without clearing the array).
-    uint32_t nextSeenStamp(Walk& walk)
+    // A fresh stamp for m_seen (marks the vertices of one ring without clearing the array). 16 bits: the walk's
+    // part of the array is cleared every 65535 rings (~5 a collapse), 1.3 MB less than 32-bit stamps on the 300³
+    // phantom.
+    uint16_t nextSeenStamp(Walk& walk)
     {
         if (++walk.seen_stamp == 0) {  // only the walk's own vertices carry its marks
             std::fill(m_seen.begin() + walk.lo, m_seen.begin() + std::min<size_t>(walk.hi, m_seen.size()), 0);
@@ -812,7 +917,7 @@ private:
             opposite[shared++] = t[0] != a && t[0] != b ? t[0] : t[1] != a && t[1] != b ? t[1] : t[2];
         }
         if (shared != 2 || opposite[0] == opposite[1]) return false;
-        const uint32_t stamp = nextSeenStamp(walk);
+        const uint16_t stamp = nextSeenStamp(walk);
         for (const uint32_t* f = fanBegin(a); f != fanEnd(a); ++f)
             for (const uint32_t v : m_triangles[*f]) m_seen[v] = stamp;
         for (const uint32_t* f = fanBegin(b); f != fanEnd(b); ++f)
@@ -867,7 +972,8 @@ private:
         const bool ok = m_fan_size[a] + m_fan_size[b] <= kMaxFan + 4 && linkConditionHolds(walk, a, b) &&
                         cost(a, b, c) && shapesHold(a, b, c.position);
         if (!ok) {
-            m_blocked[a] = m_blocked[b] = 1;  // worth another try once something around them changes
+            m_flags[a] |= kBlocked;  // worth another try once something around them changes
+            m_flags[b] |= kBlocked;
             return;
         }
         collapse(walk, a, b, c);
@@ -883,11 +989,12 @@ private:
         const uint32_t lo = walk.lo;
         const auto hi = static_cast<uint32_t>(std::min<size_t>(walk.hi, m_fan_size.size()));
         size_t live = 0;
-        for (uint32_t v = lo; v < hi; ++v) live += m_fan_size[v];
+        for (uint32_t v = lo; v < hi; ++v) live += m_fan_size[v] + (isMerged(v) ? kHeader : 0);
         LargeVector<uint32_t> pool;
         pool.reserve(live + live / 2 + count);
         for (uint32_t v = lo; v < hi; ++v) {
             const uint32_t* fan = fanBegin(v);
+            if (isMerged(v)) pool.insert(pool.end(), fan - kHeader, fan);
             m_fan_begin[v] = static_cast<uint32_t>(pool.size());
             pool.insert(pool.end(), fan, fan + m_fan_size[v]);
             m_fan_pool[v] = walk.pool;
@@ -914,8 +1021,18 @@ private:
         // Written down before each change, so that even a failed allocation part way leaves a log that undoes all.
         CollapseLog& log = *walk.log;
         log.collapses.push_back({a, b, m_positions[a], static_cast<uint32_t>(log.corners.size())});
-        reservePool(walk, size_t(m_fan_size[a]) + m_fan_size[b]);
+        reservePool(walk, kHeader + m_fan_size[a] + m_fan_size[b]);
+        // The merged quadric, kept about the merged vertex's (float32) position from now on; worked out before the
+        // fans change (a merged vertex's b and c are in front of its fan).
+        const Vec3 pa = position(a);
+        const Quadric quadric = merged(a, b, sub(position(b), pa)).movedBy(sub(c.position, pa));
         LargeVector<uint32_t>& pool = m_pools[walk.pool];
+        for (const size_t k : StoredQuadric::kBC) {
+            const auto value = static_cast<float>(quadric.q[k]);
+            uint32_t bits = 0;
+            std::memcpy(&bits, &value, sizeof bits);
+            pool.push_back(bits);
+        }
         const auto start = static_cast<uint32_t>(pool.size());
         for (const uint32_t* f = fanBegin(a); f != fanEnd(a); ++f)
             if (!hasVertex(m_triangles[*f], b)) pool.push_back(*f);
@@ -923,7 +1040,6 @@ private:
             const uint32_t t = *f;
             auto& tri = m_triangles[t];
             if (hasVertex(tri, a)) {
-                m_alive[t] = 0;
                 walk.removed += 1;
                 for (const uint32_t v : tri)
                     if (v != a && v != b) removeFromFan(v, t);
@@ -941,9 +1057,8 @@ private:
         m_fan_pool[a] = walk.pool;
         m_fan_size[a] = static_cast<uint32_t>(pool.size()) - start;
         m_fan_size[b] = 0;
-        // The merged quadric, kept about the merged vertex's (float32) position from now on.
-        const Vec3 pa = position(a);
-        m_quadrics[a] = StoredQuadric::of(merged(a, b, sub(position(b), pa)).movedBy(sub(c.position, pa)));
+        m_quadrics[a] = StoredQuadric::of(quadric);
+        m_flags[a] |= kMerged;
         m_positions[a] = toFloat(c.position);
         for (int k = 0; k < 3; ++k) m_normals[a][k] += m_normals[b][k];
         walk.worst_cost = std::max(walk.worst_cost, c.cost);
@@ -951,29 +1066,36 @@ private:
         m_changed_at[b] = UINT32_MAX;  // gone: every entry with it is stale
     }
 
-    // Ring of v: each neighbour once, in fan order.
-    void collectRing(Walk& walk, uint32_t v, std::vector<uint32_t>& ring)
+    // Ring of v: each neighbour once, in fan order, with a corner along the edge to it.
+    void collectRing(Walk& walk, uint32_t v, std::vector<RingVertex>& ring)
     {
         ring.clear();
-        const uint32_t stamp = nextSeenStamp(walk);
+        const uint16_t stamp = nextSeenStamp(walk);
         m_seen[v] = stamp;
-        for (const uint32_t* f = fanBegin(v); f != fanEnd(v); ++f)
-            for (const uint32_t u : m_triangles[*f])
-                if (m_seen[u] != stamp) {
-                    m_seen[u] = stamp;
-                    ring.push_back(u);
-                }
+        for (const uint32_t* f = fanBegin(v); f != fanEnd(v); ++f) {
+            const auto& t = m_triangles[*f];
+            const uint32_t k = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+            for (uint32_t j = 0; j < 3; ++j) {
+                const uint32_t u = t[j];
+                if (m_seen[u] == stamp) continue;  // v itself too
+                m_seen[u] = stamp;
+                // The corner at v runs to the vertex after it; the one before v runs from there to v.
+                ring.push_back({u, 3 * *f + (j == (k + 1) % 3 ? k : j)});
+            }
+        }
     }
 
     // A partition walk leaves the edges at frozen vertices to the serial walk.
-    void pushEdge(Walk& walk, uint32_t u, uint32_t v)
+    void pushEdge(Walk& walk, uint32_t u, const RingVertex& v)
     {
-        const uint32_t a = std::min(u, v), b = std::max(u, v);
+        const uint32_t a = std::min(u, v.vertex), b = std::max(u, v.vertex);
         Candidate c{};
         if (!cost(a, b, c)) return;
         const size_t bucket = bucketOf(c.order);
-        if (walk.partitioned && (frozen(a) || frozen(b))) walk.deferred.push_back({bucket, {a, b, walk.time}});
-        else walk.later.push(std::max(bucket, walk.current), {a, b, walk.time});
+        const WaitingEdge entry{v.corner, walk.time};
+        assert(edgeOf(entry).a == a && edgeOf(entry).b == b);
+        if (walk.partitioned && (frozen(a) || frozen(b))) walk.deferred.push_back({bucket, entry});
+        else walk.later.push(std::max(bucket, walk.current), entry);
     }
 
     // The merged vertex's edges get new costs; so do those of neighbours whose collapse was refused before (the
@@ -981,18 +1103,18 @@ private:
     void recostAround(Walk& walk, uint32_t a)
     {
         m_changed_at[a] = walk.time;
-        m_blocked[a] = 0;
+        m_flags[a] &= ~kBlocked;
         collectRing(walk, a, walk.ring);
-        for (const uint32_t v : walk.ring) pushEdge(walk, a, v);
+        for (const RingVertex& v : walk.ring) pushEdge(walk, a, v);
         walk.retry.clear();
-        for (const uint32_t v : walk.ring)
-            if (m_blocked[v]) walk.retry.push_back(v);
+        for (const RingVertex& v : walk.ring)
+            if (m_flags[v.vertex] & kBlocked) walk.retry.push_back(v.vertex);
         for (const uint32_t v : walk.retry) {
-            m_blocked[v] = 0;
+            m_flags[v] &= ~kBlocked;
             m_changed_at[v] = walk.time;
             collectRing(walk, v, walk.ring);
-            for (const uint32_t u : walk.ring)
-                if (m_changed_at[u] != walk.time) pushEdge(walk, v, u);  // else a or an earlier retry pushed the edge
+            for (const RingVertex& u : walk.ring)
+                if (m_changed_at[u.vertex] != walk.time) pushEdge(walk, v, u);  // else a or an earlier retry pushed the edge
         }
     }
 
@@ -1003,7 +1125,6 @@ private:
     FillLaterVector<Point> m_normals;  ///< sum of the original area-weighted normals of the vertices merged into each
     LargeVector<std::array<uint32_t, 3>>& m_triangles;
     std::vector<CollapseLog> m_logs;  ///< one per walk: the partitions' (by partition), then the serial walk's
-    LargeVector<uint8_t> m_alive;
     int64_t m_alive_count;
     double m_max_cost;
     double m_worst_cost = 0.0;
@@ -1013,8 +1134,11 @@ private:
     FillLaterVector<uint32_t> m_costed;  ///< the set-up's edges by bucket (costed at time 0), as their corners
     std::vector<size_t> m_bucket_begin;  ///< group g's bucket k: m_costed[m_bucket_begin[g·kBuckets + k] .. + 1])
     LargeVector<uint32_t> m_changed_at;  ///< walk time when the vertex's edges were last costed; max once gone
-    LargeVector<uint8_t> m_blocked;      ///< a collapse of one of its edges was refused since it was last costed
-    LargeVector<uint32_t> m_seen;        ///< ring marks (Walk::seen_stamp)
+    // Of each vertex: kBlocked, a collapse of one of its edges was refused since it was last costed; kMerged, another
+    // vertex was merged into it (its quadric's b and c are in front of its fan).
+    static constexpr uint8_t kBlocked = 1, kMerged = 2;
+    LargeVector<uint8_t> m_flags;
+    LargeVector<uint16_t> m_seen;        ///< ring marks (Walk::seen_stamp)
     LargeVector<uint8_t> m_fan_pool;     ///< which pool holds the vertex's fan
     LargeVector<uint8_t> m_frozen;       ///< while partitions are walked: 1 + level near another partition, or 0
     std::vector<Walk> m_walks;           ///< the partitions' walks
@@ -1023,6 +1147,8 @@ private:
     LargeVector<uint8_t> m_partition;    ///< during the set-up: each vertex's partition
     std::vector<int64_t> m_owned;        ///< per partition: the triangles whose first vertex is in it
     int64_t m_start = 0;
+    uint32_t m_partitions_time = 0;  ///< the serial walk's clock when the partitions were done (theirs are below)
+    int64_t m_recosted_edges = 0;    ///< by recostPartitionEdges()
     int m_partitions_walked = 1;
     double m_reported = 0.0;         ///< the last fraction partition 0's walk reported
     double m_partition_share = 0.0;  ///< the partitions' quotas as a share of the triangles to remove
@@ -1039,6 +1165,7 @@ QuadricCollapse collapseQuadrics(TriangleMesh& mesh, int64_t target, double max_
         collapser.run(target, progress);
         result.worst_error = std::sqrt(collapser.worstCost());
         result.partitions = collapser.partitionsWalked();
+        result.recosted_edges = collapser.recostedEdges();
         result.mesh = collapser.takeResult();
         result.logs = collapser.takeLogs();
     } catch (...) {

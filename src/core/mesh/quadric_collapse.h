@@ -26,6 +26,9 @@ struct QuadricCollapse {
     TriangleMesh mesh;         ///< the collapsed mesh, unused vertices dropped, order kept
     double worst_error = 0.0;  ///< square root of the largest quadric error of a collapse taken, in mesh units
     int partitions = 1;        ///< how many partitions were collapsed in parallel before the serial walk (1: none)
+    /// Edges the serial walk costed again because it went on past where a partition left edges waiting (those are
+    /// dropped when a partition is done); 0 when it ended before.
+    int64_t recosted_edges = 0;
     std::vector<CollapseLog> logs;  ///< the walks' changes to the input: the partitions', then the serial walk's
 };
 

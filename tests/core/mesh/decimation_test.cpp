@@ -228,6 +228,40 @@ TEST(Decimation, PartitionsWalkedInParallelGiveTheSameResultOnAnyThreadCount)
     EXPECT_LE(fp::test::hausdorffDistance(mesh, one), kBoundMm);
 }
 
+// Partitions drop the edges they leave waiting; a serial walk that goes on past where they stopped costs those
+// edges again. To a target the error bound stops first, it does: the same result on one thread and on two, printable
+// and within the bound. Near the input's size the serial walk ends first and costs nothing again.
+TEST(Decimation, EdgesThePartitionsLeftAreCostedAgainWhenTheSerialWalkNeedsThem)
+{
+    const fp::TriangleMesh mesh = surfaceOf(fp::test::blobbyMask(96, 5));
+    const auto input = static_cast<int64_t>(mesh.triangles.size());
+    std::vector<fp::QuadricCollapse> results;
+    for (const int threads : {1, 2}) {
+        fp::setThreadLimit(threads);
+        fp::TriangleMesh work = mesh;
+        results.push_back(fp::collapseQuadrics(work, input / 50, kBoundMm, {}));
+    }
+    fp::setThreadLimit(0);
+    const fp::QuadricCollapse& one = results[0];
+    EXPECT_EQ(one.partitions, 8);
+    EXPECT_GT(one.recosted_edges, 0);
+    EXPECT_EQ(results[1].recosted_edges, one.recosted_edges);
+    EXPECT_EQ(results[1].mesh.vertices, one.mesh.vertices);
+    EXPECT_EQ(results[1].mesh.triangles, one.mesh.triangles);
+    EXPECT_LT(static_cast<int64_t>(one.mesh.triangles.size()), input / 4);
+    const fp::MeshCheck after = fp::checkMesh(one.mesh);
+    EXPECT_TRUE(after.printable()) << after.problems();
+    EXPECT_EQ(after.euler_characteristic, fp::checkMesh(mesh).euler_characteristic);
+    EXPECT_EQ(flippedTriangles(mesh, one.mesh), 0);
+    EXPECT_LE(fp::test::hausdorffDistance(mesh, one.mesh), kBoundMm);
+
+    fp::TriangleMesh work = mesh;
+    const fp::QuadricCollapse near = fp::collapseQuadrics(work, input * 9 / 10, kBoundMm, {});
+    EXPECT_EQ(near.partitions, 8);
+    EXPECT_EQ(near.recosted_edges, 0);
+    EXPECT_LE(static_cast<int64_t>(near.mesh.triangles.size()), input * 9 / 10);
+}
+
 // Cancelled while collapsing (after the set-up's reports): the next report throws, and every report was the
 // decimation stage's.
 TEST(Decimation, CancelledWhileCollapsingStopsAtTheNextReport)
