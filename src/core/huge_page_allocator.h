@@ -7,6 +7,12 @@
 // uint32 took 4 MiB for its 2.5 MiB; 14 MB of decimation's peak on the 300³ phantom). That part is made resident
 // at once, in one call: faulting its small pages in one by one made a conversion ~30 ms slower here. Smaller
 // blocks come from operator new.
+//
+// resize(n) and the count constructor leave elements of trivially constructible types unset (default-
+// initialised, like std::make_unique_for_overwrite), for the arrays a stage then writes in whole, on all cores:
+// their first touch is there and not in a serial zeroing pass before it (value-initialising the surface's, the
+// sweeps' and decimation's output arrays cost the 300³ phantom's conversion 15–25 ms). Give a value (v.assign(n, 0),
+// v(n, 0)) where zeros are meant.
 #include <sys/mman.h>
 #include <unistd.h>
 
@@ -14,6 +20,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <new>
+#include <utility>
 #include <vector>
 
 namespace fp {
@@ -57,6 +64,18 @@ struct HugePageAllocator {
         else ::munmap(pointer, mappedLength(bytes));
     }
 
+    /// Default-initialises: see above.
+    template <typename U>
+    void construct(U* p) noexcept(noexcept(::new (static_cast<void*>(p)) U))
+    {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <typename U, typename... Args>
+    void construct(U* p, Args&&... args)
+    {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+
     template <typename U>
     bool operator==(const HugePageAllocator<U>&) const noexcept
     {
@@ -72,7 +91,7 @@ private:
     }
 };
 
-/// A std::vector whose large storage lives on transparent huge pages.
+/// A std::vector whose large storage lives on transparent huge pages; resize(n) leaves trivial elements unset.
 template <typename T>
 using LargeVector = std::vector<T, HugePageAllocator<T>>;
 

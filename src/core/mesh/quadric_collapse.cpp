@@ -109,33 +109,6 @@ using Point = std::array<float, 3>;
 Vec3 toDouble(const Point& p) { return {p[0], p[1], p[2]}; }
 Point toFloat(const Vec3& p) { return {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])}; }
 
-// Storage that the set-up fills on all cores: elements are default-initialised (left as they are for plain
-// data), so each page is first touched by the thread that writes it, once.
-template <typename T>
-struct FillLaterAllocator : HugePageAllocator<T> {
-    template <typename U>
-    struct rebind {
-        using other = FillLaterAllocator<U>;
-    };
-    FillLaterAllocator() = default;
-    template <typename U>
-    FillLaterAllocator(const FillLaterAllocator<U>&) noexcept  // NOLINT: allocators convert implicitly
-    {
-    }
-    template <typename U>
-    void construct(U* p) noexcept
-    {
-        ::new (static_cast<void*>(p)) U;
-    }
-    template <typename U, typename... Args>
-    void construct(U* p, Args&&... args)
-    {
-        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-    }
-};
-template <typename T>
-using FillLaterVector = std::vector<T, FillLaterAllocator<T>>;
-
 // An edge to try: stale once either end changed after it was costed.
 struct EdgeEntry {
     uint32_t a, b;  // a < b; b collapses into a
@@ -369,7 +342,7 @@ public:
         const int64_t alive_before = m_alive_count;
         reserveLog(*serial.log, alive_before - target);
         // Room for its merged fans (~5 entries per triangle removed, and a header per two) before the first compaction.
-        m_pools[kSerialPool].reserve(7 * static_cast<size_t>(std::max<int64_t>(0, alive_before - target)) + 4096);
+        pool(kSerialPool).reserve(7 * static_cast<size_t>(std::max<int64_t>(0, alive_before - target)) + 4096);
         uint32_t visited = 0;
         const auto visit = [&](const EdgeEntry& e) {
             if ((++visited & 0xFFF) == 0) {
@@ -409,12 +382,12 @@ public:
     TriangleMesh takeResult()
     {
         // Assigned empty vectors, not `= {}` (that keeps the capacity): freed before the result is allocated.
-        m_quadrics = FillLaterVector<StoredQuadric>();
-        m_normals = FillLaterVector<Point>();
+        m_quadrics = LargeVector<StoredQuadric>();
+        m_normals = LargeVector<Point>();
         m_pools.clear();
-        m_fan_begin = FillLaterVector<uint32_t>();
+        m_fan_begin = LargeVector<uint32_t>();
         m_fan_pool = LargeVector<uint8_t>();
-        m_costed = FillLaterVector<uint32_t>();
+        m_costed = LargeVector<uint32_t>();
         m_seen = LargeVector<uint16_t>();
         m_flags = LargeVector<uint8_t>();
         // A vertex is kept when its fan still holds a triangle; m_changed_at becomes the map from old to new
@@ -458,7 +431,7 @@ private:
     static constexpr double kPartitionCostShare = 0.25;
 
     // The state of one walk through the buckets.
-    struct Walk {
+    struct alignas(64) Walk {
         uint32_t lo = 0, hi = UINT32_MAX;  ///< its vertices (a partition's), or all
         bool partitioned = false;          ///< frozen vertices do not collapse; edges at them are deferred
         int64_t quota = 0;                 ///< a partition's share of the triangles to remove
@@ -495,7 +468,7 @@ private:
             walk.pool = static_cast<uint8_t>(1 + p);
             walk.log = &m_logs[p];
             reserveLog(*walk.log, walk.quota);
-            m_pools[walk.pool].reserve(size_t(m_fan_begin[walk.hi - 1] - m_fan_begin[walk.lo]) + 4096);
+            pool(walk.pool).reserve(size_t(m_fan_begin[walk.hi - 1] - m_fan_begin[walk.lo]) + 4096);
         }
         int64_t quotas = 0;
         for (const Walk& walk : m_walks) quotas += walk.quota;
@@ -663,14 +636,14 @@ private:
         // Pool 0 is the rings' corner array itself, each corner turned into its triangle in place: no second
         // array of 3 entries per triangle. It has no room to spare, so the serial walk's first merge compacts it.
         m_pools.resize(kSerialPool + 1);
-        LargeVector<uint32_t>& pool = m_pools[0];
+        LargeVector<uint32_t>& pool = this->pool(0);
         pool = std::move(rings.corners);
         parallelFor(static_cast<int64_t>(pool.size()), [&](int64_t first, int64_t last) {
             for (auto k = size_t(first); k < size_t(last); ++k) pool[k] /= 3;
         });
     }
 
-    const uint32_t* fanBegin(uint32_t v) const { return m_pools[m_fan_pool[v]].data() + m_fan_begin[v]; }
+    const uint32_t* fanBegin(uint32_t v) const { return m_pools[m_fan_pool[v]].entries.data() + m_fan_begin[v]; }
     const uint32_t* fanEnd(uint32_t v) const { return fanBegin(v) + m_fan_size[v]; }
 
     // A merged vertex's b and c, as float32 bits, take the kHeader pool entries in front of its fan.
@@ -783,7 +756,7 @@ private:
             }
         }, 1);
         std::partial_sum(first_edge.begin(), first_edge.end(), first_edge.begin());
-        FillLaterVector<uint16_t> bucket(first_edge.back());
+        LargeVector<uint16_t> bucket(first_edge.back());
         std::vector<size_t> start(blocks * keys, 0);  // entries of each key in each block, then where they go
         parallelForPieces(int64_t(blocks), [&](int64_t first, int64_t last) {
             for (auto block = size_t(first); block < size_t(last); ++block) {
@@ -984,7 +957,7 @@ private:
     // to a fresh pool of its own, in vertex order (the serial walk's: every fan, the other pools freed).
     void reservePool(Walk& walk, size_t count)
     {
-        LargeVector<uint32_t>& current = m_pools[walk.pool];
+        LargeVector<uint32_t>& current = pool(walk.pool);
         if (current.size() + count <= current.capacity()) return;
         const uint32_t lo = walk.lo;
         const auto hi = static_cast<uint32_t>(std::min<size_t>(walk.hi, m_fan_size.size()));
@@ -999,15 +972,15 @@ private:
             pool.insert(pool.end(), fan, fan + m_fan_size[v]);
             m_fan_pool[v] = walk.pool;
         }
-        m_pools[walk.pool] = std::move(pool);
+        this->pool(walk.pool) = std::move(pool);
         if (!walk.partitioned)
             for (size_t k = 0; k < m_pools.size(); ++k)
-                if (k != walk.pool) m_pools[k] = LargeVector<uint32_t>();  // freed (`= {}` keeps the capacity)
+                if (k != walk.pool) this->pool(k) = LargeVector<uint32_t>();  // freed (`= {}` keeps the capacity)
     }
 
     void removeFromFan(uint32_t v, uint32_t triangle)
     {
-        uint32_t* fan = m_pools[m_fan_pool[v]].data() + m_fan_begin[v];
+        uint32_t* fan = pool(m_fan_pool[v]).data() + m_fan_begin[v];
         uint32_t* last = fan + m_fan_size[v] - 1;
         uint32_t* it = std::find(fan, last + 1, triangle);
         assert(it != last + 1);
@@ -1026,7 +999,7 @@ private:
         // fans change (a merged vertex's b and c are in front of its fan).
         const Vec3 pa = position(a);
         const Quadric quadric = merged(a, b, sub(position(b), pa)).movedBy(sub(c.position, pa));
-        LargeVector<uint32_t>& pool = m_pools[walk.pool];
+        LargeVector<uint32_t>& pool = this->pool(walk.pool);
         for (const size_t k : StoredQuadric::kBC) {
             const auto value = static_cast<float>(quadric.q[k]);
             uint32_t bits = 0;
@@ -1121,17 +1094,22 @@ private:
     // The positions and triangles are the input mesh's own, changed in place (m_logs can undo that); normals and
     // quadrics are float32 (the arithmetic is in double).
     LargeVector<Point>& m_positions;
-    FillLaterVector<StoredQuadric> m_quadrics;
-    FillLaterVector<Point> m_normals;  ///< sum of the original area-weighted normals of the vertices merged into each
+    LargeVector<StoredQuadric> m_quadrics;
+    LargeVector<Point> m_normals;  ///< sum of the original area-weighted normals of the vertices merged into each
     LargeVector<std::array<uint32_t, 3>>& m_triangles;
     std::vector<CollapseLog> m_logs;  ///< one per walk: the partitions' (by partition), then the serial walk's
     int64_t m_alive_count;
     double m_max_cost;
     double m_worst_cost = 0.0;
-    FillLaterVector<uint32_t> m_fan_begin;
+    LargeVector<uint32_t> m_fan_begin;
     LargeVector<uint32_t> m_fan_size;
-    std::vector<LargeVector<uint32_t>> m_pools;  ///< see buildFans()
-    FillLaterVector<uint32_t> m_costed;  ///< the set-up's edges by bucket (costed at time 0), as their corners
+    // A pool on a cache line of its own: walks on other threads append to theirs.
+    struct alignas(64) Pool {
+        LargeVector<uint32_t> entries;
+    };
+    LargeVector<uint32_t>& pool(size_t k) { return m_pools[k].entries; }
+    std::vector<Pool> m_pools;  ///< see buildFans()
+    LargeVector<uint32_t> m_costed;  ///< the set-up's edges by bucket (costed at time 0), as their corners
     std::vector<size_t> m_bucket_begin;  ///< group g's bucket k: m_costed[m_bucket_begin[g·kBuckets + k] .. + 1])
     LargeVector<uint32_t> m_changed_at;  ///< walk time when the vertex's edges were last costed; max once gone
     // Of each vertex: kBlocked, a collapse of one of its edges was refused since it was last costed; kMerged, another

@@ -12,7 +12,7 @@
 namespace fp {
 
 /// What one walk's collapses changed in the mesh they worked on, oldest first: enough to put it back.
-struct CollapseLog {
+struct alignas(64) CollapseLog {  // a cache line of its own: walks on other threads write theirs
     struct Collapse {
         uint32_t a = 0, b = 0;             ///< b merged into a
         std::array<float, 3> position{};   ///< a's position before

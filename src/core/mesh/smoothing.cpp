@@ -452,7 +452,10 @@ SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, 
     fillRingCorners(mesh, rings);
     // mesh.vertices still hold the input: kept as the original, then replaced by the smoothed positions.
     SurfaceState state(mesh, rings);
-    const OriginalShape original{mesh, rings, {mesh.vertices.begin(), mesh.vertices.end()}};
+    OriginalShape original{mesh, rings, LargeVector<Point>(mesh.vertices.size())};
+    parallelFor(static_cast<int64_t>(mesh.vertices.size()), [&](int64_t first, int64_t last) {
+        std::copy(mesh.vertices.begin() + first, mesh.vertices.begin() + last, original.positions.begin() + first);
+    });
     sweep_rings.forEachBlock([&](int64_t first, int64_t last) {
         for (int64_t i = first; i < last; ++i)
             for (int k = 0; k < 3; ++k) mesh.vertices[sweep_rings.vertex[size_t(i)]][k] = a[size_t(i)][k];
