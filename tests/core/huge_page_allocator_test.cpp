@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <numeric>
+#include <vector>
 
 namespace {
 
@@ -53,6 +55,23 @@ TEST(HugePageAllocator, ABlockHoldsNoMemoryPastItsEnd)
     }
     EXPECT_EQ(block[kBytes - 1], 1);
     allocator.deallocate(block, kBytes);
+}
+
+// resize(n) leaves the elements unset, so the pages of a fresh block are first touched by whoever fills them (the
+// stages fill theirs on all cores), not by a zeroing pass in resize(). A size of whole huge pages: no tail that
+// the allocator makes resident itself.
+TEST(HugePageAllocator, ResizeLeavesTheElementsOfAFreshBlockUntouched)
+{
+    constexpr size_t kBytes = size_t{8} << 20;
+    fp::LargeVector<uint8_t> values;
+    values.resize(kBytes);
+    std::vector<unsigned char> resident(kBytes / 4096);
+    ASSERT_EQ(mincore(values.data(), kBytes, resident.data()), 0) << std::strerror(errno);
+    size_t touched = 0;
+    for (const unsigned char page : resident) touched += page & 1;
+    EXPECT_EQ(touched, 0u) << "of " << resident.size() << " pages, resize() made " << touched << " resident";
+    const fp::LargeVector<uint32_t> zeros(kBytes / 4, 0u);  // a value where zeros are meant
+    EXPECT_EQ(std::count(zeros.begin(), zeros.end(), 0u), static_cast<std::ptrdiff_t>(kBytes / 4));
 }
 
 }  // namespace
