@@ -559,8 +559,11 @@ private:
         const size_t group = static_cast<size_t>(&walk - m_walks.data());  // partition p's edges are group p
         for (walk.current = 0; walk.current < kBuckets && more(); ++walk.current) {
             const size_t key = group * kBuckets + walk.current;
-            for (size_t i = m_bucket_begin[key]; i < m_bucket_begin[key + 1] && more(); ++i)
+            const size_t end = m_bucket_begin[key + 1];
+            for (size_t i = m_bucket_begin[key]; i < end && more(); ++i) {
+                prefetchSetUpEntries(i, end);
                 visit(setUpEntry(i));
+            }
             walk.later.walk(walk.current, [&](const WaitingEdge& w) { visit(edgeOf(w)); }, more);
         }
         // What it leaves waiting is freed now, not handed to the serial walk: see recostPartitionEdges().
@@ -1073,11 +1076,35 @@ private:
 
     // The merged vertex's edges get new costs; so do those of neighbours whose collapse was refused before (the
     // collapse may have changed what refused it). Each re-costed vertex's older entries turn stale.
+    // A partition walk's set-up entries a few ahead of i in their bucket, before their turn: the triangle that
+    // names the edge, then the ends' times (most entries are stale, and that is all they read). With the ring
+    // prefetch below, the partition walks took ~15 ms less on the 300³ phantom.
+    void prefetchSetUpEntries(size_t i, size_t end) const
+    {
+        if (i + 16 < end) __builtin_prefetch(&m_triangles[m_costed[i + 16] / 3]);
+        if (i + 8 < end) {
+            const EdgeEntry e = setUpEntry(i + 8);
+            __builtin_prefetch(&m_changed_at[e.a]);
+            __builtin_prefetch(&m_changed_at[e.b]);
+        }
+    }
+
+    // What cost() reads of a vertex.
+    void prefetchVertex(uint32_t v) const
+    {
+        __builtin_prefetch(&m_quadrics[v]);
+        __builtin_prefetch(&m_positions[v]);
+        __builtin_prefetch(&m_flags[v]);
+        __builtin_prefetch(&m_fan_begin[v]);
+        __builtin_prefetch(&m_fan_pool[v]);
+    }
+
     void recostAround(Walk& walk, uint32_t a)
     {
         m_changed_at[a] = walk.time;
         m_flags[a] &= ~kBlocked;
         collectRing(walk, a, walk.ring);
+        for (const RingVertex& v : walk.ring) prefetchVertex(v.vertex);  // their misses overlap, not one by one
         for (const RingVertex& v : walk.ring) pushEdge(walk, a, v);
         walk.retry.clear();
         for (const RingVertex& v : walk.ring)
