@@ -1,6 +1,7 @@
 # The core library: Qt-free, GL-free. Sources listed explicitly.
 add_library(fetalprint_core STATIC
   error.cpp
+  huge_page_allocator.cpp
   io/metaimage_writer.cpp
   volume.cpp
   segmentation/threshold.cpp

@@ -13,10 +13,6 @@
 // their first touch is there and not in a serial zeroing pass before it (value-initialising the surface's, the
 // sweeps' and decimation's output arrays cost the 300³ phantom's conversion 15–25 ms). Give a value (v.assign(n, 0),
 // v(n, 0)) where zeros are meant.
-#include <sys/mman.h>
-#include <unistd.h>
-
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <new>
@@ -24,6 +20,35 @@
 #include <vector>
 
 namespace fp {
+
+namespace detail {
+/// A block of at least `bytes` (>= 2 MiB) bytes, 2 MiB-aligned, as described above (or one a LargeBlockReuse kept).
+/// Throws std::bad_alloc when the system has no memory for it.
+void* mapLargeBlock(size_t bytes);
+/// Frees a block from mapLargeBlock(bytes), or keeps it for reuse while a LargeBlockReuse is alive.
+void unmapLargeBlock(void* block, size_t bytes) noexcept;
+}  // namespace detail
+
+/// While one of these is alive (on any thread), the large blocks freed are kept and handed out again instead of
+/// going back to the system, whose fresh pages it must zero and fault in: on the 300³ phantom a conversion maps
+/// ~240 MB of them for a peak of 96 MiB, and the kernel's zeroing was 8 % of the process's CPU time. A request
+/// takes the smallest kept block that holds it (what it does not need, from the next 2 MiB on, stays kept; the
+/// part up to there goes back). When none holds it, every kept block goes back before fresh memory is mapped, so
+/// the blocks alone never hold more than without reuse. Memory from operator new (blocks under 2 MiB) can still
+/// grow while blocks are kept: a stage about to grow it at its peak calls giveBackKept() first (decimation's
+/// walks do). The last one alive gives back what is kept. Nests. The pipeline's entry points hold one.
+class LargeBlockReuse {
+public:
+    LargeBlockReuse();
+    ~LargeBlockReuse();
+    LargeBlockReuse(const LargeBlockReuse&) = delete;
+    LargeBlockReuse& operator=(const LargeBlockReuse&) = delete;
+
+    /// Gives back every kept block now.
+    static void giveBackKept();
+    /// The bytes kept now (for tests).
+    static size_t keptBytes();
+};
 
 template <typename T>
 struct HugePageAllocator {
@@ -42,26 +67,14 @@ struct HugePageAllocator {
         if (n > SIZE_MAX / sizeof(T)) throw std::bad_alloc();
         const size_t bytes = n * sizeof(T);
         if (bytes < kHugePage) return static_cast<T*>(::operator new(bytes, std::align_val_t(alignof(T))));
-        const size_t length = mappedLength(bytes);
-        void* mapped = ::mmap(nullptr, length + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-        if (mapped == MAP_FAILED) throw std::bad_alloc();
-        // Keep the part from the first 2 MiB boundary on, `length` long.
-        const auto address = reinterpret_cast<uintptr_t>(mapped);
-        const uintptr_t aligned = (address + kHugePage - 1) & ~(uintptr_t{kHugePage} - 1);
-        if (aligned > address) ::munmap(mapped, aligned - address);
-        const uintptr_t tail = aligned + length;
-        if (address + length + kHugePage > tail) ::munmap(reinterpret_cast<void*>(tail), address + length + kHugePage - tail);
-        ::madvise(reinterpret_cast<void*>(aligned), length, MADV_HUGEPAGE);  // advice only: failure is harmless
-        const size_t whole = length & ~(kHugePage - 1);
-        if (whole < length) ::madvise(reinterpret_cast<void*>(aligned + whole), length - whole, MADV_POPULATE_WRITE);
-        return reinterpret_cast<T*>(aligned);
+        return static_cast<T*>(detail::mapLargeBlock(bytes));
     }
 
     void deallocate(T* pointer, size_t n) noexcept
     {
         const size_t bytes = n * sizeof(T);
         if (bytes < kHugePage) ::operator delete(pointer, std::align_val_t(alignof(T)));
-        else ::munmap(pointer, mappedLength(bytes));
+        else detail::unmapLargeBlock(pointer, bytes);
     }
 
     /// Default-initialises: see above.
@@ -82,13 +95,6 @@ struct HugePageAllocator {
         return true;
     }
 
-private:
-    // The block's bytes rounded up to whole small pages (4 KiB here; the system's size where larger).
-    static size_t mappedLength(size_t bytes)
-    {
-        static const size_t page = std::max<size_t>(4096, static_cast<size_t>(::sysconf(_SC_PAGESIZE)));
-        return (bytes + page - 1) / page * page;
-    }
 };
 
 /// A std::vector whose large storage lives on transparent huge pages; resize(n) leaves trivial elements unset.

@@ -7,6 +7,7 @@
 #include <future>
 
 #include "core/error.h"
+#include "core/huge_page_allocator.h"
 #include "core/mesh/marching_tetrahedra.h"
 #include "core/io/stl.h"
 #include "core/io/threemf_writer.h"
@@ -276,6 +277,7 @@ void finishPrintMesh(const PipelineOptions& options, const Progress& progress, P
 PrintMesh meshPrintMask(const Volume& volume, const SegmentationResult& segmentation, const PipelineOptions& options,
                         const Progress& progress, const SurfaceExtractor& extractor)
 {
+    const LargeBlockReuse reuse;  // a stage's large arrays, once freed, serve the next stage's
     assert(segmentation.mask.dims == volume.dims);
     PrintMesh result;
     checkGeometry(volume);
@@ -291,6 +293,7 @@ namespace {
 PrintMesh buildPrintMeshFrom(const Volume& volume, std::vector<uint8_t>* release_voxels, const PipelineOptions& options,
                              const Progress& progress, const SurfaceExtractor& extractor)
 {
+    const LargeBlockReuse reuse;  // a stage's large arrays, once freed, serve the next stage's
     checkShape(volume);
     checkGeometry(volume);  // before segmenting: a bad spacing is refused at once
     PrintMesh result;
@@ -320,6 +323,7 @@ PrintMesh buildPrintMeshFreeingVoxels(Volume& volume, const PipelineOptions& opt
 ExportReport exportPrintableStl(const std::filesystem::path& path, const TriangleMesh& mesh,
                                 const std::string& description, const Progress& progress, const MeshCheck* mesh_check)
 {
+    const LargeBlockReuse reuse;  // the write's buffer serves the read-back's
     if (mesh.empty()) throw MeshCheckError(path.string(), "mesh check", "the mesh is empty; nothing to print");
     ExportReport report;
     StageClock clock(report.timings);
@@ -361,6 +365,7 @@ int64_t decimationTarget(int64_t max_triangles)
 ExportReport exportPrintable3mf(const std::filesystem::path& path, const TriangleMesh& mesh, const std::string& name,
                                 const Progress& progress)
 {
+    const LargeBlockReuse reuse;
     if (mesh.empty()) throw MeshCheckError(path.string(), "mesh check", "the mesh is empty; nothing to print");
     ExportReport report;
     StageClock clock(report.timings);

@@ -74,4 +74,60 @@ TEST(HugePageAllocator, ResizeLeavesTheElementsOfAFreshBlockUntouched)
     EXPECT_EQ(std::count(zeros.begin(), zeros.end(), 0u), static_cast<std::ptrdiff_t>(kBytes / 4));
 }
 
+constexpr size_t kMiB = size_t{1} << 20;
+
+TEST(LargeBlockReuse, OutsideAScopeFreedBlocksGoBack)
+{
+    ASSERT_EQ(fp::LargeBlockReuse::keptBytes(), 0u);
+    { fp::LargeVector<uint8_t> block(8 * kMiB); }
+    EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 0u);
+}
+
+TEST(LargeBlockReuse, AFreedBlockServesTheNextRequestThatFits)
+{
+    const fp::LargeBlockReuse reuse;
+    const void* first = nullptr;
+    {
+        fp::LargeVector<uint8_t> block(8 * kMiB);
+        first = block.data();
+    }
+    EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 8 * kMiB);
+    // A smaller request takes it; the part from the next 2 MiB past the request on stays kept.
+    fp::LargeVector<uint8_t> smaller(3 * kMiB);
+    EXPECT_EQ(static_cast<const void*>(smaller.data()), first);
+    EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 4 * kMiB);
+    std::fill(smaller.begin(), smaller.end(), uint8_t{5});  // writable to its end
+    EXPECT_EQ(smaller.back(), 5);
+    fp::LargeVector<uint8_t> rest(4 * kMiB);
+    EXPECT_EQ(static_cast<const void*>(rest.data()), static_cast<const uint8_t*>(first) + 4 * kMiB);
+    EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 0u);
+}
+
+// So that the process never holds more than without reuse: fresh memory is mapped only once nothing is kept.
+TEST(LargeBlockReuse, ARequestNoKeptBlockHoldsGivesThemAllBackFirst)
+{
+    const fp::LargeBlockReuse reuse;
+    { fp::LargeVector<uint8_t> a(4 * kMiB), b(6 * kMiB); }
+    EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 10 * kMiB);
+    const fp::LargeVector<uint8_t> larger(7 * kMiB);
+    EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 0u);
+}
+
+TEST(LargeBlockReuse, TheLastScopeToEndAndGiveBackKeptGiveTheBlocksBack)
+{
+    {
+        const fp::LargeBlockReuse outer;
+        {
+            const fp::LargeBlockReuse inner;
+            { fp::LargeVector<uint8_t> block(4 * kMiB); }
+        }
+        EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 4 * kMiB) << "the outer scope still keeps it";
+        fp::LargeBlockReuse::giveBackKept();
+        EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 0u);
+        { fp::LargeVector<uint8_t> block(4 * kMiB); }
+        EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 4 * kMiB);
+    }
+    EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 0u);
+}
+
 }  // namespace

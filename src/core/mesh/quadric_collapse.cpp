@@ -315,6 +315,9 @@ public:
 
     void run(int64_t target, const Progress& progress)
     {
+        // The walks grow their pools, logs and waiting edges from operator new at the stage's peak: freed large
+        // blocks kept for reuse (see LargeBlockReuse) would add to it (3.6 MB on the 300³ phantom).
+        LargeBlockReuse::giveBackKept();
         m_start = m_alive_count;
         m_logs.assign(m_partitions > 1 ? m_partitions + 1 : 1, CollapseLog{});
         Walk serial;

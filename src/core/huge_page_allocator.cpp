@@ -1,0 +1,164 @@
+#include "core/huge_page_allocator.h"
+
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <mutex>
+#include <utility>
+#include <vector>
+
+namespace fp {
+namespace {
+
+constexpr size_t kHugePage = size_t{2} << 20;
+
+// A block's bytes rounded up to whole small pages (4 KiB here; the system's size where larger).
+size_t mappedLength(size_t bytes)
+{
+    static const size_t page = std::max<size_t>(4096, static_cast<size_t>(::sysconf(_SC_PAGESIZE)));
+    return (bytes + page - 1) / page * page;
+}
+
+struct KeptBlock {
+    uintptr_t address;
+    size_t length;  // mapped bytes
+};
+
+struct Reuse {
+    std::mutex mutex;
+    int scopes = 0;
+    std::vector<KeptBlock> kept;
+    size_t kept_bytes = 0;
+};
+
+Reuse& reuse()
+{
+    static Reuse instance;
+    return instance;
+}
+
+void unmapAll(const std::vector<KeptBlock>& blocks)
+{
+    for (const KeptBlock& block : blocks) ::munmap(reinterpret_cast<void*>(block.address), block.length);
+}
+
+// Fresh memory, `length` bytes from a 2 MiB boundary, advised for huge pages; the part past the last whole
+// 2 MiB made resident at once.
+void* mapFresh(size_t length)
+{
+    void* mapped = ::mmap(nullptr, length + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (mapped == MAP_FAILED) throw std::bad_alloc();
+    const auto address = reinterpret_cast<uintptr_t>(mapped);
+    const uintptr_t aligned = (address + kHugePage - 1) & ~(uintptr_t{kHugePage} - 1);
+    if (aligned > address) ::munmap(mapped, aligned - address);
+    const uintptr_t tail = aligned + length;
+    if (address + length + kHugePage > tail) ::munmap(reinterpret_cast<void*>(tail), address + length + kHugePage - tail);
+    ::madvise(reinterpret_cast<void*>(aligned), length, MADV_HUGEPAGE);  // advice only: failure is harmless
+    const size_t whole = length & ~(kHugePage - 1);
+    if (whole < length) ::madvise(reinterpret_cast<void*>(aligned + whole), length - whole, MADV_POPULATE_WRITE);
+    return reinterpret_cast<void*>(aligned);
+}
+
+}  // namespace
+
+namespace detail {
+
+void* mapLargeBlock(size_t bytes)
+{
+    const size_t length = mappedLength(bytes);
+    Reuse& state = reuse();
+    std::vector<KeptBlock> release;
+    {
+        std::lock_guard lock(state.mutex);
+        if (!state.kept.empty()) {
+            auto best = state.kept.end();
+            for (auto it = state.kept.begin(); it != state.kept.end(); ++it)
+                if (it->length >= length && (best == state.kept.end() || it->length < best->length)) best = it;
+            if (best != state.kept.end()) {
+                const KeptBlock block = *best;
+                state.kept.erase(best);
+                state.kept_bytes -= block.length;
+                // The rest from the next 2 MiB boundary on stays kept if it could hold a block (2 MiB or more);
+                // everything else past the request goes back.
+                const uintptr_t end = block.address + length;
+                const uintptr_t block_end = block.address + block.length;
+                uintptr_t kept_from = (end + kHugePage - 1) & ~(uintptr_t{kHugePage} - 1);
+                if (kept_from + kHugePage <= block_end) {
+                    state.kept.push_back({kept_from, block_end - kept_from});
+                    state.kept_bytes += block_end - kept_from;
+                } else {
+                    kept_from = block_end;
+                }
+                if (kept_from > end) ::munmap(reinterpret_cast<void*>(end), kept_from - end);
+                return reinterpret_cast<void*>(block.address);
+            }
+            release = std::exchange(state.kept, {});
+            state.kept_bytes = 0;
+        }
+    }
+    unmapAll(release);
+    return mapFresh(length);
+}
+
+void unmapLargeBlock(void* block, size_t bytes) noexcept
+{
+    const size_t length = mappedLength(bytes);
+    Reuse& state = reuse();
+    {
+        std::lock_guard lock(state.mutex);
+        if (state.scopes > 0) {
+            try {
+                state.kept.push_back({reinterpret_cast<uintptr_t>(block), length});
+                state.kept_bytes += length;
+                return;
+            } catch (const std::bad_alloc&) {  // no room to note it: given back instead
+            }
+        }
+    }
+    ::munmap(block, length);
+}
+
+}  // namespace detail
+
+LargeBlockReuse::LargeBlockReuse()
+{
+    Reuse& state = reuse();
+    std::lock_guard lock(state.mutex);
+    ++state.scopes;
+}
+
+LargeBlockReuse::~LargeBlockReuse()
+{
+    Reuse& state = reuse();
+    std::vector<KeptBlock> release;
+    {
+        std::lock_guard lock(state.mutex);
+        if (--state.scopes == 0) {
+            release = std::exchange(state.kept, {});
+            state.kept_bytes = 0;
+        }
+    }
+    unmapAll(release);
+}
+
+void LargeBlockReuse::giveBackKept()
+{
+    Reuse& state = reuse();
+    std::vector<KeptBlock> release;
+    {
+        std::lock_guard lock(state.mutex);
+        release = std::exchange(state.kept, {});
+        state.kept_bytes = 0;
+    }
+    unmapAll(release);
+}
+
+size_t LargeBlockReuse::keptBytes()
+{
+    Reuse& state = reuse();
+    std::lock_guard lock(state.mutex);
+    return state.kept_bytes;
+}
+
+}  // namespace fp
