@@ -3,20 +3,26 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
-#include "core/huge_pages.h"
+#include "core/huge_page_allocator.h"
+#include "core/parallel_for.h"
 
 namespace fp {
 
 struct BinaryMask {
     std::array<int64_t, 3> dims{0, 0, 0};
-    std::vector<uint8_t> data;  ///< 0 or 1, x fastest, dims[0] * dims[1] * dims[2] values
+    LargeVector<uint8_t> data;  ///< 0 or 1, x fastest, dims[0] * dims[1] * dims[2] values
 
     BinaryMask() = default;
-    explicit BinaryMask(std::array<int64_t, 3> d) : dims(d)
+    /// All 0. Zeroed on all cores, slab by slab: the 300³ phantom's 27 MB mask took 11–40 ms in one pass.
+    explicit BinaryMask(std::array<int64_t, 3> d) : dims(d), data(static_cast<size_t>(d[0] * d[1] * d[2]))
     {
-        resizeOnHugePages(data, static_cast<size_t>(d[0] * d[1] * d[2]));
+        uint8_t* bytes = data.data();
+        parallelFor(static_cast<int64_t>(data.size()), [bytes](int64_t first, int64_t last) {
+            std::memset(bytes + first, 0, static_cast<size_t>(last - first));
+        }, int64_t{1} << 20);
     }
     int64_t voxelCount() const { return dims[0] * dims[1] * dims[2]; }
     size_t index(int64_t x, int64_t y, int64_t z) const

@@ -16,7 +16,7 @@ const fp::Phantom& phantom()
     return p;
 }
 
-double dice(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b)
+double dice(const fp::LargeVector<uint8_t>& a, const std::vector<uint8_t>& b)
 {
     int64_t both = 0, na = 0, nb = 0;
     for (size_t i = 0; i < a.size(); ++i) {

@@ -15,7 +15,7 @@ fp::Volume volumeOf(std::vector<uint8_t> values)
 TEST(Threshold, KeepsVoxelsAtOrAboveThreshold)
 {
     const fp::BinaryMask mask = fp::thresholdVolume(volumeOf({0, 99, 100, 101, 255}), 100);
-    EXPECT_EQ(mask.data, (std::vector<uint8_t>{0, 0, 1, 1, 1}));
+    EXPECT_EQ(mask.data, (fp::LargeVector<uint8_t>{0, 0, 1, 1, 1}));
 }
 
 TEST(Threshold, SuggestionSplitsTwoModes)
