@@ -8,6 +8,7 @@
 #include <cstring>
 #include <mutex>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 #include "core/huge_page_allocator.h"
@@ -174,6 +175,7 @@ bool countPerfectVertex(const TriangleMesh& mesh, const VertexRings& rings, uint
     const uint32_t d = rings.start[v + 1] - rings.start[v];
     if (d < 3) return false;
     if (d <= 8) return countPerfectVertexUpTo<8>(mesh, rings, v, counts);
+    if (d <= 16) return countPerfectVertexUpTo<16>(mesh, rings, v, counts);  // decimation's merged vertices
     if (d <= 32) return countPerfectVertexUpTo<32>(mesh, rings, v, counts);
     return false;
 }
@@ -441,15 +443,31 @@ int64_t markCoincidentVertices(std::span<const std::array<float, 3>> positions, 
     constexpr int kPartitionBits = 3;
     constexpr size_t kPartitions = size_t{1} << kPartitionBits;
     const auto partitionOf = [&](int64_t v) { return static_cast<size_t>(hashes[v] >> (32 - kPartitionBits)); };
+    // Counted and listed in fixed blocks of vertices on all cores, each block's members after the blocks before.
+    constexpr int64_t kBlock = int64_t{1} << 16;
+    const int64_t blocks = (count + kBlock - 1) / kBlock;
+    std::vector<std::array<size_t, kPartitions>> at(static_cast<size_t>(blocks));
+    parallelFor(blocks, [&](int64_t first_block, int64_t last_block) {
+        for (int64_t b = first_block; b < last_block; ++b) {
+            std::array<size_t, kPartitions> in_block{};
+            for (int64_t v = b * kBlock; v < std::min(count, (b + 1) * kBlock); ++v) ++in_block[partitionOf(v)];
+            at[static_cast<size_t>(b)] = in_block;
+        }
+    }, 1);
     std::array<size_t, kPartitions + 1> first{};
-    for (int64_t v = 0; v < count; ++v) ++first[partitionOf(v) + 1];
-    for (size_t p = 0; p < kPartitions; ++p) first[p + 1] += first[p];
-    LargeVector<uint32_t> members(positions.size());
-    {
-        std::array<size_t, kPartitions> next{};
-        std::copy(first.begin(), first.end() - 1, next.begin());
-        for (int64_t v = 0; v < count; ++v) members[next[partitionOf(v)]++] = static_cast<uint32_t>(v);
+    for (size_t p = 0; p < kPartitions; ++p) {
+        size_t next = first[p];
+        for (auto& block : at) next += std::exchange(block[p], next);
+        first[p + 1] = next;
     }
+    LargeVector<uint32_t> members(positions.size());
+    parallelFor(blocks, [&](int64_t first_block, int64_t last_block) {
+        for (int64_t b = first_block; b < last_block; ++b) {
+            std::array<size_t, kPartitions> next = at[static_cast<size_t>(b)];
+            for (int64_t v = b * kBlock; v < std::min(count, (b + 1) * kBlock); ++v)
+                members[next[partitionOf(v)]++] = static_cast<uint32_t>(v);
+        }
+    }, 1);
     std::atomic<int64_t> total{0};
     parallelFor(static_cast<int64_t>(kPartitions), [&](int64_t first_partition, int64_t last_partition) {
         std::vector<uint32_t> table;

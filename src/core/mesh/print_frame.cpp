@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "core/error.h"
+#include "core/parallel_for.h"
 
 namespace fp {
 namespace {
@@ -75,15 +77,27 @@ PrintFrame computePrintFrame(const TriangleMesh& mesh, const PrintFrameOptions& 
         for (double& c : n) c /= length;
         frame.rotation = rotationToZ(n);
     }
+    // The rotated bounding box, each thread's part merged after: min and max do not depend on the order.
     Vec3 lo{INFINITY, INFINITY, INFINITY};
     Vec3 hi{-INFINITY, -INFINITY, -INFINITY};
-    for (const auto& v : mesh.vertices) {
-        const Vec3 r = rotate(frame.rotation, {v[0], v[1], v[2]});
-        for (int k = 0; k < 3; ++k) {
-            lo[k] = std::min(lo[k], r[k]);
-            hi[k] = std::max(hi[k], r[k]);
+    std::mutex merge;
+    parallelFor(static_cast<int64_t>(mesh.vertices.size()), [&](int64_t first, int64_t last) {
+        Vec3 part_lo{INFINITY, INFINITY, INFINITY};
+        Vec3 part_hi{-INFINITY, -INFINITY, -INFINITY};
+        for (auto i = static_cast<size_t>(first); i < static_cast<size_t>(last); ++i) {
+            const auto& v = mesh.vertices[i];
+            const Vec3 r = rotate(frame.rotation, {v[0], v[1], v[2]});
+            for (int k = 0; k < 3; ++k) {
+                part_lo[k] = std::min(part_lo[k], r[k]);
+                part_hi[k] = std::max(part_hi[k], r[k]);
+            }
         }
-    }
+        const std::lock_guard lock(merge);
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], part_lo[k]);
+            hi[k] = std::max(hi[k], part_hi[k]);
+        }
+    });
     if (mesh.vertices.empty()) lo = hi = Vec3{0, 0, 0};
     const double longest = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
     if (options.size_mm && longest > 0.0) frame.scale = *options.size_mm / longest;
@@ -101,10 +115,13 @@ PrintFrame computePrintFrame(const TriangleMesh& mesh, const PrintFrameOptions& 
 void applyPrintFrame(TriangleMesh& mesh, const PrintFrame& frame)
 {
     if (!frame.printer_frame) return;
-    for (auto& v : mesh.vertices) {
-        const Vec3 p = frame.apply({v[0], v[1], v[2]});
-        v = {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(std::max(0.0, p[2]))};
-    }
+    parallelFor(static_cast<int64_t>(mesh.vertices.size()), [&](int64_t first, int64_t last) {
+        for (auto i = static_cast<size_t>(first); i < static_cast<size_t>(last); ++i) {
+            auto& v = mesh.vertices[i];
+            const Vec3 p = frame.apply({v[0], v[1], v[2]});
+            v = {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(std::max(0.0, p[2]))};
+        }
+    });
 }
 
 OverhangReport measureOverhang(const TriangleMesh& mesh, double overhang_angle_deg)

@@ -57,7 +57,7 @@ struct SweepRings {
 };
 
 // Each block on its own (its slots are its own vertex indices, its neighbours start where its rings do), on all
-// cores; the neighbours, as slots, once every slot is known. The same for any thread count.
+// cores; the neighbours, as slots, once every slot is known. The same for any thread count. rings: start only.
 SweepRings buildSweepRings(const TriangleMesh& mesh, const VertexRings& rings)
 {
     constexpr size_t kGroups = SweepRings::kGroups;
@@ -89,15 +89,16 @@ SweepRings buildSweepRings(const TriangleMesh& mesh, const VertexRings& rings)
             slot_of[size_t(v)] = slot;
         }
     });
+    // The neighbours in ring order, read from an array in that order rather than through each corner's triangle
+    // (those reads jump across the mesh: this pass took 16–24 ms that way on the 300³ phantom).
+    LargeVector<uint32_t> successors;
+    fillRingSuccessors(mesh, rings, successors);
     out.neighbours.resize(rings.start.back());
     out.forEachBlock([&](int64_t first, int64_t last) {
         uint32_t at = rings.start[size_t(first)];
         for (int64_t slot = first; slot < last; ++slot) {
             const uint32_t v = out.vertex[size_t(slot)];
-            for (uint32_t k = rings.start[v]; k < rings.start[v + 1]; ++k) {
-                const uint32_t c = rings.corners[k];
-                out.neighbours[at++] = slot_of[mesh.triangles[c / 3][(c % 3 + 1) % 3]];
-            }
+            for (uint32_t k = rings.start[v]; k < rings.start[v + 1]; ++k) out.neighbours[at++] = slot_of[successors[k]];
         }
     });
     return out;
@@ -427,9 +428,8 @@ SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, 
     assert(options.lambda > 0.0 && options.lambda <= 1.0);
     if (options.method == SmoothingMethod::None || options.iterations == 0 || mesh.vertices.empty()) return {};
     assert(options.method != SmoothingMethod::Taubin || options.mu < 0.0);
-    VertexRings rings = buildVertexRings(mesh);
+    VertexRings rings = buildRingStarts(mesh);  // the corners are filled for the safety pass, after the sweeps
     SweepRings sweep_rings = buildSweepRings(mesh, rings);
-    rings.corners = LargeVector<uint32_t>();  // the sweeps need only theirs; refilled for the safety pass
     LargeVector<Float4> a(mesh.vertices.size());
     sweep_rings.forEachBlock([&](int64_t first, int64_t last) {
         for (int64_t i = first; i < last; ++i) {

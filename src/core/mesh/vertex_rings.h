@@ -17,6 +17,14 @@ struct VertexRings {
 /// on the thread count. Preconditions: every index < mesh.vertices.size(); 3 * triangle count < 2^32.
 VertexRings buildVertexRings(const TriangleMesh& mesh);
 
+/// buildVertexRings()' start alone (rings.corners empty), for fillRingCorners() or fillRingSuccessors().
+VertexRings buildRingStarts(const TriangleMesh& mesh);
+
+/// For each corner in the rings' order (as rings.corners would list them), the vertex that follows the ring's
+/// vertex in that corner's triangle: v's neighbours, as smoothing's sweeps read them, without the triangles.
+/// Precondition: rings.start was built for this mesh.
+void fillRingSuccessors(const TriangleMesh& mesh, const VertexRings& rings, LargeVector<uint32_t>& successors);
+
 /// Fills rings.corners again from rings.start, for a caller that freed the corners while it did not need them
 /// (smoothing's sweeps); the result equals buildVertexRings()'s. Precondition: start was built for this mesh.
 void fillRingCorners(const TriangleMesh& mesh, VertexRings& rings);

@@ -63,6 +63,27 @@ TEST(VertexRings, RefilledCornersEqualTheFirstBuild)
     EXPECT_EQ(list(rings.corners), list(referenceRings(mesh).corners));
 }
 
+// Smoothing's sweeps read each corner's next vertex in ring order, filled from the ring starts alone.
+TEST(VertexRings, SuccessorsAreEachCornersNextVertexInRingOrder)
+{
+    fp::TriangleMesh mesh;
+    mesh.vertices.resize(100000);
+    std::mt19937 random(13);
+    std::uniform_int_distribution<uint32_t> index(0, 99999);
+    for (int f = 0; f < 150000; ++f) mesh.triangles.push_back({index(random), index(random), index(random)});
+    const fp::VertexRings rings = fp::buildVertexRings(mesh);
+    const fp::VertexRings starts = fp::buildRingStarts(mesh);
+    EXPECT_EQ(list(starts.start), list(rings.start));
+    EXPECT_TRUE(starts.corners.empty());
+    fp::LargeVector<uint32_t> successors;
+    fp::fillRingSuccessors(mesh, starts, successors);
+    ASSERT_EQ(successors.size(), rings.corners.size());
+    for (size_t k = 0; k < successors.size(); ++k) {
+        const uint32_t c = rings.corners[k];
+        ASSERT_EQ(successors[k], mesh.triangles[c / 3][(c % 3 + 1) % 3]) << "entry " << k;
+    }
+}
+
 TEST(VertexRings, EmptyMeshHasEmptyRings)
 {
     fp::TriangleMesh mesh;
