@@ -68,6 +68,7 @@ SweepRings buildSweepRings(const TriangleMesh& mesh, const VertexRings& rings)
     out.groups.resize(blocks * kGroups + 1);
     out.groups.back() = {static_cast<uint32_t>(out.vertex.size()), rings.start.back()};
     LargeVector<uint32_t> slot_of(out.vertex.size());
+    LargeVector<uint32_t> first_neighbour(out.vertex.size());
     out.forEachBlock([&](int64_t first, int64_t last) {
         std::array<uint32_t, kGroups> count{}, neighbours{};
         for (int64_t v = first; v < last; ++v) {
@@ -88,19 +89,17 @@ SweepRings buildSweepRings(const TriangleMesh& mesh, const VertexRings& rings)
             out.vertex[slot] = static_cast<uint32_t>(v);
             slot_of[size_t(v)] = slot;
         }
-    });
-    // The neighbours in ring order, read from an array in that order rather than through each corner's triangle
-    // (those reads jump across the mesh: this pass took 16–24 ms that way on the 300³ phantom).
-    LargeVector<uint32_t> successors;
-    fillRingSuccessors(mesh, rings, successors);
-    out.neighbours.resize(rings.start.back());
-    out.forEachBlock([&](int64_t first, int64_t last) {
-        uint32_t at = rings.start[size_t(first)];
+        uint32_t neighbour = rings.start[size_t(first)];  // where each slot's neighbours go, in slot order
         for (int64_t slot = first; slot < last; ++slot) {
             const uint32_t v = out.vertex[size_t(slot)];
-            for (uint32_t k = rings.start[v]; k < rings.start[v + 1]; ++k) out.neighbours[at++] = slot_of[successors[k]];
+            first_neighbour[v] = neighbour;
+            neighbour += valence(v);
         }
     });
+    // Straight from the corners, in the slots' order (through each corner's triangle, those reads jumped across
+    // the mesh: this pass took 16–24 ms so on the 300³ phantom).
+    out.neighbours.resize(rings.start.back());
+    fillRingSuccessors(mesh, first_neighbour, slot_of, out.neighbours);
     return out;
 }
 

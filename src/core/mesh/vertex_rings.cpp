@@ -11,20 +11,19 @@ static_assert(sizeof(std::array<uint32_t, 3>) == 3 * sizeof(uint32_t), "triangle
 
 namespace {
 
-// For each vertex in turn (its rings.start slice), value(c) of each corner c at it, in ascending corner order. Each
-// thread owns a range of vertices and scans every corner: no atomics, and the same result for any split.
+// For each corner c at a vertex v, in ascending order, out[first[v] + i] = value(c) for its i-th (first: each
+// vertex's offset in out, rings.start for the rings' own order). Each thread owns a range of vertices and scans
+// every corner: no atomics, and the same result for any split.
 template <typename Value>
-void fillRings(const TriangleMesh& mesh, const VertexRings& rings, LargeVector<uint32_t>& out, Value&& value)
+void fillRings(const TriangleMesh& mesh, const uint32_t* first, uint32_t* out, Value&& value)
 {
     const auto vertex_count = static_cast<int64_t>(mesh.vertices.size());
     const auto corner_count = static_cast<uint32_t>(mesh.triangles.size() * 3);
-    assert(rings.start.size() == static_cast<size_t>(vertex_count) + 1 && rings.start.back() == corner_count);
     const uint32_t* index = mesh.triangles.empty() ? nullptr : mesh.triangles.front().data();
-    out.resize(corner_count);
     parallelFor(vertex_count, [&](int64_t begin, int64_t end) {
         const auto lo = static_cast<uint32_t>(begin);
         const auto span = static_cast<uint32_t>(end - begin);
-        std::vector<uint32_t> fill(rings.start.begin() + begin, rings.start.begin() + end);
+        std::vector<uint32_t> fill(first + begin, first + end);
         for (uint32_t c = 0; c < corner_count; ++c)
             if (index[c] - lo < span) out[fill[index[c] - lo]++] = value(index, c);
     }, 1 << 16);
@@ -61,12 +60,19 @@ VertexRings buildVertexRings(const TriangleMesh& mesh)
 
 void fillRingCorners(const TriangleMesh& mesh, VertexRings& rings)
 {
-    fillRings(mesh, rings, rings.corners, [](const uint32_t*, uint32_t c) { return c; });
+    assert(rings.start.size() == mesh.vertices.size() + 1 && rings.start.back() == mesh.triangles.size() * 3);
+    rings.corners.resize(mesh.triangles.size() * 3);
+    fillRings(mesh, rings.start.data(), rings.corners.data(), [](const uint32_t*, uint32_t c) { return c; });
 }
 
-void fillRingSuccessors(const TriangleMesh& mesh, const VertexRings& rings, LargeVector<uint32_t>& successors)
+void fillRingSuccessors(const TriangleMesh& mesh, const LargeVector<uint32_t>& first, const LargeVector<uint32_t>& map,
+                        LargeVector<uint32_t>& out)
 {
-    fillRings(mesh, rings, successors, [](const uint32_t* index, uint32_t c) { return index[c % 3 == 2 ? c - 2 : c + 1]; });
+    assert(first.size() >= mesh.vertices.size() && map.size() >= mesh.vertices.size());
+    assert(out.size() == mesh.triangles.size() * 3);
+    const uint32_t* to = map.data();
+    fillRings(mesh, first.data(), out.data(),
+              [to](const uint32_t* index, uint32_t c) { return to[index[c % 3 == 2 ? c - 2 : c + 1]]; });
 }
 
 }  // namespace fp

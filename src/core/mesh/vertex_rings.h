@@ -20,10 +20,11 @@ VertexRings buildVertexRings(const TriangleMesh& mesh);
 /// buildVertexRings()' start alone (rings.corners empty), for fillRingCorners() or fillRingSuccessors().
 VertexRings buildRingStarts(const TriangleMesh& mesh);
 
-/// For each corner in the rings' order (as rings.corners would list them), the vertex that follows the ring's
-/// vertex in that corner's triangle: v's neighbours, as smoothing's sweeps read them, without the triangles.
-/// Precondition: rings.start was built for this mesh.
-void fillRingSuccessors(const TriangleMesh& mesh, const VertexRings& rings, LargeVector<uint32_t>& successors);
+/// For each vertex v, the vertex w that follows it in each of its corners' triangles, in the rings' order, as
+/// map[w], at out[first[v]] on (first: where each vertex's go, e.g. rings.start). Smoothing's sweeps read their
+/// neighbours so, in an order of their own, without going through the triangles. out holds 3 · triangle count.
+void fillRingSuccessors(const TriangleMesh& mesh, const LargeVector<uint32_t>& first, const LargeVector<uint32_t>& map,
+                        LargeVector<uint32_t>& out);
 
 /// Fills rings.corners again from rings.start, for a caller that freed the corners while it did not need them
 /// (smoothing's sweeps); the result equals buildVertexRings()'s. Precondition: start was built for this mesh.

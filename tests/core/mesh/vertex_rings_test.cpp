@@ -63,7 +63,8 @@ TEST(VertexRings, RefilledCornersEqualTheFirstBuild)
     EXPECT_EQ(list(rings.corners), list(referenceRings(mesh).corners));
 }
 
-// Smoothing's sweeps read each corner's next vertex in ring order, filled from the ring starts alone.
+// Smoothing's sweeps read each corner's next vertex, in ring order but placed and numbered their own way, filled
+// without the corners.
 TEST(VertexRings, SuccessorsAreEachCornersNextVertexInRingOrder)
 {
     fp::TriangleMesh mesh;
@@ -75,13 +76,22 @@ TEST(VertexRings, SuccessorsAreEachCornersNextVertexInRingOrder)
     const fp::VertexRings starts = fp::buildRingStarts(mesh);
     EXPECT_EQ(list(starts.start), list(rings.start));
     EXPECT_TRUE(starts.corners.empty());
-    fp::LargeVector<uint32_t> successors;
-    fp::fillRingSuccessors(mesh, starts, successors);
-    ASSERT_EQ(successors.size(), rings.corners.size());
-    for (size_t k = 0; k < successors.size(); ++k) {
-        const uint32_t c = rings.corners[k];
-        ASSERT_EQ(successors[k], mesh.triangles[c / 3][(c % 3 + 1) % 3]) << "entry " << k;
+    // Mapped through a permutation, each vertex's where another order puts them (here: vertices last to first).
+    const auto n = static_cast<uint32_t>(mesh.vertices.size());
+    fp::LargeVector<uint32_t> map(n), first(n);
+    uint32_t at = 0;
+    for (uint32_t v = n; v-- > 0;) {
+        map[v] = n - 1 - v;
+        first[v] = at;
+        at += starts.start[v + 1] - starts.start[v];
     }
+    fp::LargeVector<uint32_t> successors(rings.corners.size());
+    fp::fillRingSuccessors(mesh, first, map, successors);
+    for (uint32_t v = 0; v < n; ++v)
+        for (uint32_t i = 0; i < rings.start[v + 1] - rings.start[v]; ++i) {
+            const uint32_t c = rings.corners[rings.start[v] + i];
+            ASSERT_EQ(successors[first[v] + i], map[mesh.triangles[c / 3][(c % 3 + 1) % 3]]) << "vertex " << v;
+        }
 }
 
 TEST(VertexRings, EmptyMeshHasEmptyRings)
