@@ -23,6 +23,17 @@ fp::VertexRings referenceRings(const fp::TriangleMesh& mesh)
     return rings;
 }
 
+// A mesh of random triangles over `vertices` vertices (rings do not look at positions).
+fp::TriangleMesh randomMesh(uint32_t vertices, int triangles, unsigned seed)
+{
+    fp::TriangleMesh mesh;
+    mesh.vertices.assign(vertices, {0.0f, 0.0f, 0.0f});
+    std::mt19937 random(seed);
+    std::uniform_int_distribution<uint32_t> index(0, vertices - 1);
+    for (int f = 0; f < triangles; ++f) mesh.triangles.push_back({index(random), index(random), index(random)});
+    return mesh;
+}
+
 TEST(VertexRings, ListsCornersPerSlotInTriangleOrder)
 {
     fp::TriangleMesh mesh;
@@ -36,11 +47,7 @@ TEST(VertexRings, ListsCornersPerSlotInTriangleOrder)
 TEST(VertexRings, LargeRandomMeshMatchesTheReference)
 {
     // Enough vertices that the build runs split over threads.
-    fp::TriangleMesh mesh;
-    mesh.vertices.resize(300000);
-    std::mt19937 random(7);
-    std::uniform_int_distribution<uint32_t> index(0, 299999);
-    for (int f = 0; f < 400000; ++f) mesh.triangles.push_back({index(random), index(random), index(random)});
+    const fp::TriangleMesh mesh = randomMesh(300000, 400000, 7);
     const fp::VertexRings rings = fp::buildVertexRings(mesh);
     const fp::VertexRings reference = referenceRings(mesh);
     EXPECT_EQ(list(rings.start), list(reference.start));
@@ -50,11 +57,7 @@ TEST(VertexRings, LargeRandomMeshMatchesTheReference)
 // Smoothing frees the corners during its sweeps and fills them again from start.
 TEST(VertexRings, RefilledCornersEqualTheFirstBuild)
 {
-    fp::TriangleMesh mesh;
-    mesh.vertices.resize(200000);
-    std::mt19937 random(11);
-    std::uniform_int_distribution<uint32_t> index(0, 199999);
-    for (int f = 0; f < 250000; ++f) mesh.triangles.push_back({index(random), index(random), index(random)});
+    const fp::TriangleMesh mesh = randomMesh(200000, 250000, 11);
     fp::VertexRings rings = fp::buildVertexRings(mesh);
     const std::vector<uint32_t> first = list(rings.corners);
     rings.corners = fp::LargeVector<uint32_t>();
@@ -67,11 +70,7 @@ TEST(VertexRings, RefilledCornersEqualTheFirstBuild)
 // without the corners.
 TEST(VertexRings, SuccessorsAreEachCornersNextVertexInRingOrder)
 {
-    fp::TriangleMesh mesh;
-    mesh.vertices.resize(100000);
-    std::mt19937 random(13);
-    std::uniform_int_distribution<uint32_t> index(0, 99999);
-    for (int f = 0; f < 150000; ++f) mesh.triangles.push_back({index(random), index(random), index(random)});
+    const fp::TriangleMesh mesh = randomMesh(100000, 150000, 13);
     const fp::VertexRings rings = fp::buildVertexRings(mesh);
     const fp::VertexRings starts = fp::buildRingStarts(mesh);
     EXPECT_EQ(list(starts.start), list(rings.start));
