@@ -29,7 +29,6 @@ struct Reuse {
     std::mutex mutex;
     int scopes = 0;
     std::vector<KeptBlock> kept;
-    size_t kept_bytes = 0;
 };
 
 Reuse& reuse()
@@ -78,15 +77,13 @@ void* mapLargeBlock(size_t bytes)
             if (best != state.kept.end()) {
                 const KeptBlock block = *best;
                 state.kept.erase(best);
-                state.kept_bytes -= block.length;
                 // The rest from the next 2 MiB boundary on stays kept if it could hold a block (2 MiB or more);
                 // everything else past the request goes back.
                 const uintptr_t end = block.address + length;
                 const uintptr_t block_end = block.address + block.length;
                 uintptr_t kept_from = (end + kHugePage - 1) & ~(uintptr_t{kHugePage} - 1);
                 if (kept_from + kHugePage <= block_end) {
-                    state.kept.push_back({kept_from, block_end - kept_from});
-                    state.kept_bytes += block_end - kept_from;
+                    state.kept.push_back({kept_from, block_end - kept_from});  // in the erased one's room: no throw
                 } else {
                     kept_from = block_end;
                 }
@@ -94,7 +91,6 @@ void* mapLargeBlock(size_t bytes)
                 return reinterpret_cast<void*>(block.address);
             }
             release = std::exchange(state.kept, {});
-            state.kept_bytes = 0;
         }
     }
     unmapAll(release);
@@ -110,7 +106,6 @@ void unmapLargeBlock(void* block, size_t bytes) noexcept
         if (state.scopes > 0) {
             try {
                 state.kept.push_back({reinterpret_cast<uintptr_t>(block), length});
-                state.kept_bytes += length;
                 return;
             } catch (const std::bad_alloc&) {  // no room to note it: given back instead
             }
@@ -134,10 +129,7 @@ LargeBlockReuse::~LargeBlockReuse()
     std::vector<KeptBlock> release;
     {
         std::lock_guard lock(state.mutex);
-        if (--state.scopes == 0) {
-            release = std::exchange(state.kept, {});
-            state.kept_bytes = 0;
-        }
+        if (--state.scopes == 0) release = std::exchange(state.kept, {});
     }
     unmapAll(release);
 }
@@ -149,7 +141,6 @@ void LargeBlockReuse::giveBackKept()
     {
         std::lock_guard lock(state.mutex);
         release = std::exchange(state.kept, {});
-        state.kept_bytes = 0;
     }
     unmapAll(release);
 }
@@ -158,7 +149,9 @@ size_t LargeBlockReuse::keptBytes()
 {
     Reuse& state = reuse();
     std::lock_guard lock(state.mutex);
-    return state.kept_bytes;
+    size_t bytes = 0;
+    for (const KeptBlock& block : state.kept) bytes += block.length;
+    return bytes;
 }
 
 }  // namespace fp

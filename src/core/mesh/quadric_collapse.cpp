@@ -240,6 +240,13 @@ double quality(const Vec3& p0, const Vec3& p1, const Vec3& p2, double& area2)
 
 bool hasVertex(const std::array<uint32_t, 3>& t, uint32_t v) { return t[0] == v || t[1] == v || t[2] == v; }
 
+// Where v is in t (t holds it).
+uint32_t slotOf(const std::array<uint32_t, 3>& t, uint32_t v) { return t[0] == v ? 0 : t[1] == v ? 1 : 2; }
+
+// The corner of triangle f along the edge from v (at its corner k) to its corner j != k, as a WaitingEdge names
+// it: the corner at v runs to the vertex after it; the one before v runs from there to v.
+uint32_t cornerAlong(uint32_t f, uint32_t k, uint32_t j) { return 3 * f + (j == (k + 1) % 3 ? k : j); }
+
 // Compaction on all cores in fixed blocks: blockStarts() counts the kept items of each block and returns where each
 // block's go (the total last); forEachBlock() visits each block's items in order with its running output index.
 constexpr size_t kCompactBlock = size_t{1} << 16;
@@ -598,7 +605,7 @@ private:
                     ring.clear();
                     for (const uint32_t* f = fanBegin(v); f != fanEnd(v); ++f) {
                         const auto& t = m_triangles[*f];
-                        const uint32_t k = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+                        const uint32_t k = slotOf(t, v);
                         for (uint32_t j = 0; j < 3; ++j) {
                             const uint32_t u = t[j];
                             // Each edge from one end: an unchanged neighbour's from here, a partition-changed one's
@@ -608,7 +615,7 @@ private:
                             ring.push_back(u);
                             Candidate c{};
                             if (!cost(std::min(u, v), std::max(u, v), c)) continue;
-                            const WaitingEdge entry{3 * *f + (j == (k + 1) % 3 ? k : j), serial.time};
+                            const WaitingEdge entry{cornerAlong(*f, k, j), serial.time};
                             assert(edgeOf(entry).a == std::min(u, v) && edgeOf(entry).b == std::max(u, v));
                             blocks[block].push(std::max<size_t>(bucketOf(c.order), serial.current), entry);
                             ++pushed[block];
@@ -1053,13 +1060,12 @@ private:
         m_seen[v] = stamp;
         for (const uint32_t* f = fanBegin(v); f != fanEnd(v); ++f) {
             const auto& t = m_triangles[*f];
-            const uint32_t k = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+            const uint32_t k = slotOf(t, v);
             for (uint32_t j = 0; j < 3; ++j) {
                 const uint32_t u = t[j];
                 if (m_seen[u] == stamp) continue;  // v itself too
                 m_seen[u] = stamp;
-                // The corner at v runs to the vertex after it; the one before v runs from there to v.
-                ring.push_back({u, 3 * *f + (j == (k + 1) % 3 ? k : j)});
+                ring.push_back({u, cornerAlong(*f, k, j)});
             }
         }
     }
