@@ -13,11 +13,16 @@
 // their first touch is there and not in a serial zeroing pass before it (value-initialising the surface's, the
 // sweeps' and decimation's output arrays cost the 300³ phantom's conversion 15–25 ms). Give a value (v.assign(n, 0),
 // v(n, 0)) where zeros are meant.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <new>
 #include <utility>
 #include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace fp {
 
@@ -100,5 +105,75 @@ struct HugePageAllocator {
 /// A std::vector whose large storage lives on transparent huge pages; resize(n) leaves trivial elements unset.
 template <typename T>
 using LargeVector = std::vector<T, HugePageAllocator<T>>;
+
+/// Makes the memory under [data, data + bytes) resident now, in one system call (MADV_POPULATE_WRITE, Linux 5.14
+/// on; elsewhere it does nothing), for an array about to be written in whole: on this project's VM the first
+/// touch of a fresh 4 KiB page costs ~8 µs (the fault is a trip through the hypervisor), populating it ~0.7 µs.
+/// The 300³ phantom's conversion took ~6,400 such faults, 1,000 of them in serial zeroing passes. The contents
+/// are unchanged (pages already resident stay as they are); the whole pages under the range are populated.
+/// Inline (no library code): the DICOM module's readers use it too.
+inline void makeResident(void* data, size_t bytes) noexcept
+{
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+    if (bytes == 0) return;
+    constexpr uintptr_t kPage = 4096;  // a larger system page only makes the range cover more of its pages
+    const uintptr_t begin = reinterpret_cast<uintptr_t>(data) & ~(kPage - 1);
+    const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes + kPage - 1) & ~(kPage - 1);
+    ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);  // advice: failure is harmless
+#else
+    (void)data;
+    (void)bytes;
+#endif
+}
+
+/// v.assign(n, value) with v's storage made resident first (makeResident()): for an array zeroed or filled at
+/// once. Works for any contiguous container with reserve() and assign() (std::vector, LargeVector, std::string).
+template <typename Vector>
+void assignResident(Vector& v, size_t n, const typename Vector::value_type& value)
+{
+    v.clear();
+    v.reserve(n);
+    makeResident(v.data(), n * sizeof(typename Vector::value_type));
+    v.assign(n, value);
+}
+
+/// Keeps the part of a reserved array that its appends are about to reach resident, kAhead bytes past what the
+/// next appends need at a time (makeResident()): for an array reserved in whole and filled as a stage goes
+/// (decimation's walks' pools and logs: their first touches were ~2,100 of the 300³ phantom's conversion's
+/// faults). Starts again from the array's start when its storage moved (a reallocation or another array).
+class ResidentAhead {
+public:
+    static constexpr size_t kAhead = size_t{32} << 10;
+
+    /// Before `more` elements are appended to v (within its capacity: never past it).
+    template <typename Vector>
+    void before(const Vector& v, size_t more)
+    {
+        using T = typename Vector::value_type;
+        const auto* data = reinterpret_cast<const char*>(v.data());
+        if (data != m_data) {
+            m_data = data;
+            m_resident = 0;
+        }
+        const size_t needed = (v.size() + more) * sizeof(T);
+        if (needed <= m_resident) return;
+        const size_t upto = std::min(v.capacity() * sizeof(T), needed + kAhead);
+        if (upto > m_resident) makeResident(const_cast<char*>(data) + m_resident, upto - m_resident);
+        m_resident = std::max(m_resident, upto);
+    }
+
+private:
+    const char* m_data = nullptr;
+    size_t m_resident = 0;  ///< bytes from m_data on
+};
+
+/// A LargeVector of n copies of value, its storage made resident first (assignResident()).
+template <typename T>
+LargeVector<T> residentVector(size_t n, const T& value)
+{
+    LargeVector<T> v;
+    assignResident(v, n, value);
+    return v;
+}
 
 }  // namespace fp

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/huge_page_allocator.h"
+
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
@@ -13,8 +15,9 @@
 namespace fp {
 
 /// Resizes an empty vector to n value-initialised elements, asking the kernel for huge pages first when the
-/// buffer is large (>= 4 MiB). Contents and behaviour are those of v.resize(n); the advice only speeds it up.
-/// Precondition: v is empty.
+/// buffer is large (>= 4 MiB) and making it resident in one call (makeResident(): the parts before the first and
+/// after the last 2 MiB boundary are on small pages, ~1,000 faults on a 27 MB volume otherwise). Contents and
+/// behaviour are those of v.resize(n); the advice only speeds it up. Precondition: v is empty.
 template <typename T>
 void resizeOnHugePages(std::vector<T>& v, size_t n)
 {
@@ -27,6 +30,7 @@ void resizeOnHugePages(std::vector<T>& v, size_t n)
         const auto begin = (reinterpret_cast<uintptr_t>(v.data()) + kHugePage - 1) & ~(kHugePage - 1);
         const auto end = (reinterpret_cast<uintptr_t>(v.data()) + bytes) & ~(kHugePage - 1);
         if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+        makeResident(v.data(), bytes);
     }
 #endif
     v.resize(n);

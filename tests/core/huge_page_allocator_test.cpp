@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstring>
 #include <numeric>
+#include <string>
 #include <vector>
 
 namespace {
@@ -128,6 +129,99 @@ TEST(LargeBlockReuse, TheLastScopeToEndAndGiveBackKeptGiveTheBlocksBack)
         EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 4 * kMiB);
     }
     EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 0u);
+}
+
+// Which of the `pages` 4 KiB pages from `base` are resident (mincore).
+std::vector<bool> residentPages(const void* base, size_t pages)
+{
+    std::vector<unsigned char> bits(pages);
+    EXPECT_EQ(mincore(const_cast<void*>(base), pages * 4096, bits.data()), 0) << std::strerror(errno);
+    std::vector<bool> out(pages);
+    for (size_t k = 0; k < pages; ++k) out[k] = (bits[k] & 1) != 0;
+    return out;
+}
+
+// Fresh memory on small pages (no huge-page advice): a page is resident only once touched or populated.
+struct FreshPages {
+    static constexpr size_t kPages = 64;
+    uint8_t* base = static_cast<uint8_t*>(
+        mmap(nullptr, kPages * 4096, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0));
+    FreshPages() { EXPECT_NE(base, MAP_FAILED); }
+    ~FreshPages() { munmap(base, kPages * 4096); }
+    bool populateWorks() const
+    {
+        FreshPages probe_memory;  // the kernel has MADV_POPULATE_WRITE (Linux 5.14 on)
+        return madvise(probe_memory.base, 4096, MADV_POPULATE_WRITE) == 0;
+    }
+};
+
+TEST(MakeResident, PopulatesEveryPageUnderTheRangeAndKeepsWhatIsThere)
+{
+    FreshPages memory;
+    if (!memory.populateWorks()) GTEST_SKIP() << "this kernel has no MADV_POPULATE_WRITE (Linux 5.14 on)";
+    memory.base[5 * 4096 + 7] = 42;  // page 5 resident, with a value
+    fp::makeResident(memory.base + 2 * 4096 + 100, 6 * 4096);  // from inside page 2 to inside page 8
+    const std::vector<bool> resident = residentPages(memory.base, FreshPages::kPages);
+    for (size_t k = 0; k < FreshPages::kPages; ++k)
+        EXPECT_EQ(resident[k], k >= 2 && k <= 8) << "page " << k;
+    EXPECT_EQ(memory.base[5 * 4096 + 7], 42);
+    EXPECT_EQ(memory.base[2 * 4096], 0);
+}
+
+TEST(MakeResident, AssignResidentFillsAsAssignDoes)
+{
+    std::vector<uint32_t> values{1, 2, 3};
+    fp::assignResident(values, 100'000, 7u);
+    EXPECT_EQ(values.size(), 100'000u);
+    EXPECT_EQ(std::count(values.begin(), values.end(), 7u), 100'000);
+    std::string text;
+    fp::assignResident(text, 5, 'x');
+    EXPECT_EQ(text, "xxxxx");
+    const fp::LargeVector<uint16_t> zeros = fp::residentVector<uint16_t>(3'000'000, 0);
+    EXPECT_EQ(std::count(zeros.begin(), zeros.end(), uint16_t{0}), 3'000'000);
+}
+
+// A stand-in for a reserved array over fresh pages, to see which pages ResidentAhead makes resident.
+struct ReservedArray {
+    using value_type = uint32_t;
+    uint32_t* base;
+    size_t count = 0;
+    size_t room;
+    const uint32_t* data() const { return base; }
+    size_t size() const { return count; }
+    size_t capacity() const { return room; }
+};
+
+TEST(MakeResident, ResidentAheadKeepsThePagesTheNextAppendsReachResident)
+{
+    FreshPages memory;
+    if (!memory.populateWorks()) GTEST_SKIP() << "this kernel has no MADV_POPULATE_WRITE (Linux 5.14 on)";
+    constexpr size_t kAheadPages = fp::ResidentAhead::kAhead / 4096;  // 8
+    ReservedArray array{reinterpret_cast<uint32_t*>(memory.base), 0, 40 * 1024};  // 40 pages of room
+    const auto residentCount = [&] {
+        const std::vector<bool> resident = residentPages(memory.base, FreshPages::kPages);
+        size_t first_gap = 0;
+        while (first_gap < resident.size() && resident[first_gap]) ++first_gap;
+        EXPECT_EQ(std::count(resident.begin(), resident.end(), true), static_cast<std::ptrdiff_t>(first_gap))
+            << "the resident pages are the first ones";
+        return first_gap;
+    };
+    fp::ResidentAhead ahead;
+    ahead.before(array, 10);  // 40 bytes needed: those and kAhead more, 9 pages
+    EXPECT_EQ(residentCount(), kAheadPages + 1);
+    array.count = 1000;  // still within what is resident: nothing more
+    ahead.before(array, 10);
+    EXPECT_EQ(residentCount(), kAheadPages + 1);
+    array.count = 9 * 1024;  // past it: up to kAhead past the next append's end
+    ahead.before(array, 1);
+    EXPECT_EQ(residentCount(), 9 + kAheadPages + 1);
+    array.count = 39 * 1024;  // near the end of the room: never past it
+    ahead.before(array, 1000);
+    EXPECT_EQ(residentCount(), 40u);
+    ReservedArray moved{reinterpret_cast<uint32_t*>(memory.base + 48 * 4096), 0, 4 * 1024};
+    ahead.before(moved, 1);  // another array: from its start again
+    const std::vector<bool> resident = residentPages(memory.base, FreshPages::kPages);
+    EXPECT_TRUE(resident[48] && resident[51] && !resident[52] && !resident[47]);
 }
 
 }  // namespace

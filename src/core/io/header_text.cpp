@@ -8,6 +8,7 @@
 
 #include "core/io/data_file.h"
 #include "core/error.h"
+#include "core/huge_page_allocator.h"
 
 namespace fp {
 namespace {
@@ -134,7 +135,8 @@ std::string readHeaderText(const std::filesystem::path& path)
 {
     const uint64_t size = regularFileSize(path, "");
     std::ifstream in = openRegularFile(path, "");
-    std::string text(static_cast<size_t>(std::min<uint64_t>(size, kMaxHeaderBytes)), '\0');
+    std::string text;
+    assignResident(text, static_cast<size_t>(std::min<uint64_t>(size, kMaxHeaderBytes)), '\0');
     in.read(text.data(), static_cast<std::streamsize>(text.size()));
     text.resize(static_cast<size_t>(in.gcount()));
     return text;

@@ -202,19 +202,22 @@ void examineVertex(const TriangleMesh& mesh, const VertexRings& rings, uint32_t 
 // the same whatever the order of the unions. Path halving stores with a plain (relaxed) store, not a
 // compare-and-swap: only a root's parent is ever swapped (in unite()), and a non-root's parent only ever moves
 // to one of its ancestors, so any halving step that lands stores an ancestor and every path still ends at the
-// same root.
-uint32_t findRoot(LargeVector<std::atomic<uint32_t>>& parent, uint32_t v)
+// same root. The parents are plain integers, accessed atomically through std::atomic_ref while threads unite
+// (an array of std::atomic cannot be made resident before it is zeroed: see makeResident()).
+using Parent = std::atomic_ref<uint32_t>;
+
+uint32_t findRoot(LargeVector<uint32_t>& parent, uint32_t v)
 {
     for (;;) {
-        const uint32_t p = parent[v].load(std::memory_order_relaxed);
+        const uint32_t p = Parent(parent[v]).load(std::memory_order_relaxed);
         if (p == v) return v;
-        const uint32_t g = parent[p].load(std::memory_order_relaxed);
-        if (g != p) parent[v].store(g, std::memory_order_relaxed);
+        const uint32_t g = Parent(parent[p]).load(std::memory_order_relaxed);
+        if (g != p) Parent(parent[v]).store(g, std::memory_order_relaxed);
         v = g;
     }
 }
 
-void unite(LargeVector<std::atomic<uint32_t>>& parent, uint32_t a, uint32_t b)
+void unite(LargeVector<uint32_t>& parent, uint32_t a, uint32_t b)
 {
     for (;;) {
         a = findRoot(parent, a);
@@ -222,14 +225,14 @@ void unite(LargeVector<std::atomic<uint32_t>>& parent, uint32_t a, uint32_t b)
         if (a == b) return;
         if (a < b) std::swap(a, b);
         uint32_t expected = a;
-        if (parent[a].compare_exchange_strong(expected, b)) return;
+        if (Parent(parent[a]).compare_exchange_strong(expected, b)) return;
     }
 }
 
 // Triangles [begin, end) in one pass: their area and signed volume summed in order, degenerate ones counted,
 // and each one's vertices united (parent: every vertex its own root before the first pass).
 TriangleSums sumAndUniteTriangles(const TriangleMesh& mesh, int64_t begin, int64_t end,
-                                  LargeVector<std::atomic<uint32_t>>& parent)
+                                  LargeVector<uint32_t>& parent)
 {
     TriangleSums sums;
     for (int64_t f = begin; f < end; ++f) {
@@ -245,13 +248,13 @@ TriangleSums sumAndUniteTriangles(const TriangleMesh& mesh, int64_t begin, int64
 }
 
 // Shells: the roots among the referenced vertices once every triangle is united.
-int64_t countShells(const VertexRings& rings, const LargeVector<std::atomic<uint32_t>>& parent)
+int64_t countShells(const VertexRings& rings, const LargeVector<uint32_t>& parent)
 {
     std::atomic<int64_t> shells{0};
     parallelFor(static_cast<int64_t>(parent.size()), [&](int64_t begin, int64_t end) {
         int64_t local = 0;
         for (int64_t v = begin; v < end; ++v)
-            if (rings.start[v] != rings.start[v + 1] && parent[v].load(std::memory_order_relaxed) == v) ++local;
+            if (rings.start[v] != rings.start[v + 1] && parent[v] == v) ++local;
         shells += local;
     });
     return shells;
@@ -381,14 +384,17 @@ MeshCheck checkMesh(const TriangleMesh& mesh, const Progress& progress, const Ve
     assert(rings.start.size() == mesh.vertices.size() + 1 && rings.corners.size() == 3 * mesh.triangles.size());
     stopIfCancelled();
     // The vertex pass also makes every vertex its own root for the shells' union-find.
-    LargeVector<std::atomic<uint32_t>> parent(mesh.vertices.size());
+    LargeVector<uint32_t> parent;  // written in whole by the vertex pass
+    parent.reserve(mesh.vertices.size());
+    makeResident(parent.data(), mesh.vertices.size() * sizeof(uint32_t));
+    parent.resize(mesh.vertices.size());
     VertexCounts counts;
     std::mutex merge;
     parallelFor(static_cast<int64_t>(mesh.vertices.size()), [&](int64_t begin, int64_t end) {
         VertexScratch scratch;
         VertexCounts local;
         for (int64_t v = begin; v < end; ++v) {
-            parent[v].store(static_cast<uint32_t>(v), std::memory_order_relaxed);
+            parent[v] = static_cast<uint32_t>(v);
             examineVertex(mesh, rings, static_cast<uint32_t>(v), scratch, local);
         }
         const std::lock_guard<std::mutex> lock(merge);
@@ -427,7 +433,7 @@ MeshCheck checkMesh(const TriangleMesh& mesh, const Progress& progress, const Ve
 int64_t markCoincidentVertices(std::span<const std::array<float, 3>> positions, std::vector<char>& marked)
 {
     const auto count = static_cast<int64_t>(positions.size());
-    marked.assign(positions.size(), 0);
+    assignResident(marked, positions.size(), char{0});
     // 32 bits of the hash: the partition from the top, the slot from the bottom (they meet only past 2^28
     // vertices per partition); half the memory of 64, and this runs at the safety pass, smoothing's peak.
     LargeVector<uint32_t> hashes(positions.size());

@@ -205,7 +205,8 @@ private:
     Chunk* freshChunk()
     {
         if (m_free.empty()) {
-            m_all.push_back(std::make_unique<Chunk>());
+            m_all.push_back(std::make_unique_for_overwrite<Chunk>());  // written before read
+            makeResident(m_all.back().get(), sizeof(Chunk));                // 8 pages in one call, not 8 faults
             return m_all.back().get();
         }
         Chunk* chunk = m_free.back();
@@ -298,8 +299,10 @@ public:
         : m_positions(mesh.vertices), m_quadrics(mesh.vertices.size()), m_normals(mesh.vertices.size()),
           m_triangles(mesh.triangles),
           m_alive_count(static_cast<int64_t>(mesh.triangles.size())), m_max_cost(max_error * max_error),
-          m_changed_at(mesh.vertices.size(), 0), m_flags(mesh.vertices.size(), 0), m_seen(mesh.vertices.size(), 0),
-          m_fan_pool(mesh.vertices.size(), 0)
+          m_changed_at(residentVector<uint32_t>(mesh.vertices.size(), 0)),
+          m_flags(residentVector<uint8_t>(mesh.vertices.size(), 0)),
+          m_seen(residentVector<uint16_t>(mesh.vertices.size(), 0)),
+          m_fan_pool(residentVector<uint8_t>(mesh.vertices.size(), 0))
     {
         const auto vertex_count = static_cast<int64_t>(mesh.vertices.size());
         buildFans(mesh, std::move(rings));
@@ -458,6 +461,7 @@ private:
         size_t left_from = kBuckets;  ///< a partition's: the first bucket where it left an edge waiting
         std::vector<RingVertex> ring;
         std::vector<uint32_t> retry;
+        ResidentAhead pool_ahead, collapses_ahead, corners_ahead;  ///< of its pool and its log's two arrays
     };
 
     // Partition p's vertices: [lo, hi) of equal index ranges.
@@ -507,7 +511,7 @@ private:
             for (auto p = static_cast<uint32_t>(first); p < static_cast<uint32_t>(last); ++p)
                 std::fill(m_partition.begin() + partitionStart(p), m_partition.begin() + partitionStart(p + 1), uint8_t(p));
         }, 1);
-        m_frozen.assign(m_positions.size(), 0);  // level + 1; 0: not frozen
+        assignResident(m_frozen, m_positions.size(), uint8_t{0});  // level + 1; 0: not frozen
         m_owned.assign(m_partitions, 0);
         std::mutex owned_lock;
         parallelFor(static_cast<int64_t>(m_positions.size()), [&](int64_t first, int64_t last) {
@@ -770,7 +774,8 @@ private:
         }, 1);
         std::partial_sum(first_edge.begin(), first_edge.end(), first_edge.begin());
         LargeVector<uint16_t> bucket(first_edge.back());
-        std::vector<size_t> start(blocks * keys, 0);  // entries of each key in each block, then where they go
+        std::vector<size_t> start;  // entries of each key in each block, then where they go
+        assignResident(start, blocks * keys, size_t{0});  // 2.8 MB on the 300³ phantom: 7 ms of faults otherwise
         parallelForPieces(int64_t(blocks), [&](int64_t first, int64_t last) {
             for (auto block = size_t(first); block < size_t(last); ++block) {
                 if (progress.cancelled()) return;  // the caller's report throws
@@ -1006,8 +1011,11 @@ private:
     {
         // Written down before each change, so that even a failed allocation part way leaves a log that undoes all.
         CollapseLog& log = *walk.log;
+        walk.collapses_ahead.before(log.collapses, 1);
+        walk.corners_ahead.before(log.corners, m_fan_size[b]);
         log.collapses.push_back({a, b, m_positions[a], static_cast<uint32_t>(log.corners.size())});
         reservePool(walk, kHeader + m_fan_size[a] + m_fan_size[b]);
+        walk.pool_ahead.before(pool(walk.pool), kHeader + m_fan_size[a] + m_fan_size[b]);
         // The merged quadric, kept about the merged vertex's (float32) position from now on; worked out before the
         // fans change (a merged vertex's b and c are in front of its fan).
         const Vec3 pa = position(a);

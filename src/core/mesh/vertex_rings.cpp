@@ -23,7 +23,10 @@ void fillRings(const TriangleMesh& mesh, const uint32_t* first, uint32_t* out, V
     parallelFor(vertex_count, [&](int64_t begin, int64_t end) {
         const auto lo = static_cast<uint32_t>(begin);
         const auto span = static_cast<uint32_t>(end - begin);
-        std::vector<uint32_t> fill(first + begin, first + end);
+        std::vector<uint32_t> fill;
+        fill.reserve(span);
+        makeResident(fill.data(), span * sizeof(uint32_t));
+        fill.assign(first + begin, first + end);
         for (uint32_t c = 0; c < corner_count; ++c)
             if (index[c] - lo < span) out[fill[index[c] - lo]++] = value(index, c);
     }, 1 << 16);
@@ -38,7 +41,7 @@ VertexRings buildRingStarts(const TriangleMesh& mesh)
     const auto corner_count = static_cast<uint32_t>(mesh.triangles.size() * 3);
     const uint32_t* index = mesh.triangles.empty() ? nullptr : mesh.triangles.front().data();
     VertexRings rings;
-    rings.start.assign(static_cast<size_t>(vertex_count) + 1, 0);
+    assignResident(rings.start, static_cast<size_t>(vertex_count) + 1, 0u);
     // Each thread owns a range of vertices and scans every corner: no atomics, and the same result for any split.
     uint32_t* count = rings.start.data() + 1;
     parallelFor(vertex_count, [&](int64_t begin, int64_t end) {

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <mutex>
 
+#include "core/huge_page_allocator.h"
 #include "core/parallel_for.h"
 
 #if defined(__SSE2__)
@@ -158,7 +159,7 @@ std::pair<MaskRuns, std::vector<uint32_t>> uniteAll(std::array<int64_t, 3> dims,
     MaskRuns result;
     result.dims = dims;
     const int64_t ny = dims[1];
-    result.row_start.assign(static_cast<size_t>(result.rowCount() + 1), 0);
+    assignResident(result.row_start, static_cast<size_t>(result.rowCount() + 1), 0u);
     std::vector<Slab> slabs;
     std::mutex slabs_mutex;
     // A slab of at least 8 slices keeps the serial border merge small against the slabs' own work.
@@ -179,8 +180,8 @@ std::pair<MaskRuns, std::vector<uint32_t>> uniteAll(std::array<int64_t, 3> dims,
     size_t total = 0;
     for (const Slab& slab : slabs) total += slab.runs.size();
     assert(total < size_t{UINT32_MAX});
-    result.runs.resize(total);
-    parent.resize(total);
+    assignResident(result.runs, total, Run{});
+    assignResident(parent, total, 0u);
     uint32_t offset = 0;
     std::vector<int64_t> borders;  // the first slice of every slab but the first
     for (Slab& slab : slabs) {
