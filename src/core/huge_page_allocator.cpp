@@ -42,9 +42,8 @@ void unmapAll(const std::vector<KeptBlock>& blocks)
     for (const KeptBlock& block : blocks) ::munmap(reinterpret_cast<void*>(block.address), block.length);
 }
 
-// Fresh memory, `length` bytes from a 2 MiB boundary, advised for huge pages; the part past the last whole
-// 2 MiB made resident at once.
-void* mapFresh(size_t length)
+// A fresh mapping of `length` bytes from a 2 MiB boundary (nothing advised or resident yet).
+uintptr_t mapAligned(size_t length)
 {
     void* mapped = ::mmap(nullptr, length + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (mapped == MAP_FAILED) throw std::bad_alloc();
@@ -53,9 +52,61 @@ void* mapFresh(size_t length)
     if (aligned > address) ::munmap(mapped, aligned - address);
     const uintptr_t tail = aligned + length;
     if (address + length + kHugePage > tail) ::munmap(reinterpret_cast<void*>(tail), address + length + kHugePage - tail);
-    ::madvise(reinterpret_cast<void*>(aligned), length, MADV_HUGEPAGE);  // advice only: failure is harmless
+    return aligned;
+}
+
+// The fresh part [from, length) of a block at `aligned` (from: a multiple of 2 MiB): advised for huge pages, and
+// the part past the block's last whole 2 MiB made resident at once.
+void finishFresh(uintptr_t aligned, size_t from, size_t length)
+{
+    if (from < length) ::madvise(reinterpret_cast<void*>(aligned + from), length - from, MADV_HUGEPAGE);  // advice
     const size_t whole = length & ~(kHugePage - 1);
     if (whole < length) ::madvise(reinterpret_cast<void*>(aligned + whole), length - whole, MADV_POPULATE_WRITE);
+}
+
+// Fresh memory, `length` bytes from a 2 MiB boundary, advised for huge pages; the part past the last whole
+// 2 MiB made resident at once.
+void* mapFresh(size_t length)
+{
+    const uintptr_t aligned = mapAligned(length);
+    finishFresh(aligned, 0, length);
+    return reinterpret_cast<void*>(aligned);
+}
+
+// A block of `length` bytes for a request that no kept block holds: the kept blocks' whole huge pages, largest
+// block first, are moved (mremap: their page tables, no copy and no clearing) to the front of a fresh 2 MiB-aligned
+// range, whose rest stays fresh. What is left of them is returned to go back to the system, so the process never
+// holds more than it would without reuse. A block that cannot be moved (it spans mappings the kernel keeps apart)
+// goes back too, and its part of the range is mapped fresh.
+void* gatherKept(size_t length, std::vector<KeptBlock>& kept, std::vector<KeptBlock>& release)
+{
+    const uintptr_t aligned = mapAligned(length);
+    std::sort(kept.begin(), kept.end(), [](const KeptBlock& a, const KeptBlock& b) {
+        return a.length != b.length ? a.length > b.length : a.address < b.address;
+    });
+    const size_t slots = length & ~(kHugePage - 1);  // the range's whole huge pages
+    size_t filled = 0;
+    for (KeptBlock& block : kept) {
+        const size_t take = std::min(block.length & ~(kHugePage - 1), slots - filled);
+        if (take == 0) continue;
+        void* to = reinterpret_cast<void*>(aligned + filled);
+        if (::mremap(reinterpret_cast<void*>(block.address), take, take, MREMAP_MAYMOVE | MREMAP_FIXED, to) != MAP_FAILED) {
+            filled += take;
+            block.address += take;
+            block.length -= take;
+            continue;
+        }
+        // A failed move may have unmapped its destination already (the kernel does that first): mapped again.
+        if (::mmap(to, take, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED, -1, 0) == MAP_FAILED) {
+            ::munmap(reinterpret_cast<void*>(aligned), length);
+            throw std::bad_alloc();
+        }
+        break;  // the rest of the range stays fresh
+    }
+    for (const KeptBlock& block : kept)
+        if (block.length > 0) release.push_back(block);
+    kept.clear();
+    finishFresh(aligned, filled, length);
     return reinterpret_cast<void*>(aligned);
 }
 
@@ -68,6 +119,7 @@ void* mapLargeBlock(size_t bytes)
     const size_t length = mappedLength(bytes);
     Reuse& state = reuse();
     std::vector<KeptBlock> release;
+    void* gathered = nullptr;
     {
         std::lock_guard lock(state.mutex);
         if (!state.kept.empty()) {
@@ -90,11 +142,16 @@ void* mapLargeBlock(size_t bytes)
                 if (kept_from > end) ::munmap(reinterpret_cast<void*>(end), kept_from - end);
                 return reinterpret_cast<void*>(block.address);
             }
-            release = std::exchange(state.kept, {});
+            try {
+                release.reserve(state.kept.size());
+            } catch (const std::bad_alloc&) {  // no room to list them: all go back, the request is fresh
+                release = std::exchange(state.kept, {});
+            }
+            if (!state.kept.empty()) gathered = gatherKept(length, state.kept, release);
         }
     }
     unmapAll(release);
-    return mapFresh(length);
+    return gathered != nullptr ? gathered : mapFresh(length);
 }
 
 void unmapLargeBlock(void* block, size_t bytes) noexcept

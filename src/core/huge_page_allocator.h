@@ -38,10 +38,12 @@ void unmapLargeBlock(void* block, size_t bytes) noexcept;
 /// going back to the system, whose fresh pages it must zero and fault in: on the 300³ phantom a conversion maps
 /// ~240 MB of them for a peak of 96 MiB, and the kernel's zeroing was 8 % of the process's CPU time. A request
 /// takes the smallest kept block that holds it (what it does not need, from the next 2 MiB on, stays kept; the
-/// part up to there goes back). When none holds it, every kept block goes back before fresh memory is mapped, so
-/// the blocks alone never hold more than without reuse. Memory from operator new (blocks under 2 MiB) can still
-/// grow while blocks are kept: a stage about to grow it at its peak calls giveBackKept() first (decimation's
-/// walks do). The last one alive gives back what is kept. Nests. The pipeline's entry points hold one.
+/// part up to there goes back). When none holds it, it is made of the kept blocks' whole huge pages, moved to it
+/// (mremap: page tables only, no copy, no clearing; 28 MB of the 300³ phantom's 142 MB of fresh huge pages), and
+/// fresh memory for the rest; what is left of them goes back, so the blocks alone never hold more than without
+/// reuse. Memory from operator new (blocks under 2 MiB) can still grow while blocks are kept: a stage about to
+/// grow it at its peak calls giveBackKept() first (decimation's walks do). The last one alive gives back what is
+/// kept. Nests. The pipeline's entry points hold one.
 class LargeBlockReuse {
 public:
     LargeBlockReuse();

@@ -104,14 +104,34 @@ TEST(LargeBlockReuse, AFreedBlockServesTheNextRequestThatFits)
     EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 0u);
 }
 
-// So that the process never holds more than without reuse: fresh memory is mapped only once nothing is kept.
-TEST(LargeBlockReuse, ARequestNoKeptBlockHoldsGivesThemAllBackFirst)
+// A request that no kept block holds is made of their whole huge pages, moved (page tables only: their contents
+// come along, nothing is cleared), the largest block first, and fresh memory for the rest; what is left of them
+// goes back, so the process never holds more than without reuse.
+TEST(LargeBlockReuse, ARequestNoKeptBlockHoldsTakesTheirHugePagesAndGivesTheRestBack)
 {
     const fp::LargeBlockReuse reuse;
-    { fp::LargeVector<uint8_t> a(4 * kMiB), b(6 * kMiB); }
+    { fp::LargeVector<uint8_t> a(4 * kMiB, uint8_t{1}), b(6 * kMiB, uint8_t{2}); }
     EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 10 * kMiB);
-    const fp::LargeVector<uint8_t> larger(7 * kMiB);
+    {
+        fp::LargeVector<uint8_t> larger(7 * kMiB);  // resize leaves the bytes as the pages hold them
+        EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 0u) << "a's pages went back";
+        EXPECT_EQ(reinterpret_cast<uintptr_t>(larger.data()) % (2 * kMiB), 0u);
+        EXPECT_EQ(larger[0], 2);                // b's pages, moved
+        EXPECT_EQ(larger[6 * kMiB - 1], 2);
+        EXPECT_EQ(larger[6 * kMiB], 0);         // past the last whole huge page: fresh
+        EXPECT_EQ(larger[7 * kMiB - 1], 0);
+        std::fill(larger.begin(), larger.end(), uint8_t{3});  // writable to its end
+        const fp::LargeVector<uint8_t> c(2 * kMiB, uint8_t{4});  // nothing is kept: fresh
+    }
+    EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 9 * kMiB);
+    const fp::LargeVector<uint8_t> both(11 * kMiB);  // 10 MiB of whole huge pages: the 7's 6, then c's 2
     EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 0u);
+    EXPECT_EQ(both[0], 3);
+    EXPECT_EQ(both[6 * kMiB - 1], 3);
+    EXPECT_EQ(both[6 * kMiB], 4);
+    EXPECT_EQ(both[8 * kMiB - 1], 4);
+    EXPECT_EQ(both[8 * kMiB], 0);  // fresh from here
+    EXPECT_EQ(both[11 * kMiB - 1], 0);
 }
 
 TEST(LargeBlockReuse, TheLastScopeToEndAndGiveBackKeptGiveTheBlocksBack)
