@@ -241,10 +241,12 @@ TriangleMesh extractMarchingTetrahedra(const BinaryMask& mask, const Progress& p
     const int64_t cz = cells.count[2];
     const auto layer_cells = static_cast<size_t>(cells.count[0] * cells.count[1]);
 
-    // Pass 1, count: vertices and triangles per cell layer, on all cores.
+    // Pass 1, count: vertices and triangles per cell layer, on all cores, in pieces taken first come, first served:
+    // the surface is not spread evenly over z (on the 300³ phantom the halves of the layers took 3.0 and 3.4–4.1 ms
+    // here, and 11 and 13–18 ms in pass 2).
     std::vector<uint32_t> layer_vertices(static_cast<size_t>(cz) + 1, 0);
     std::vector<uint64_t> layer_triangles(static_cast<size_t>(cz) + 1, 0);
-    parallelFor(
+    parallelForPieces(
         cz,
         [&](int64_t z_begin, int64_t z_end) {
             std::vector<uint8_t> lines;
@@ -277,8 +279,8 @@ TriangleMesh extractMarchingTetrahedra(const BinaryMask& mask, const Progress& p
     progress.report("surface", 0.4);
 
     // Pass 2, generate: each z slab numbers its layers from the counted offsets (and the next slab's first
-    // layer without writing it), so the output is the single-threaded one, byte for byte.
-    parallelFor(
+    // layer without writing it), so the output is the single-threaded one, byte for byte. In pieces, as pass 1.
+    parallelForPieces(
         cz,
         [&](int64_t z_begin, int64_t z_end) {
             std::vector<uint8_t> lines;

@@ -162,8 +162,9 @@ std::pair<MaskRuns, std::vector<uint32_t>> uniteAll(std::array<int64_t, 3> dims,
     assignResident(result.row_start, static_cast<size_t>(result.rowCount() + 1), 0u);
     std::vector<Slab> slabs;
     std::mutex slabs_mutex;
-    // A slab of at least 8 slices keeps the serial border merge small against the slabs' own work.
-    parallelFor(
+    // A slab of at least 8 slices keeps the serial border merge small against the slabs' own work. Slabs are taken
+    // first come, first served (parallelForPieces): the voxels above the threshold are not spread evenly over z.
+    parallelForPieces(
         dims[2],
         [&](int64_t z_begin, int64_t z_end) {
             Slab slab;
