@@ -54,7 +54,7 @@ include(GNUInstallDirs)
 if(FETALPRINT_DICOM_MODULE)
   add_library(fetalprint_dicom MODULE io/dicom_toolkit.cpp io/dicom_sequence.cpp io/dicom_structure.cpp
                                       io/header_text.cpp io/sample_conversion.cpp io/data_file.cpp io/inflate.cpp
-                                      error.cpp)
+                                      error.cpp huge_page_allocator.cpp)
   target_include_directories(fetalprint_dicom PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_include_directories(fetalprint_dicom SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
   target_compile_definitions(fetalprint_dicom PRIVATE FETALPRINT_DICOM_MODULE_BUILD)

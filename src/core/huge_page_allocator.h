@@ -108,6 +108,13 @@ struct HugePageAllocator {
 template <typename T>
 using LargeVector = std::vector<T, HugePageAllocator<T>>;
 
+/// The same elements as a std::vector (found by argument-dependent lookup; either order, C++20).
+template <typename T>
+bool operator==(const LargeVector<T>& a, const std::vector<T>& b)
+{
+    return std::equal(a.begin(), a.end(), b.begin(), b.end());
+}
+
 /// Makes the memory under [data, data + bytes) resident now, in one system call (MADV_POPULATE_WRITE, Linux 5.14
 /// on; elsewhere it does nothing), for an array about to be written in whole: on this project's VM the first
 /// touch of a fresh 4 KiB page costs ~8 µs (the fault is a trip through the hypervisor), populating it ~0.7 µs.

@@ -290,7 +290,7 @@ PrintMesh meshPrintMask(const Volume& volume, const SegmentationResult& segmenta
 namespace {
 
 // buildPrintMesh(); with release_voxels (the volume's own), those are freed as soon as the mask is made.
-PrintMesh buildPrintMeshFrom(const Volume& volume, std::vector<uint8_t>* release_voxels, const PipelineOptions& options,
+PrintMesh buildPrintMeshFrom(const Volume& volume, LargeVector<uint8_t>* release_voxels, const PipelineOptions& options,
                              const Progress& progress, const SurfaceExtractor& extractor)
 {
     const LargeBlockReuse reuse;  // a stage's large arrays, once freed, serve the next stage's
@@ -299,7 +299,8 @@ PrintMesh buildPrintMeshFrom(const Volume& volume, std::vector<uint8_t>* release
     PrintMesh result;
     result.segmentation = segmentCheckedVolume(volume, options, progress, nullptr);
     result.timings = result.segmentation.timings;
-    if (release_voxels != nullptr) std::vector<uint8_t>().swap(*release_voxels);  // only geometry is read from here on
+    // Only geometry is read from here on; the freed voxels serve the surface's arrays (LargeBlockReuse).
+    if (release_voxels != nullptr) LargeVector<uint8_t>().swap(*release_voxels);
     extractSurface(volume, result.segmentation.mask, progress, extractor, result);
     result.segmentation.mask = {};  // released before smoothing: the peak is the mask or the mesh, not both
     finishPrintMesh(options, progress, result);

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/huge_page_allocator.h"
+
 namespace fp {
 
 /// How the file's sample values were mapped to uint8: stored = clamp(round((source - offset) * scale)).
@@ -42,7 +44,7 @@ struct Volume {
     std::array<double, 3> spacing{1.0, 1.0, 1.0};  ///< mm, each > 0
     std::array<double, 3> origin{0.0, 0.0, 0.0};   ///< mm
     std::array<double, 9> direction{1, 0, 0, 0, 1, 0, 0, 0, 1};  ///< row-major 3×3; column a = axis a
-    std::vector<uint8_t> voxels;  ///< dims[0] * dims[1] * dims[2] values, x fastest, then y, then z
+    LargeVector<uint8_t> voxels;  ///< dims[0] * dims[1] * dims[2] values, x fastest, then y, then z
     IntensityMapping mapping;
     FrameSelection frames;
     ChoiceList series;   ///< the series of a DICOM folder or archive (ReadOptions::series, series_uid)

@@ -294,7 +294,7 @@ void scatterDebris(Canvas& canvas, uint64_t seed)
 // Intensities: base values blurred once per axis (the point spread), multiplicative speckle with an additive
 // floor, bounded softly, then the acoustic shadow: what lies behind limb tissue along the beam (+y) keeps
 // 1 - (limb mm in front) / 24 of its brightness, at least 70 %. The limb itself is not dimmed.
-std::vector<uint8_t> render(const Canvas& canvas, uint64_t seed, const Progress& progress)
+LargeVector<uint8_t> render(const Canvas& canvas, uint64_t seed, const Progress& progress)
 {
     std::vector<float> value(canvas.base.begin(), canvas.base.end());
     for (int axis = 0; axis < 3; ++axis) phantom::blurAxis(value, canvas.dims, axis);
@@ -303,7 +303,7 @@ std::vector<uint8_t> render(const Canvas& canvas, uint64_t seed, const Progress&
     progress.report("phantom", 0.8);
 
     constexpr float kBound = 2.5f;
-    std::vector<uint8_t> voxels(value.size());
+    LargeVector<uint8_t> voxels(value.size());  // every voxel is written below
     std::vector<double> limb_mm(static_cast<size_t>(canvas.dims[0]));
     for (int64_t z = 0; z < canvas.dims[2]; ++z) {
         std::fill(limb_mm.begin(), limb_mm.end(), 0.0);

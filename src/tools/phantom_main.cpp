@@ -119,7 +119,7 @@ int run(const Arguments& args)
                                    ", suggested threshold " + std::to_string(phantom.suggested_threshold));
     if (args.truth) {
         fp::Volume truth = volume;
-        truth.voxels = phantom.truth_mask;
+        truth.voxels.assign(phantom.truth_mask.begin(), phantom.truth_mask.end());
         fp::writeMetaImage(*args.truth, truth, args.compress);
         reportWritten(*args.truth,
                       "truth mask (0/1), " + formatNumber(phantom.truth_volume_mm3) + " mm^3, " + geometry);

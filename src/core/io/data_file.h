@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/huge_page_allocator.h"
 #include "core/progress.h"
 
 namespace fp {
@@ -38,6 +39,6 @@ std::ifstream openRegularFile(const std::filesystem::path& path, const std::stri
 /// Throws InputError(data.path, data.field, ...) if the file is missing or too short, a line skip runs past its end,
 /// or the compressed stream is corrupt, short or longer than `size`; CancelledError if cancelled.
 /// Never allocates more than `size` bytes plus fixed-size buffers.
-std::vector<uint8_t> readDataFile(const DataFile& data, size_t size, const Progress& progress);
+LargeVector<uint8_t> readDataFile(const DataFile& data, size_t size, const Progress& progress);
 
 }  // namespace fp

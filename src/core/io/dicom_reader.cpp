@@ -186,7 +186,7 @@ Volume buildVolume(std::vector<SliceRef> slices, const std::string& file, const 
 
     const auto rescale = commonRescale(slices);
     const size_t slice_samples = static_cast<size_t>(columns * rows);
-    std::vector<uint8_t> samples;
+    LargeVector<uint8_t> samples;  // resize() leaves it unset: every slice is written in whole below
     SampleType type = SampleType::UInt8;
     for (size_t k = 0; k < stack.order.size(); ++k) {
         progress.report("read", 0.25 + 0.25 * static_cast<double>(k) / static_cast<double>(stack.order.size()));

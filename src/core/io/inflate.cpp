@@ -136,21 +136,28 @@ void Inflater::finish()
 
 uint64_t Inflater::produced() const { return m_state->produced; }
 
-std::vector<uint8_t> inflateExactly(std::istream& in, uint64_t input_limit, size_t expected_size,
-                                    CompressedFormat format, const std::string& file, const std::string& field,
-                                    const Progress& progress)
+void inflateExactlyInto(std::istream& in, uint64_t input_limit, uint8_t* out, size_t expected_size,
+                        CompressedFormat format, const std::string& file, const std::string& field,
+                        const Progress& progress)
 {
     constexpr size_t kChunk = size_t{4} << 20;
     Inflater inflater(in, input_limit, format, file, field);
-    std::vector<uint8_t> bytes(expected_size);
     for (size_t done = 0; done < expected_size;) {
         progress.report("read", 0.5 * static_cast<double>(done) / static_cast<double>(expected_size));
         const size_t chunk = std::min(kChunk, expected_size - done);
-        inflater.read(bytes.data() + done, chunk);
+        inflater.read(out + done, chunk);
         done += chunk;
     }
     inflater.finish();
     progress.report("read", 0.5);
+}
+
+std::vector<uint8_t> inflateExactly(std::istream& in, uint64_t input_limit, size_t expected_size,
+                                    CompressedFormat format, const std::string& file, const std::string& field,
+                                    const Progress& progress)
+{
+    std::vector<uint8_t> bytes(expected_size);
+    inflateExactlyInto(in, input_limit, bytes.data(), expected_size, format, file, field, progress);
     return bytes;
 }
 

@@ -51,4 +51,9 @@ std::vector<uint8_t> inflateExactly(std::istream& in, uint64_t input_limit, size
                                     CompressedFormat format, const std::string& file, const std::string& field,
                                     const Progress& progress);
 
+/// inflateExactly() into `out`, which holds expected_size bytes (a volume's own buffer: no copy after).
+void inflateExactlyInto(std::istream& in, uint64_t input_limit, uint8_t* out, size_t expected_size,
+                        CompressedFormat format, const std::string& file, const std::string& field,
+                        const Progress& progress);
+
 }  // namespace fp

@@ -467,7 +467,7 @@ Volume cartesianVolume(const KretzGeometry& g, std::vector<uint8_t> voxels)
     Volume volume;
     volume.dims = g.sample_dims;
     volume.spacing = {g.cartesian_spacing_mm, g.cartesian_spacing_mm, g.cartesian_spacing_mm};
-    volume.voxels = std::move(voxels);
+    volume.voxels.assign(voxels.begin(), voxels.end());  // a copy: the scanner's frame buffers are std::vector
     return volume;
 }
 

@@ -64,7 +64,7 @@ std::string makeHeader(const Volume& volume, const std::vector<uint8_t>* compres
 }
 
 // One zlib stream of the whole voxel array, fed in chunks so that more than 4 GiB works too.
-std::vector<uint8_t> deflateVoxels(const std::vector<uint8_t>& voxels)
+std::vector<uint8_t> deflateVoxels(const LargeVector<uint8_t>& voxels)
 {
     z_stream stream{};
     if (deflateInit(&stream, Z_DEFAULT_COMPRESSION) != Z_OK) throw std::runtime_error("zlib deflateInit failed");
@@ -108,11 +108,12 @@ void writeMetaImage(const std::filesystem::path& path, const Volume& volume, boo
         }
     }
     const std::string header = makeHeader(volume, compress ? &compressed : nullptr);
-    const std::vector<uint8_t>& payload = compress ? compressed : volume.voxels;
+    const uint8_t* payload = compress ? compressed.data() : volume.voxels.data();
+    const size_t payload_size = compress ? compressed.size() : volume.voxels.size();
 
     AtomicFile out(path);
     out.write(header.data(), header.size());
-    out.write(payload.data(), payload.size());
+    out.write(payload, payload_size);
     out.commit();
 }
 

@@ -237,11 +237,11 @@ RawHeader readHeader(std::ifstream& in, uint64_t file_size, const std::string& f
     return header;
 }
 
-std::vector<uint8_t> readInflated(Inflater& inflater, const Layout& layout, size_t bytes, const Progress& progress)
+LargeVector<uint8_t> readInflated(Inflater& inflater, const Layout& layout, size_t bytes, const Progress& progress)
 {
     constexpr size_t kChunk = size_t{4} << 20;
     inflater.skip(layout.vox_offset - kHeaderBytes);
-    std::vector<uint8_t> data(bytes);
+    LargeVector<uint8_t> data(bytes);  // unset: every byte is inflated into
     for (size_t done = 0; done < bytes;) {
         progress.report("read", 0.5 * static_cast<double>(done) / static_cast<double>(bytes));
         const size_t chunk = std::min(kChunk, bytes - done);
@@ -311,7 +311,7 @@ Volume readNifti(const std::filesystem::path& path, const ReadOptions& options, 
     const int64_t voxels = checkedVoxelCount(volume.dims, options.max_voxels, file, "dim");
     const size_t bytes = checkedByteCount(voxels, sampleSize(layout.format.type), file, "dim");
 
-    std::vector<uint8_t> samples;
+    LargeVector<uint8_t> samples;
     if (layout.magic == Magic::Single && inflater) {
         samples = readInflated(*inflater, layout, bytes, progress);
     } else if (layout.magic == Magic::Single) {

@@ -51,7 +51,7 @@ std::string sourceTypeName(const SampleFormat& format, bool rescaled)
 }
 
 template <class T>
-ConvertedSamples convertTyped(const std::vector<uint8_t>& bytes, const SampleFormat& format, const Progress& progress)
+ConvertedSamples convertTyped(const LargeVector<uint8_t>& bytes, const SampleFormat& format, const Progress& progress)
 {
     const bool swap = (format.byte_order == ByteOrder::Big) != (std::endian::native == std::endian::big);
     const bool rescaled = format.slope != 1.0 || format.intercept != 0.0;
@@ -151,7 +151,7 @@ const char* sampleTypeName(SampleType type)
     return "unknown";
 }
 
-ConvertedSamples convertSamples(std::vector<uint8_t> bytes, const SampleFormat& format, const Progress& progress)
+ConvertedSamples convertSamples(LargeVector<uint8_t> bytes, const SampleFormat& format, const Progress& progress)
 {
     assert(bytes.size() % sampleSize(format.type) == 0);
     assert(std::isfinite(format.slope) && format.slope != 0.0 && std::isfinite(format.intercept));

@@ -30,7 +30,7 @@ struct SampleFormat {
 };
 
 struct ConvertedSamples {
-    std::vector<uint8_t> voxels;
+    LargeVector<uint8_t> voxels;  ///< the volume's (Volume::voxels)
     IntensityMapping mapping;
 };
 
@@ -49,6 +49,6 @@ struct ConvertedSamples {
 /// " inverted" for invert.
 /// Preconditions: bytes.size() is a multiple of sampleSize(format.type); slope finite and non-zero; intercept finite.
 /// Throws CancelledError if progress is cancelled.
-ConvertedSamples convertSamples(std::vector<uint8_t> bytes, const SampleFormat& format, const Progress& progress = {});
+ConvertedSamples convertSamples(LargeVector<uint8_t> bytes, const SampleFormat& format, const Progress& progress = {});
 
 }  // namespace fp

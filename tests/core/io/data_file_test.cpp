@@ -4,6 +4,7 @@
 #include <zlib.h>
 
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "support/compression.h"
 #include "support/test_support.h"
 
@@ -11,7 +12,7 @@ namespace {
 
 using fp::test::gzipBytes;
 
-std::string asString(const std::vector<uint8_t>& bytes) { return std::string(bytes.begin(), bytes.end()); }
+std::string asString(const fp::LargeVector<uint8_t>& bytes) { return std::string(bytes.begin(), bytes.end()); }
 
 using fp::test::inputErrorField;
 
@@ -97,6 +98,31 @@ TEST(DataFile, ReportsProgressInTheFirstHalf)
     };
     fp::readDataFile(data, 1000, progress);
     EXPECT_DOUBLE_EQ(last, 0.5);
+}
+
+// A raw read of several pieces is split over the cores (each thread preads its own pieces into the buffer): every
+// byte lands where it belongs, after the header, for any thread count.
+TEST(DataFile, ARawReadOfManyPiecesHoldsEveryByteInPlace)
+{
+    fp::test::TempDir dir;
+    constexpr size_t kHeader = 37;
+    constexpr size_t kBytes = (size_t{9} << 20) + 123;  // three 4 MiB pieces, the last one short
+    std::vector<uint8_t> file(kHeader + kBytes);
+    for (size_t i = 0; i < file.size(); ++i) file[i] = static_cast<uint8_t>((i * 7 + i / 4096) & 0xFF);
+    fp::test::writeFile(dir / "big.raw", file);
+    fp::DataFile data;
+    data.path = dir / "big.raw";
+    data.offset = static_cast<int64_t>(kHeader);
+    for (const int threads : {1, 2, 3}) {
+        fp::setThreadLimit(threads);
+        const fp::LargeVector<uint8_t> bytes = fp::readDataFile(data, kBytes, {});
+        ASSERT_EQ(bytes.size(), kBytes);
+        size_t wrong = 0;
+        for (size_t i = 0; i < kBytes; ++i) wrong += bytes[i] != file[kHeader + i] ? 1 : 0;
+        EXPECT_EQ(wrong, 0u) << threads << " threads";
+    }
+    fp::setThreadLimit(0);
+    EXPECT_EQ(inputErrorField([&] { fp::readDataFile(data, kBytes + 1, {}); }), "");  // one byte more than there is
 }
 
 }  // namespace

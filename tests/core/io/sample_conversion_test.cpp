@@ -16,9 +16,9 @@ using fp::SampleType;
 
 // The samples' bytes in the requested byte order.
 template <class T>
-std::vector<uint8_t> encode(const std::vector<T>& values, ByteOrder order)
+fp::LargeVector<uint8_t> encode(const std::vector<T>& values, ByteOrder order)
 {
-    std::vector<uint8_t> bytes(values.size() * sizeof(T));
+    fp::LargeVector<uint8_t> bytes(values.size() * sizeof(T), 0);
     for (size_t i = 0; i < values.size(); ++i) {
         uint8_t b[sizeof(T)];
         std::memcpy(b, &values[i], sizeof(T));
@@ -38,7 +38,7 @@ SampleFormat formatOf(SampleType type, ByteOrder order = ByteOrder::Little)
 
 TEST(SampleConversion, KeepsUint8AsIs)
 {
-    const std::vector<uint8_t> bytes = {0, 7, 128, 255, 3};
+    const fp::LargeVector<uint8_t> bytes = {0, 7, 128, 255, 3};
     const auto out = fp::convertSamples(bytes, formatOf(SampleType::UInt8));
     EXPECT_EQ(out.voxels, bytes);
     EXPECT_TRUE(out.mapping.identity());
@@ -73,7 +73,7 @@ TEST(SampleConversion, DecodesBigEndianUint16)
 TEST(SampleConversion, DecodesEveryTypeInBothByteOrders)
 {
     for (const ByteOrder order : {ByteOrder::Little, ByteOrder::Big}) {
-        const auto check = [&](std::vector<uint8_t> bytes, SampleType type) {
+        const auto check = [&](fp::LargeVector<uint8_t> bytes, SampleType type) {
             const auto out = fp::convertSamples(std::move(bytes), formatOf(type, order));
             EXPECT_EQ(out.voxels, (std::vector<uint8_t>{0, 51, 255})) << fp::sampleTypeName(type);
         };

@@ -234,7 +234,7 @@ TEST(ZipArchiveReader, EveryTruncationAndCorruptionOfADicomArchiveIsAnInputError
     for (int k = 0; k < 2; ++k) members.push_back({"S/IM" + std::to_string(k), ctSlice("1.2.3.1", k, 2.0 * k)});
     fp::test::writeZip(dir / "good.zip", members);
     const std::vector<uint8_t> bytes = fp::test::readFile(dir / "good.zip");
-    const std::vector<uint8_t> expected = fp::readVolume(dir / "good.zip").voxels;
+    const fp::LargeVector<uint8_t> expected = fp::readVolume(dir / "good.zip").voxels;
     const auto path = dir / "bad.zip";
     for (size_t length = 0; length < bytes.size(); ++length) {
         fp::test::writeFile(path, std::vector<uint8_t>(bytes.begin(), bytes.begin() + static_cast<ptrdiff_t>(length)));
@@ -305,7 +305,7 @@ TEST(ZipArchiveReader, EveryTruncationAndCorruptionIsAnInputError)
     fp::test::writeZip(dir / "good.3dv", {{"scan.vol", kretzBytes(3)}});
     const std::vector<uint8_t> bytes = fp::test::readFile(dir / "good.3dv");
     const auto path = dir / "bad.3dv";
-    const std::vector<uint8_t> expected = fp::readVolume(dir / "good.3dv").voxels;
+    const fp::LargeVector<uint8_t> expected = fp::readVolume(dir / "good.3dv").voxels;
     for (size_t length = 0; length < bytes.size(); ++length) {
         fp::test::writeFile(path, std::vector<uint8_t>(bytes.begin(), bytes.begin() + length));
         try {

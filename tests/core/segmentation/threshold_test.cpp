@@ -8,7 +8,7 @@ fp::Volume volumeOf(std::vector<uint8_t> values)
 {
     fp::Volume volume;
     volume.dims = {static_cast<int64_t>(values.size()), 1, 1};
-    volume.voxels = std::move(values);
+    volume.voxels.assign(values.begin(), values.end());
     return volume;
 }
 
