@@ -1,7 +1,9 @@
 #include "core/segmentation/threshold.h"
 
 #include <algorithm>
+#include <cstring>
 #include <mutex>
+#include <utility>
 
 #include "core/parallel_for.h"
 
@@ -12,19 +14,26 @@ Histogram computeHistogram(const Volume& volume)
     Histogram histogram{};
     std::mutex merge;
     parallelFor(static_cast<int64_t>(volume.voxels.size()), [&](int64_t begin, int64_t end) {
-        // Four sub-histograms, so runs of equal voxels do not serialise on one counter.
-        std::array<Histogram, 4> local{};
+        // Eight sub-histograms, each fed one byte of an 8-byte load, so runs of equal voxels (a scan's background)
+        // do not serialise on one counter; 32-bit counts, added to the total every 2^30 voxels.
+        constexpr int64_t kFlush = int64_t{1} << 30;
+        std::array<std::array<uint32_t, 256>, 8> local{};
         const uint8_t* v = volume.voxels.data();
-        int64_t i = begin;
-        for (; i + 4 <= end; i += 4) {
-            ++local[0][v[i]];
-            ++local[1][v[i + 1]];
-            ++local[2][v[i + 2]];
-            ++local[3][v[i + 3]];
+        Histogram part{};
+        for (int64_t chunk = begin; chunk < end; chunk += kFlush) {
+            const int64_t chunk_end = std::min(end, chunk + kFlush);
+            int64_t i = chunk;
+            for (; i + 8 <= chunk_end; i += 8) {
+                uint64_t word = 0;
+                std::memcpy(&word, v + i, sizeof word);
+                for (int k = 0; k < 8; ++k) ++local[static_cast<size_t>(k)][(word >> (8 * k)) & 0xFF];
+            }
+            for (; i < chunk_end; ++i) ++local[0][v[i]];
+            for (int b = 0; b < 256; ++b)
+                for (auto& sub : local) part[static_cast<size_t>(b)] += std::exchange(sub[static_cast<size_t>(b)], 0);
         }
-        for (; i < end; ++i) ++local[0][v[i]];
         const std::lock_guard lock(merge);
-        for (int b = 0; b < 256; ++b) histogram[b] += local[0][b] + local[1][b] + local[2][b] + local[3][b];
+        for (int b = 0; b < 256; ++b) histogram[static_cast<size_t>(b)] += part[static_cast<size_t>(b)];
     }, int64_t{1} << 20);
     return histogram;
 }

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
+#include "core/parallel_for.h"
+
 namespace {
 
 fp::Volume volumeOf(std::vector<uint8_t> values)
@@ -51,6 +55,27 @@ TEST(Threshold, PercentilesFollowTheCumulativeCount)
     EXPECT_EQ(fp::histogramPercentile(histogram, 0.5), 49);
     EXPECT_EQ(fp::histogramPercentile(histogram, 0.0), 0);
     EXPECT_EQ(fp::histogramPercentile(histogram, 1.0), 99);
+}
+
+// The histogram counts every voxel once, for any thread count: long runs of one value, every value, and a length
+// that is no multiple of the 8-byte loads.
+TEST(Threshold, TheHistogramCountsEveryVoxelOnceForAnyThreadCount)
+{
+    std::vector<uint8_t> values(5'000'003);
+    uint32_t state = 12345;
+    for (size_t i = 0; i < values.size(); ++i) {
+        state = state * 1664525u + 1013904223u;
+        values[i] = i < 2'000'000 ? uint8_t{0} : static_cast<uint8_t>(state >> 24);  // a run, then noise
+    }
+    values.back() = 255;
+    fp::Histogram expected{};
+    for (const uint8_t v : values) ++expected[v];
+    const fp::Volume volume = volumeOf(values);
+    for (const int threads : {1, 2, 3}) {
+        fp::setThreadLimit(threads);
+        EXPECT_EQ(fp::computeHistogram(volume), expected) << threads << " threads";
+    }
+    fp::setThreadLimit(0);
 }
 
 }  // namespace
