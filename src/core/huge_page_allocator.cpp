@@ -76,8 +76,8 @@ void* mapFresh(size_t length)
 // A block of `length` bytes for a request that no kept block holds: the kept blocks' whole huge pages, largest
 // block first, are moved (mremap: their page tables, no copy and no clearing) to the front of a fresh 2 MiB-aligned
 // range, whose rest stays fresh. What is left of them is returned to go back to the system, so the process never
-// holds more than it would without reuse. A block that cannot be moved (it spans mappings the kernel keeps apart)
-// goes back too, and its part of the range is mapped fresh.
+// holds more than it would without reuse. When a block cannot be moved (it spans mappings the kernel keeps apart),
+// the moves stop there: it and the blocks after it go back, and the rest of the range is fresh.
 void* gatherKept(size_t length, std::vector<KeptBlock>& kept, std::vector<KeptBlock>& release)
 {
     const uintptr_t aligned = mapAligned(length);

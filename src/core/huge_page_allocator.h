@@ -135,14 +135,23 @@ inline void makeResident(void* data, size_t bytes) noexcept
 #endif
 }
 
-/// v.assign(n, value) with v's storage made resident first (makeResident()): for an array zeroed or filled at
-/// once. Works for any contiguous container with reserve() and assign() (std::vector, LargeVector, std::string).
+/// v.reserve(n) with the storage for n elements made resident (makeResident()), for an array about to be filled
+/// in whole (by assign(), or by a LargeVector's resize(), which leaves plain elements unset). Any contiguous
+/// container with reserve() (std::vector, LargeVector, std::string).
+template <typename Vector>
+void reserveResident(Vector& v, size_t n)
+{
+    v.reserve(n);
+    makeResident(v.data(), n * sizeof(typename Vector::value_type));
+}
+
+/// v.assign(n, value) with v's storage made resident first (reserveResident()): for an array zeroed or filled at
+/// once.
 template <typename Vector>
 void assignResident(Vector& v, size_t n, const typename Vector::value_type& value)
 {
     v.clear();
-    v.reserve(n);
-    makeResident(v.data(), n * sizeof(typename Vector::value_type));
+    reserveResident(v, n);
     v.assign(n, value);
 }
 

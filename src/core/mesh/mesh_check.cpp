@@ -385,8 +385,7 @@ MeshCheck checkMesh(const TriangleMesh& mesh, const Progress& progress, const Ve
     stopIfCancelled();
     // The vertex pass also makes every vertex its own root for the shells' union-find.
     LargeVector<uint32_t> parent;  // written in whole by the vertex pass
-    parent.reserve(mesh.vertices.size());
-    makeResident(parent.data(), mesh.vertices.size() * sizeof(uint32_t));
+    reserveResident(parent, mesh.vertices.size());
     parent.resize(mesh.vertices.size());
     VertexCounts counts;
     std::mutex merge;

@@ -24,8 +24,7 @@ void fillRings(const TriangleMesh& mesh, const uint32_t* first, uint32_t* out, V
         const auto lo = static_cast<uint32_t>(begin);
         const auto span = static_cast<uint32_t>(end - begin);
         std::vector<uint32_t> fill;
-        fill.reserve(span);
-        makeResident(fill.data(), span * sizeof(uint32_t));
+        reserveResident(fill, span);
         fill.assign(first + begin, first + end);
         for (uint32_t c = 0; c < corner_count; ++c)
             if (index[c] - lo < span) out[fill[index[c] - lo]++] = value(index, c);
