@@ -71,6 +71,27 @@ void AtomicFile::write(const void* data, size_t size)
     if (std::fwrite(data, 1, size, m_stream) != size) fail("write failed", errno);
 }
 
+void AtomicFile::flush()
+{
+    if (m_stream == nullptr) throw OutputError(m_target.string(), "", "write after the file was closed");
+    if (std::fflush(m_stream) != 0) fail("write failed", errno);
+}
+
+void AtomicFile::writeAt(const void* data, size_t size, uint64_t offset)
+{
+    if (m_stream == nullptr) throw OutputError(m_target.string(), "", "write after the file was closed");
+    const int fd = ::fileno(m_stream);
+    const auto* bytes = static_cast<const char*>(data);
+    while (size > 0) {
+        const ssize_t done = ::pwrite(fd, bytes, size, static_cast<off_t>(offset));
+        if (done < 0 && errno == EINTR) continue;
+        if (done <= 0) fail("write failed", done < 0 ? errno : ENOSPC);
+        bytes += done;
+        size -= static_cast<size_t>(done);
+        offset += static_cast<uint64_t>(done);
+    }
+}
+
 void AtomicFile::startWriteback()
 {
     if (m_stream == nullptr || std::fflush(m_stream) != 0) return;  // a failed flush shows again in finishWriting()

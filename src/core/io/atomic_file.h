@@ -1,6 +1,7 @@
 #pragma once
 // Atomic file replacement: write a temporary file in the target's folder, then rename it over the target.
 // An interrupted or failed write never leaves a partial file and never touches an existing one.
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 
@@ -22,6 +23,11 @@ public:
 
     /// Writes bytes; throws OutputError (e.g. disk full) naming the target.
     void write(const void* data, size_t size);
+    /// Passes what write() wrote on to the file; throws OutputError.
+    void flush();
+    /// Writes bytes at offset (pwrite), the stream's own position left as it is. Several threads may write
+    /// disjoint ranges at once. Precondition: what write() wrote is flushed (flush()). Throws OutputError.
+    void writeAt(const void* data, size_t size, uint64_t offset);
     /// Asks the kernel to start writing what was written so far to disk without waiting (sync_file_range), so
     /// that sync() later waits only for the rest. A hint: failures show in sync().
     void startWriteback();

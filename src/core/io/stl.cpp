@@ -10,7 +10,9 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <fstream>
+#include <mutex>
 #include <vector>
 
 #include "core/error.h"
@@ -114,19 +116,46 @@ void writeStl(AtomicFile& file, const TriangleMesh& mesh, const std::string& hea
     const auto count = static_cast<uint32_t>(mesh.triangles.size());
     const uint8_t count_bytes[4] = {uint8_t(count), uint8_t(count >> 8), uint8_t(count >> 16), uint8_t(count >> 24)};
     file.write(count_bytes, 4);
+    file.flush();
+    progress.report(Stage::Write, 0.0);
+    // Each thread takes the next group, serialises it into a buffer of its own and writes it in place (pwrite):
+    // while one thread's bytes are copied into the page cache (one writer at a time in the kernel), the other
+    // serialises. Serialising a group on all cores and then writing it left one core idle for every write.
     const size_t total = mesh.triangles.size();
-    LargeVector<uint8_t> buffer(std::min(total, kFacetsPerGroup) * kFacetBytes);
-    for (size_t first = 0; first < total; first += kFacetsPerGroup) {
-        progress.report(Stage::Write, static_cast<double>(first) / static_cast<double>(total));
-        const size_t last = std::min(total, first + kFacetsPerGroup);
-        parallelFor(static_cast<int64_t>(last - first), [&](int64_t begin, int64_t end) {
-            serialiseFacets(mesh, first + static_cast<size_t>(begin), first + static_cast<size_t>(end),
-                            buffer.data() + static_cast<size_t>(begin) * kFacetBytes);
-        });
-        file.write(buffer.data(), (last - first) * kFacetBytes);
-        file.startWriteback();  // the disk writes while the next group is serialised
-    }
-    progress.report(Stage::Write, 1.0);
+    const size_t groups = (total + kFacetsPerGroup - 1) / kFacetsPerGroup;
+    std::atomic<size_t> next{0};
+    std::atomic<size_t> written{0};
+    std::atomic<bool> stop{false};
+    std::mutex failure_lock;
+    std::exception_ptr failure;
+    parallelFor(std::min<int64_t>(threadLimit(), static_cast<int64_t>(groups)), [&](int64_t thread, int64_t) {
+        LargeVector<uint8_t> buffer;
+        for (size_t g = next++; g < groups && !stop; g = next++) {
+            if (progress.cancelled()) {
+                stop = true;  // report() below throws
+                break;
+            }
+            const size_t first = g * kFacetsPerGroup;
+            const size_t last = std::min(total, first + kFacetsPerGroup);
+            buffer.resize((last - first) * kFacetBytes);
+            serialiseFacets(mesh, first, last, buffer.data());
+            try {
+                file.writeAt(buffer.data(), buffer.size(), kHeaderBytes + 4 + uint64_t{first} * kFacetBytes);
+            } catch (...) {
+                const std::lock_guard<std::mutex> lock(failure_lock);
+                if (!failure) failure = std::current_exception();
+                stop = true;
+                break;
+            }
+            file.startWriteback();  // the disk writes while the next groups are serialised
+            const size_t done = ++written;
+            // The calling thread tells the sink how far the write is (report() throws on cancel: not here).
+            if (thread == 0 && progress.on_progress)
+                progress.on_progress(stageName(Stage::Write), static_cast<double>(done) / static_cast<double>(groups));
+        }
+    }, 1);
+    if (failure) std::rethrow_exception(failure);
+    progress.report(Stage::Write, 1.0);  // throws if the user cancelled
 }
 
 void writeStl(const std::filesystem::path& path, const TriangleMesh& mesh, const std::string& header,

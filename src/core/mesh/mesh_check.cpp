@@ -324,19 +324,31 @@ std::string MeshCheck::summary() const
 
 namespace {
 
-// A hash of n bytes read as 8-byte words (the tail zero-padded), in order.
+// A hash of n bytes read as 8-byte words (the tail zero-padded), in order: four multiply-xorshift chains, each
+// over every fourth word, so that their multiplies overlap (one chain over all words ran at ~1.2 bytes a cycle:
+// 2.2 ms a fingerprint of the 300³ phantom's mesh, taken three times a conversion).
 uint64_t hashBytes(const unsigned char* bytes, size_t n, uint64_t seed)
 {
-    uint64_t h = seed ^ (n * 0x9E3779B97F4A7C15ull);
+    const auto mix = [](uint64_t h, uint64_t word) {
+        h = (h ^ word) * 0xBF58476D1CE4E5B9ull;
+        return h ^ (h >> 31);
+    };
+    uint64_t lane[4] = {seed ^ (n * 0x9E3779B97F4A7C15ull), seed + 0x632BE59BD9B4E019ull,
+                        seed ^ 0x85EBCA77C2B2AE63ull, seed + 0xC2B2AE3D27D4EB4Full};
     size_t i = 0;
+    for (; i + 32 <= n; i += 32) {
+        uint64_t words[4];
+        std::memcpy(words, bytes + i, 32);
+        for (int k = 0; k < 4; ++k) lane[k] = mix(lane[k], words[k]);
+    }
     for (; i + 8 <= n; i += 8) {
         uint64_t word = 0;
         std::memcpy(&word, bytes + i, 8);
-        h = (h ^ word) * 0xBF58476D1CE4E5B9ull;
-        h ^= h >> 31;
+        lane[0] = mix(lane[0], word);
     }
     uint64_t tail = 0;
     if (n > i) std::memcpy(&tail, bytes + i, n - i);  // bytes may be null when n is 0
+    uint64_t h = mix(mix(mix(lane[0], lane[1]), lane[2]), lane[3]);
     h = (h ^ tail) * 0x94D049BB133111EBull;
     return h ^ (h >> 29);
 }
@@ -389,7 +401,8 @@ MeshCheck checkMesh(const TriangleMesh& mesh, const Progress& progress, const Ve
     parent.resize(mesh.vertices.size());
     VertexCounts counts;
     std::mutex merge;
-    parallelFor(static_cast<int64_t>(mesh.vertices.size()), [&](int64_t begin, int64_t end) {
+    // In pieces that either thread takes (a merged vertex's fan takes longer: decimation's are not spread evenly).
+    parallelForPieces(static_cast<int64_t>(mesh.vertices.size()), [&](int64_t begin, int64_t end) {
         VertexScratch scratch;
         VertexCounts local;
         for (int64_t v = begin; v < end; ++v) {
@@ -413,7 +426,7 @@ MeshCheck checkMesh(const TriangleMesh& mesh, const Progress& progress, const Ve
     constexpr int64_t kBlock = 1 << 15;
     const int64_t block_count = (check.triangle_count + kBlock - 1) / kBlock;
     std::vector<TriangleSums> blocks(static_cast<size_t>(block_count));
-    parallelFor(block_count, [&](int64_t begin, int64_t end) {
+    parallelForPieces(block_count, [&](int64_t begin, int64_t end) {
         for (int64_t b = begin; b < end; ++b)
             blocks[b] = sumAndUniteTriangles(mesh, b * kBlock, std::min(check.triangle_count, (b + 1) * kBlock), parent);
     }, 1);

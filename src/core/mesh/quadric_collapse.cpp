@@ -765,7 +765,7 @@ private:
             }
         };
         std::vector<size_t> first_edge(blocks + 1, 0);
-        parallelFor(int64_t(blocks), [&](int64_t first, int64_t last) {
+        parallelForPieces(int64_t(blocks), [&](int64_t first, int64_t last) {
             for (auto block = size_t(first); block < size_t(last); ++block) {
                 size_t owned = 0;
                 forEachOwnedEdge(block, [&](uint32_t, uint32_t, uint32_t) { ++owned; });
@@ -791,19 +791,26 @@ private:
             }
         }, 1);
         progress.report(kStage, 0.0);
+        // Where each block's entries of each key go: keys in order, blocks in order within a key. In two passes
+        // along the table (key totals, then each block's place) rather than one down its columns.
         m_bucket_begin.assign(keys + 1, 0);
+        std::vector<size_t> next(keys, 0);
+        for (size_t block = 0; block < blocks; ++block)
+            for (size_t key = 0; key < keys; ++key) next[key] += start[block * keys + key];
         size_t total = 0;
         for (size_t key = 0; key < keys; ++key) {
             m_bucket_begin[key] = total;
-            for (size_t block = 0; block < blocks; ++block) {
-                const size_t n = start[block * keys + key];
-                start[block * keys + key] = total;
-                total += n;
-            }
+            total += std::exchange(next[key], total);
         }
         m_bucket_begin[keys] = total;
+        for (size_t block = 0; block < blocks; ++block)
+            for (size_t key = 0; key < keys; ++key) {
+                const size_t n = start[block * keys + key];
+                start[block * keys + key] = next[key];
+                next[key] += n;
+            }
         m_costed.resize(total);
-        parallelFor(int64_t(blocks), [&](int64_t first, int64_t last) {
+        parallelForPieces(int64_t(blocks), [&](int64_t first, int64_t last) {
             for (auto block = size_t(first); block < size_t(last); ++block) {
                 size_t edge = first_edge[block];
                 forEachOwnedEdge(block, [&](uint32_t, uint32_t, uint32_t corner) {

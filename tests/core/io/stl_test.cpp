@@ -1,6 +1,11 @@
 #include "core/io/stl.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 
 #include <cmath>
 #include <cstring>
@@ -10,6 +15,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "core/mesh/marching_tetrahedra.h"
 #include "core/mesh/mesh_check.h"
 #include "support/mask_shapes.h"
@@ -141,13 +147,67 @@ fp::TriangleMesh largeMesh()
     return mesh;
 }
 
-TEST(Stl, LargeMeshIsWrittenExactlyAsTheFormatDefines)
+// Groups of facets are written in place by whichever thread serialised them.
+TEST(Stl, LargeMeshIsWrittenExactlyAsTheFormatDefinesOnAnyThreadCount)
 {
     fp::test::TempDir dir;
     const fp::TriangleMesh mesh = largeMesh();
     ASSERT_GT(mesh.triangles.size(), 2u * 65536u);
-    fp::writeStl(dir / "a.stl", mesh, fp::stlHeader("big"));
-    EXPECT_TRUE(fp::test::readFile(dir / "a.stl") == referenceStl(mesh, fp::stlHeader("big")));
+    const auto reference = referenceStl(mesh, fp::stlHeader("big"));
+    for (const int threads : {1, 2, 3}) {
+        fp::setThreadLimit(threads);
+        fp::writeStl(dir / "a.stl", mesh, fp::stlHeader("big"));
+        fp::setThreadLimit(0);
+        EXPECT_TRUE(fp::test::readFile(dir / "a.stl") == reference) << threads << " threads";
+    }
+}
+
+TEST(Stl, AWriteThatFailsOnAnyThreadIsAnOutputErrorNamingTheFileAndLeavesNothing)
+{
+    fp::test::TempDir dir;
+    const fp::TriangleMesh mesh = largeMesh();
+    ASSERT_GT(mesh.triangles.size(), 2u * 65536u);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        std::signal(SIGXFSZ, SIG_IGN);
+        const rlimit limit{84 + 50 * 65536 + 1000, 84 + 50 * 65536 + 1000};  // the second group's write fails
+        ::setrlimit(RLIMIT_FSIZE, &limit);
+        fp::setThreadLimit(2);
+        try {
+            fp::writeStl(dir / "a.stl", mesh, fp::stlHeader(""));
+        } catch (const fp::OutputError& error) {
+            ::_exit(std::string(error.what()).find("a.stl") != std::string::npos ? 42 : 1);
+        } catch (...) {
+            ::_exit(2);
+        }
+        ::_exit(0);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status)) << status;
+    EXPECT_EQ(WEXITSTATUS(status), 42);
+    EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+}
+
+TEST(Stl, WritingReportsProgressAndHonoursCancellation)
+{
+    fp::test::TempDir dir;
+    const fp::TriangleMesh mesh = largeMesh();
+    std::atomic<bool> cancel{false};
+    std::vector<double> fractions;
+    const fp::Progress progress{[&](std::string_view stage, double fraction) {
+                                    EXPECT_EQ(stage, "write");
+                                    fractions.push_back(fraction);
+                                    if (fractions.size() == 2) cancel = true;
+                                },
+                                &cancel};
+    EXPECT_THROW(fp::writeStl(dir / "a.stl", mesh, fp::stlHeader(""), progress), fp::CancelledError);
+    ASSERT_EQ(fractions.size(), 2u);  // none after the cancel
+    EXPECT_EQ(fractions[0], 0.0);
+    EXPECT_GT(fractions[1], 0.0);
+    EXPECT_LT(fractions[1], 1.0);
+    EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
 TEST(Stl, MatchesMeshOnlyForTheFileOfThatMesh)

@@ -311,6 +311,14 @@ TEST(MeshCheck, FingerprintFollowsEveryBitOfTheMesh)
     changed = mesh;
     changed.vertices.pop_back();
     EXPECT_NE(fp::meshFingerprint(changed), all);
+    changed = mesh;  // two 12-byte records swapped: words move between the hash's lanes
+    std::swap(changed.vertices[1000], changed.vertices[1001]);
+    ASSERT_NE(changed.vertices[1000], mesh.vertices[1000]);
+    EXPECT_NE(fp::meshFingerprint(changed), all);
+    changed = mesh;  // the same 32 bytes further on: the same lane, another place in its chain
+    std::swap(changed.triangles[800], changed.triangles[808]);
+    ASSERT_NE(changed.triangles[800], mesh.triangles[800]);
+    EXPECT_NE(fp::meshFingerprint(changed), all);
 }
 
 // The check honours cancellation (the 100 ms rule at every stage): a cancelled run stops with CancelledError.
