@@ -135,8 +135,9 @@ bool sameSegmentationInputs(const PipelineOptions& a, const PipelineOptions& b)
 namespace {
 
 // segmentPrintMask() on a volume whose shape has been checked.
+// release_voxels: see segmentLargestComponent() (the crop path reads the voxels to the end).
 SegmentationResult segmentCheckedVolume(const Volume& volume, const PipelineOptions& options, const Progress& progress,
-                                        const Histogram* known_histogram)
+                                        const Histogram* known_histogram, LargeVector<uint8_t>* release_voxels = nullptr)
 {
     SegmentationResult result;
     StageClock clock(result.timings);
@@ -184,7 +185,7 @@ SegmentationResult segmentCheckedVolume(const Volume& volume, const PipelineOpti
         return result;
     }
     LargestComponentMask segmented = segmentLargestComponent(volume, result.threshold, options.connectivity,
-                                                             options.fill_cavities, progress);
+                                                             options.fill_cavities, progress, release_voxels);
     result.mask = std::move(segmented.mask);
     result.components = std::move(segmented.components);
     result.surface_split_voxels = segmented.surface_split_voxels;
@@ -297,9 +298,10 @@ PrintMesh buildPrintMeshFrom(const Volume& volume, LargeVector<uint8_t>* release
     checkShape(volume);
     checkGeometry(volume);  // before segmenting: a bad spacing is refused at once
     PrintMesh result;
-    result.segmentation = segmentCheckedVolume(volume, options, progress, nullptr);
+    // Freed voxels serve the mask's memory (the fused segmentation frees them once read) or else the surface's
+    // arrays (LargeBlockReuse); only geometry is read from here on.
+    result.segmentation = segmentCheckedVolume(volume, options, progress, nullptr, release_voxels);
     result.timings = result.segmentation.timings;
-    // Only geometry is read from here on; the freed voxels serve the surface's arrays (LargeBlockReuse).
     if (release_voxels != nullptr) LargeVector<uint8_t>().swap(*release_voxels);
     extractSurface(volume, result.segmentation.mask, progress, extractor, result);
     result.segmentation.mask = {};  // released before smoothing: the peak is the mask or the mesh, not both

@@ -105,8 +105,8 @@ PrintMesh meshPrintMask(const Volume& volume, const SegmentationResult& segmenta
 PrintMesh buildPrintMesh(const Volume& volume, const PipelineOptions& options, const Progress& progress = {},
                          const SurfaceExtractor& extractor = {});
 
-/// buildPrintMesh() for a caller that needs the voxels no more: they are freed as soon as the mask is made, so
-/// the volume, the mask and the mesh are never all held at once. Afterwards (returned or thrown) volume keeps
+/// buildPrintMesh() for a caller that needs the voxels no more: they are freed once segmentation has read them
+/// (the mask takes their memory), so the volume, the mask and the mesh are never all held at once. Afterwards (returned or thrown) volume keeps
 /// its geometry, mapping and notes; its voxels are empty once segmentation has finished.
 PrintMesh buildPrintMeshFreeingVoxels(Volume& volume, const PipelineOptions& options, const Progress& progress = {},
                                       const SurfaceExtractor& extractor = {});

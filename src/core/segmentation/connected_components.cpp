@@ -47,13 +47,15 @@ int64_t fillCavities(BinaryMask& mask, const Progress& progress)
 }
 
 LargestComponentMask segmentLargestComponent(const Volume& volume, uint8_t threshold, Connectivity connectivity,
-                                             bool fill_cavities, const Progress& progress)
+                                             bool fill_cavities, const Progress& progress,
+                                             LargeVector<uint8_t>* release_voxels)
 {
     assert(volume.voxels.size() == static_cast<size_t>(volume.voxelCount()));
     LargestComponentMask result;
     auto clock = std::chrono::steady_clock::now();
     progress.report("threshold", 0.0);
     runs::LabelledRuns labelled = runs::labelThreshold(volume.voxels.data(), volume.dims, threshold, connectivity, progress);
+    if (release_voxels != nullptr) LargeVector<uint8_t>().swap(*release_voxels);  // the mask below takes their place
     progress.report("threshold", 1.0);
     result.threshold_seconds = secondsSince(clock);
 

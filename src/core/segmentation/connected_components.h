@@ -47,8 +47,11 @@ struct LargestComponentMask {
 /// component is further reduced to its largest Tetrahedral14 piece (so its surface is exactly one shell), as
 /// a second keepLargestComponent(..., Tetrahedral14) would. Reports stages "threshold", "components", "cavities".
 /// Precondition: as for keepLargestComponent(). An all-background result is empty (component_count 0).
+/// release_voxels (the volume's own, or null): freed once the volume is read into runs, so that the mask takes
+/// their memory (a LargeBlockReuse alive keeps it for the mask: on the 300³ phantom 27 MB less fresh memory).
 /// Throws CancelledError if progress is cancelled.
 LargestComponentMask segmentLargestComponent(const Volume& volume, uint8_t threshold, Connectivity connectivity,
-                                             bool fill_cavities, const Progress& progress = {});
+                                             bool fill_cavities, const Progress& progress = {},
+                                             LargeVector<uint8_t>* release_voxels = nullptr);
 
 }  // namespace fp

@@ -342,6 +342,25 @@ TEST(ConnectedComponents, FusedSegmentationEqualsTheReferenceOnThePhantom)
     }
 }
 
+// The volume's voxels, once read into runs, are freed for the mask: with a LargeBlockReuse alive the mask is made
+// in their memory (no fresh block), and it is the same mask.
+TEST(ConnectedComponents, FusedSegmentationReleasingTheVoxelsMakesTheSameMaskInTheirMemory)
+{
+    const fp::Phantom phantom = fp::makeFetalPhantom({160, 3});  // 4 MB of voxels: a large block
+    const auto threshold = static_cast<uint8_t>(phantom.suggested_threshold);
+    const fp::LargestComponentMask kept = fp::segmentLargestComponent(phantom.volume, threshold, fp::Connectivity::Six, true);
+    fp::Volume volume = phantom.volume;
+    const uint8_t* voxel_memory = volume.voxels.data();
+    const fp::LargeBlockReuse reuse;
+    const fp::LargestComponentMask released = fp::segmentLargestComponent(volume, threshold, fp::Connectivity::Six, true,
+                                                                           {}, &volume.voxels);
+    EXPECT_TRUE(volume.voxels.empty());
+    EXPECT_EQ(released.mask.data.data(), voxel_memory);
+    EXPECT_TRUE(released.mask.data == kept.mask.data);
+    EXPECT_EQ(released.components.kept_voxels, kept.components.kept_voxels);
+    EXPECT_EQ(released.cavity_voxels_filled, kept.cavity_voxels_filled);
+}
+
 TEST(ConnectedComponents, FusedSegmentationOfABlankVolumeIsEmpty)
 {
     fp::Volume volume;
