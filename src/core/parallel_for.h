@@ -12,6 +12,13 @@
 #if defined(__unix__)
 #include <pthread.h>
 #endif
+#if defined(__linux__)
+#include <linux/futex.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <ctime>
+#endif
 
 namespace fp {
 
@@ -82,7 +89,7 @@ public:
             slot.work = work;
             slot.t = k + 1;
             slot.posted.fetch_add(1, std::memory_order_release);
-            slot.posted.notify_one();
+            wake(slot.posted);
         }
     }
     void wait()
@@ -110,6 +117,30 @@ private:
         return inside;
     }
 
+    // Sleeps while value holds old (or until woken; at most ~1 s, a safety net). A futex of our own rather than
+    // std::atomic::wait: the kernel compares and sleeps in one step, so no wake-up is ever lost, and no library
+    // bookkeeping of waiters decides whether a wake-up is sent.
+    static void sleepWhile(const std::atomic<uint32_t>& value, uint32_t old)
+    {
+#if defined(__linux__)
+        static_assert(sizeof(std::atomic<uint32_t>) == sizeof(uint32_t));
+        const timespec timeout{1, 0};
+        ::syscall(SYS_futex, reinterpret_cast<const uint32_t*>(&value), FUTEX_WAIT_PRIVATE, old, &timeout, nullptr, 0);
+#else
+        (void)value;
+        (void)old;
+        std::this_thread::sleep_for(std::chrono::microseconds(50));
+#endif
+    }
+    static void wake(std::atomic<uint32_t>& value)
+    {
+#if defined(__linux__)
+        ::syscall(SYS_futex, reinterpret_cast<uint32_t*>(&value), FUTEX_WAKE_PRIVATE, 1, nullptr, nullptr, 0);
+#else
+        (void)value;
+#endif
+    }
+
     // Returns once ready(value) holds for `value`'s value: spins for up to ~50 µs, then sleeps until it changes.
     template <typename Ready>
     static uint32_t awaitChange(const std::atomic<uint32_t>& value, Ready&& ready)
@@ -119,7 +150,7 @@ private:
             const uint32_t now = value.load(std::memory_order_acquire);
             if (ready(now)) return now;
             if ((spins & 63) == 63 && std::chrono::steady_clock::now() > give_up) {
-                value.wait(now, std::memory_order_acquire);
+                sleepWhile(value, now);
             } else {
 #if defined(__x86_64__) || defined(__i386__)
                 __builtin_ia32_pause();
@@ -136,7 +167,7 @@ private:
             seen = awaitChange(slot.posted, [seen](uint32_t posted) { return posted != seen; });
             slot.task(slot.work, slot.t);
             slot.done.store(seen, std::memory_order_release);
-            slot.done.notify_one();
+            wake(slot.done);
         }
     }
 

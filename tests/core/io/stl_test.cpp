@@ -205,8 +205,8 @@ TEST(Stl, WritingReportsProgressAndHonoursCancellation)
     EXPECT_THROW(fp::writeStl(dir / "a.stl", mesh, fp::stlHeader(""), progress), fp::CancelledError);
     ASSERT_EQ(fractions.size(), 2u);  // none after the cancel
     EXPECT_EQ(fractions[0], 0.0);
-    EXPECT_GT(fractions[1], 0.0);
-    EXPECT_LT(fractions[1], 1.0);
+    EXPECT_GT(fractions[1], 0.0);  // the groups written so far, by either thread: all of them if the other was quick
+    EXPECT_LE(fractions[1], 1.0);
     EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
