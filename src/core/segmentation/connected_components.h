@@ -48,7 +48,8 @@ struct LargestComponentMask {
 /// a second keepLargestComponent(..., Tetrahedral14) would. Reports stages "threshold", "components", "cavities".
 /// Precondition: as for keepLargestComponent(). An all-background result is empty (component_count 0).
 /// release_voxels (the volume's own, or null): freed once the volume is read into runs, so that the mask takes
-/// their memory (a LargeBlockReuse alive keeps it for the mask: on the 300³ phantom 27 MB less fresh memory).
+/// their memory (a LargeBlockReuse alive keeps it for the mask) rather than fresh memory, which the kernel must
+/// clear and, on a VM, often the host fault in (the 300³ phantom's components stage: 11 ms → 2 ms).
 /// Throws CancelledError if progress is cancelled.
 LargestComponentMask segmentLargestComponent(const Volume& volume, uint8_t threshold, Connectivity connectivity,
                                              bool fill_cavities, const Progress& progress = {},
