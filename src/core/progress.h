@@ -27,6 +27,13 @@ struct Progress {
     /// Reports progress of a pipeline stage under its stageName(). Throws CancelledError if cancellation was requested.
     void report(Stage stage, double fraction) const { report(stageName(stage), fraction); }
 
+    /// Tells the sink how far a pipeline stage is without checking for cancellation: for the calling thread inside a
+    /// parallel loop, whose body must not throw (it checks cancelled(); a report() after the loop throws).
+    void tell(Stage stage, double fraction) const
+    {
+        if (on_progress) on_progress(stageName(stage), fraction);
+    }
+
     /// True when cancellation was requested (for loops that check without reporting).
     bool cancelled() const { return cancel != nullptr && cancel->load(std::memory_order_relaxed); }
 };

@@ -60,8 +60,8 @@ LargeVector<uint8_t> readRaw(const DataFile& data, uint64_t offset, uint64_t fil
     std::atomic<size_t> short_at{size};  // the first byte of the first piece that could not be read in whole
     parallelFor(pieces, [&](int64_t first, int64_t last) {
         for (int64_t p = first; p < last && !progress.cancelled(); ++p) {
-            if (first == 0 && progress.on_progress)  // the calling thread; report() would throw on cancel
-                progress.on_progress("read", 0.5 * static_cast<double>(p - first) / static_cast<double>(last - first));
+            if (first == 0)  // the calling thread
+                progress.tell(Stage::Read, 0.5 * static_cast<double>(p - first) / static_cast<double>(last - first));
             const size_t begin = static_cast<size_t>(p) * kReadPiece;
             const size_t length = std::min(kReadPiece, size - begin);
             size_t done = 0;

@@ -149,9 +149,7 @@ void writeStl(AtomicFile& file, const TriangleMesh& mesh, const std::string& hea
             }
             file.startWriteback();  // the disk writes while the next groups are serialised
             const size_t done = ++written;
-            // The calling thread tells the sink how far the write is (report() throws on cancel: not here).
-            if (thread == 0 && progress.on_progress)
-                progress.on_progress(stageName(Stage::Write), static_cast<double>(done) / static_cast<double>(groups));
+            if (thread == 0) progress.tell(Stage::Write, static_cast<double>(done) / static_cast<double>(groups));
         }
     }, 1);
     if (failure) std::rethrow_exception(failure);

@@ -550,16 +550,16 @@ private:
     void walkPartition(Walk& walk, const Progress& progress)
     {
         // Partition 0 runs on the calling thread (parallelForPieces()' first piece), so it tells the progress sink how far
-        // it is, as a share of its quota, without report(): that throws on cancel, which a worker must not.
+        // it is, as a share of its quota (Progress::tell(): report() throws on cancel, which a worker must not).
         const bool reporter = &walk == m_walks.data();
         uint32_t visited = 0;
         const auto visit = [&](const EdgeEntry& e) {
             if ((++visited & 0xFFF) == 0) {
                 if (progress.cancelled()) walk.cancelled = true;
-                else if (reporter && progress.on_progress) {
+                else if (reporter) {
                     // A share of the partitions' part; a little under, so the serial walk's fractions go on from it.
                     m_reported = 0.9 * m_partition_share * std::min(1.0, double(walk.removed) / double(std::max<int64_t>(1, walk.quota)));
-                    progress.on_progress(stageName(kStage), m_reported);
+                    progress.tell(kStage, m_reported);
                 }
             }
             assert(e.a >= walk.lo && e.a < walk.hi && !frozen(e.a) && !frozen(e.b));  // its group's edges only
