@@ -6,6 +6,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -117,6 +118,13 @@ TriangleMesh decimateMesh(TriangleMesh mesh, const DecimationOptions& options, D
     if (options.method == DecimationMethod::Meshoptimizer) {
         out = decimateWithMeshoptimizer(mesh, options, report, progress);
     } else {
+        if (rings.start.size() != mesh.vertices.size() + 1 || rings.corners.size() != 3 * mesh.triangles.size())
+            rings = buildVertexRings(mesh);
+        if (largestValence(rings) > kMaxCollapseValence) {
+            report.reason = "a vertex is in more than " + std::to_string(kMaxCollapseValence) +
+                            " triangles, more than the edge collapse handles; the mesh was kept as it was";
+            return mesh;
+        }
         // The collapses work on `mesh` itself; the collapser is gone before the check: the check's memory takes
         // its place.
         QuadricCollapse collapse =

@@ -56,6 +56,8 @@ struct VertexCounts {
 struct VertexScratch {
     std::vector<uint64_t> edge_keys;                  // (other end << 1) | traversed low → high
     std::vector<std::pair<uint32_t, uint32_t>> link;  // (next, prev) around v, one per incident corner
+    std::vector<std::pair<uint32_t, uint32_t>> by_prev;
+    std::vector<uint32_t> first_unused;
     std::vector<char> used;
 };
 
@@ -88,7 +90,11 @@ void classifyEdges(const TriangleMesh& mesh, const VertexRings& rings, uint32_t 
     }
 }
 
-// A manifold vertex's triangles, linked through their shared edges, form one fan.
+// A manifold vertex's triangles, linked through their shared edges, form one fan: from the first corner, step to
+// the first unused corner (in ring order) whose previous vertex is this one's next, until there is none; every
+// corner must be visited. The corners are sorted by previous vertex for the steps, and each group of equal ones
+// keeps where its first unused corner is: O(d log d) for a vertex of d corners, also for one in a huge number
+// of triangles (a file's cone apex), where a search through all corners at each step would be O(d²).
 bool formsOneFan(const TriangleMesh& mesh, const VertexRings& rings, uint32_t v, VertexScratch& scratch)
 {
     auto& link = scratch.link;
@@ -98,19 +104,26 @@ bool formsOneFan(const TriangleMesh& mesh, const VertexRings& rings, uint32_t v,
         const int i = t[0] == v ? 0 : t[1] == v ? 1 : 2;
         link.emplace_back(t[(i + 1) % 3], t[(i + 2) % 3]);
     }
-    // Walk the fan from the first triangle: follow next → the triangle whose prev equals it.
+    auto& by_prev = scratch.by_prev;  // (prev, corner), ascending
+    by_prev.clear();
+    for (uint32_t j = 0; j < link.size(); ++j) by_prev.emplace_back(link[j].second, j);
+    std::sort(by_prev.begin(), by_prev.end());
+    auto& first_unused = scratch.first_unused;  // at a group's first position: its first corner not yet used
+    first_unused.resize(by_prev.size());
+    for (uint32_t p = 0; p < by_prev.size(); ++p) first_unused[p] = p;
     scratch.used.assign(link.size(), 0);
     size_t visited = 1;
     scratch.used[0] = 1;
     uint32_t current = link[0].first;
     for (;;) {
-        size_t found = link.size();
-        for (size_t j = 0; j < link.size(); ++j)
-            if (!scratch.used[j] && link[j].second == current) {
-                found = j;
-                break;
-            }
-        if (found == link.size()) break;
+        const auto group = std::lower_bound(by_prev.begin(), by_prev.end(), std::pair<uint32_t, uint32_t>{current, 0});
+        if (group == by_prev.end() || group->first != current) break;
+        const auto g = static_cast<size_t>(group - by_prev.begin());
+        size_t p = first_unused[g];
+        while (p < by_prev.size() && by_prev[p].first == current && scratch.used[by_prev[p].second]) ++p;
+        first_unused[g] = static_cast<uint32_t>(p);
+        if (p == by_prev.size() || by_prev[p].first != current) break;
+        const uint32_t found = by_prev[p].second;
         scratch.used[found] = 1;
         ++visited;
         current = link[found].first;

@@ -8,6 +8,8 @@
 #include <memory>
 #include <mutex>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -30,6 +32,7 @@ constexpr double kMinNormalCosine = 0.2;
 constexpr double kMinQuality = 0.1;
 // A collapse is refused when the merged vertex would have more triangles than this (keeps every fan short).
 constexpr uint32_t kMaxFan = 40;
+static_assert(kMaxFan + 4 <= kMaxCollapseValence, "a merged fan fits m_fan_size");
 
 // Sum of squared distances to a set of planes n·y + d = 0 (|n| = 1), y measured from the point the quadric is kept
 // about: the upper triangle of the 4×4 matrix (A, b, c in yᵀAy + 2bᵀy + c).
@@ -301,7 +304,6 @@ public:
           m_alive_count(static_cast<int64_t>(mesh.triangles.size())), m_max_cost(max_error * max_error),
           m_changed_at(residentVector<uint32_t>(mesh.vertices.size(), 0)),
           m_flags(residentVector<uint8_t>(mesh.vertices.size(), 0)),
-          m_seen(residentVector<uint16_t>(mesh.vertices.size(), 0)),
           m_fan_pool(residentVector<uint8_t>(mesh.vertices.size(), 0))
     {
         const auto vertex_count = static_cast<int64_t>(mesh.vertices.size());
@@ -341,7 +343,6 @@ public:
                 m_alive_count -= walk.removed;
                 m_worst_cost = std::max(m_worst_cost, walk.worst_cost);
                 serial.time = std::max(serial.time, walk.time);
-                serial.seen_stamp = std::max(serial.seen_stamp, walk.seen_stamp);
                 refill_at = std::min(refill_at, walk.left_from);
                 // The edges at the frozen bands the partitions re-costed go to the serial walk, partition by
                 // partition.
@@ -349,7 +350,6 @@ public:
             }
             m_partitions_time = serial.time;
             m_walks.clear();
-            m_frozen = LargeVector<uint8_t>();
             progress.report(kStage, doneFraction(target));  // throws if a walk stopped because the user cancelled
         }
         const int64_t alive_before = m_alive_count;
@@ -401,7 +401,6 @@ public:
         m_fan_begin = LargeVector<uint32_t>();
         m_fan_pool = LargeVector<uint8_t>();
         m_costed = LargeVector<uint32_t>();
-        m_seen = LargeVector<uint16_t>();
         m_flags = LargeVector<uint8_t>();
         // A vertex is kept when its fan still holds a triangle; m_changed_at becomes the map from old to new
         // indices. Counted per fixed block, offsets in block order, filled on all cores: the same for any threads.
@@ -449,7 +448,6 @@ private:
         bool partitioned = false;          ///< frozen vertices do not collapse; edges at them are deferred
         int64_t quota = 0;                 ///< a partition's share of the triangles to remove
         uint32_t time = 0;                 ///< collapses done (for m_changed_at), counted from the walks before
-        uint16_t seen_stamp = 0;           ///< the last m_seen mark
         size_t current = 0;                ///< the bucket being walked
         int64_t removed = 0;               ///< triangles removed
         double worst_cost = 0.0;
@@ -511,7 +509,6 @@ private:
             for (auto p = static_cast<uint32_t>(first); p < static_cast<uint32_t>(last); ++p)
                 std::fill(m_partition.begin() + partitionStart(p), m_partition.begin() + partitionStart(p + 1), uint8_t(p));
         }, 1);
-        assignResident(m_frozen, m_positions.size(), uint8_t{0});  // level + 1; 0: not frozen
         m_owned.assign(m_partitions, 0);
         std::mutex owned_lock;
         parallelFor(static_cast<int64_t>(m_positions.size()), [&](int64_t first, int64_t last) {
@@ -523,28 +520,30 @@ private:
                     owned[m_partition[v]] += t[0] == v;
                     for (const uint32_t u : t) border = border || m_partition[u] != m_partition[v];
                 }
-                if (border) m_frozen[v] = 1;
+                if (border) setFrozenLevel(v, 0);
             }
             const std::lock_guard<std::mutex> lock(owned_lock);  // sums of integers: any order gives the same
             for (uint32_t p = 0; p < m_partitions; ++p) m_owned[p] += owned[p];
         });
         std::vector<uint32_t> level;
-        for (uint32_t v = 0; v < m_frozen.size(); ++v)
-            if (m_frozen[v] != 0) level.push_back(v);
+        for (uint32_t v = 0; v < m_flags.size(); ++v)
+            if (frozen(v)) level.push_back(v);
         for (int next = 1; next < kFrozenLevels; ++next) {
             std::vector<uint32_t> ring;
             for (const uint32_t v : level)
                 for (const uint32_t* f = fanBegin(v); f != fanEnd(v); ++f)
                     for (const uint32_t u : m_triangles[*f])
-                        if (m_frozen[u] == 0) {
-                            m_frozen[u] = static_cast<uint8_t>(next + 1);
+                        if (!frozen(u)) {
+                            setFrozenLevel(u, next);
                             ring.push_back(u);
                         }
             level = std::move(ring);
         }
     }
 
-    bool frozen(uint32_t v) const { return m_frozen[v] != 0; }
+    // A vertex's frozen level is kept in its flags as level + 1 (0: not frozen).
+    bool frozen(uint32_t v) const { return (m_flags[v] & kFrozenMask) != 0; }
+    void setFrozenLevel(uint32_t v, int level) { m_flags[v] |= static_cast<uint8_t>((level + 1) << kFrozenShift); }
 
     // One partition's walk, up to its quota: its own edges among the set-up's, and what it re-costs.
     void walkPartition(Walk& walk, const Progress& progress)
@@ -642,12 +641,15 @@ private:
         const size_t vertex_count = m_positions.size();
         if (rings.start.size() != vertex_count + 1 || rings.corners.size() != 3 * m_triangles.size())
             rings = buildVertexRings(mesh);
+        if (largestValence(rings) > kMaxCollapseValence)
+            throw std::invalid_argument("collapseQuadrics: a vertex is in more than " + std::to_string(kMaxCollapseValence) +
+                                        " triangles");
         m_fan_begin.resize(vertex_count);
         m_fan_size.resize(vertex_count);
         parallelFor(static_cast<int64_t>(vertex_count), [&](int64_t first, int64_t last) {
             for (auto v = size_t(first); v < size_t(last); ++v) {
                 m_fan_begin[v] = rings.start[v];
-                m_fan_size[v] = rings.start[v + 1] - rings.start[v];
+                m_fan_size[v] = static_cast<uint16_t>(rings.start[v + 1] - rings.start[v]);
             }
         });
         // Pool 0 is the rings' corner array itself, each corner turned into its triangle in place: no second
@@ -890,21 +892,19 @@ private:
         return true;
     }
 
-    // A fresh stamp for m_seen (marks the vertices of one ring without clearing the array). 16 bits: the walk's
-    // part of the array is cleared every 65535 rings (~5 a collapse), 1.3 MB less than 32-bit stamps on the 300³
-    // phantom.
-    uint16_t nextSeenStamp(Walk& walk)
+    // Sets (or clears) kSeen on the vertices of v's fan. A mark lives only while one ring is looked at, and is
+    // cleared by going over the same vertices again: a flag bit instead of an array of ring stamps (1.3 MB of
+    // decimation's peak on the 300³ phantom). A walk marks only its own vertices: a fan's vertices are within one
+    // edge of an unfrozen vertex.
+    void markFan(uint32_t v, bool seen)
     {
-        if (++walk.seen_stamp == 0) {  // only the walk's own vertices carry its marks
-            std::fill(m_seen.begin() + walk.lo, m_seen.begin() + std::min<size_t>(walk.hi, m_seen.size()), 0);
-            walk.seen_stamp = 1;
-        }
-        return walk.seen_stamp;
+        for (const uint32_t* f = fanBegin(v); f != fanEnd(v); ++f)
+            for (const uint32_t u : m_triangles[*f]) m_flags[u] = seen ? (m_flags[u] | kSeen) : (m_flags[u] & ~kSeen);
     }
 
     // The link condition: the common neighbours of a and b are exactly the two vertices opposite the edge, and
     // the edge between those two is not in both links (a tetrahedron would fold flat).
-    bool linkConditionHolds(Walk& walk, uint32_t a, uint32_t b)
+    bool linkConditionHolds(uint32_t a, uint32_t b)
     {
         std::array<uint32_t, 2> opposite{};
         int shared = 0;
@@ -915,14 +915,13 @@ private:
             opposite[shared++] = t[0] != a && t[0] != b ? t[0] : t[1] != a && t[1] != b ? t[1] : t[2];
         }
         if (shared != 2 || opposite[0] == opposite[1]) return false;
-        const uint16_t stamp = nextSeenStamp(walk);
-        for (const uint32_t* f = fanBegin(a); f != fanEnd(a); ++f)
-            for (const uint32_t v : m_triangles[*f]) m_seen[v] = stamp;
-        for (const uint32_t* f = fanBegin(b); f != fanEnd(b); ++f)
-            for (const uint32_t v : m_triangles[*f]) {
-                if (v == b || v == a || v == opposite[0] || v == opposite[1]) continue;
-                if (m_seen[v] == stamp) return false;
-            }
+        markFan(a, true);
+        bool common = false;  // another neighbour of both
+        for (const uint32_t* f = fanBegin(b); f != fanEnd(b) && !common; ++f)
+            for (const uint32_t v : m_triangles[*f])
+                common = common || (v != b && v != a && v != opposite[0] && v != opposite[1] && (m_flags[v] & kSeen) != 0);
+        markFan(a, false);
+        if (common) return false;
         const auto hasTriangleWith = [&](uint32_t centre, uint32_t x, uint32_t y) {
             for (const uint32_t* f = fanBegin(centre); f != fanEnd(centre); ++f)
                 if (hasVertex(m_triangles[*f], x) && hasVertex(m_triangles[*f], y)) return true;
@@ -967,7 +966,7 @@ private:
     void tryCollapse(Walk& walk, uint32_t a, uint32_t b)
     {
         Candidate c{};
-        const bool ok = m_fan_size[a] + m_fan_size[b] <= kMaxFan + 4 && linkConditionHolds(walk, a, b) &&
+        const bool ok = m_fan_size[a] + m_fan_size[b] <= kMaxFan + 4 && linkConditionHolds(a, b) &&
                         cost(a, b, c) && shapesHold(a, b, c.position);
         if (!ok) {
             m_flags[a] |= kBlocked;  // worth another try once something around them changes
@@ -1056,7 +1055,7 @@ private:
         }
         m_fan_begin[a] = start;
         m_fan_pool[a] = walk.pool;
-        m_fan_size[a] = static_cast<uint32_t>(pool.size()) - start;
+        m_fan_size[a] = static_cast<uint16_t>(pool.size() - start);  // at most kMaxFan + 2 (tryCollapse())
         m_fan_size[b] = 0;
         m_quadrics[a] = StoredQuadric::of(quadric);
         m_flags[a] |= kMerged;
@@ -1068,21 +1067,22 @@ private:
     }
 
     // Ring of v: each neighbour once, in fan order, with a corner along the edge to it.
-    void collectRing(Walk& walk, uint32_t v, std::vector<RingVertex>& ring)
+    void collectRing(uint32_t v, std::vector<RingVertex>& ring)
     {
         ring.clear();
-        const uint16_t stamp = nextSeenStamp(walk);
-        m_seen[v] = stamp;
+        m_flags[v] |= kSeen;
         for (const uint32_t* f = fanBegin(v); f != fanEnd(v); ++f) {
             const auto& t = m_triangles[*f];
             const uint32_t k = slotOf(t, v);
             for (uint32_t j = 0; j < 3; ++j) {
                 const uint32_t u = t[j];
-                if (m_seen[u] == stamp) continue;  // v itself too
-                m_seen[u] = stamp;
+                if ((m_flags[u] & kSeen) != 0) continue;  // v itself too
+                m_flags[u] |= kSeen;
                 ring.push_back({u, cornerAlong(*f, k, j)});
             }
         }
+        m_flags[v] &= ~kSeen;  // see markFan()
+        for (const RingVertex& u : ring) m_flags[u.vertex] &= ~kSeen;
     }
 
     // A partition walk leaves the edges at frozen vertices to the serial walk.
@@ -1127,7 +1127,7 @@ private:
     {
         m_changed_at[a] = walk.time;
         m_flags[a] &= ~kBlocked;
-        collectRing(walk, a, walk.ring);
+        collectRing(a, walk.ring);
         for (const RingVertex& v : walk.ring) prefetchVertex(v.vertex);  // their misses overlap, not one by one
         for (const RingVertex& v : walk.ring) pushEdge(walk, a, v);
         walk.retry.clear();
@@ -1136,7 +1136,7 @@ private:
         for (const uint32_t v : walk.retry) {
             m_flags[v] &= ~kBlocked;
             m_changed_at[v] = walk.time;
-            collectRing(walk, v, walk.ring);
+            collectRing(v, walk.ring);
             for (const RingVertex& u : walk.ring)
                 if (m_changed_at[u.vertex] != walk.time) pushEdge(walk, v, u);  // else a or an earlier retry pushed the edge
         }
@@ -1153,7 +1153,7 @@ private:
     double m_max_cost;
     double m_worst_cost = 0.0;
     LargeVector<uint32_t> m_fan_begin;
-    LargeVector<uint32_t> m_fan_size;
+    LargeVector<uint16_t> m_fan_size;  ///< at most kMaxCollapseValence (checked in buildFans())
     // A pool on a cache line of its own: walks on other threads append to theirs.
     struct alignas(64) Pool {
         LargeVector<uint32_t> entries;
@@ -1164,12 +1164,14 @@ private:
     std::vector<size_t> m_bucket_begin;  ///< group g's bucket k: m_costed[m_bucket_begin[g·kBuckets + k] .. + 1])
     LargeVector<uint32_t> m_changed_at;  ///< walk time when the vertex's edges were last costed; max once gone
     // Of each vertex: kBlocked, a collapse of one of its edges was refused since it was last costed; kMerged, another
-    // vertex was merged into it (its quadric's b and c are in front of its fan).
-    static constexpr uint8_t kBlocked = 1, kMerged = 2;
+    // vertex was merged into it (its quadric's b and c are in front of its fan); kSeen, a mark while a ring is looked
+    // at (markFan()); while partitions are walked, its frozen level + 1 at kFrozenShift (0: not frozen).
+    static constexpr uint8_t kBlocked = 1, kMerged = 2, kSeen = 4;
+    static constexpr int kFrozenShift = 3;
+    static constexpr uint8_t kFrozenMask = 3 << kFrozenShift;
+    static_assert(kFrozenLevels <= 3, "level + 1 fits two bits");
     LargeVector<uint8_t> m_flags;
-    LargeVector<uint16_t> m_seen;        ///< ring marks (Walk::seen_stamp)
     LargeVector<uint8_t> m_fan_pool;     ///< which pool holds the vertex's fan
-    LargeVector<uint8_t> m_frozen;       ///< while partitions are walked: 1 + level near another partition, or 0
     std::vector<Walk> m_walks;           ///< the partitions' walks
     uint32_t m_partitions = 1;           ///< fixed by the vertex count
     size_t m_groups = 1;                 ///< of set-up edges: one per partition and one for the rest (or one in all)

@@ -32,12 +32,16 @@ struct QuadricCollapse {
     std::vector<CollapseLog> logs;  ///< the walks' changes to the input: the partitions', then the serial walk's
 };
 
+/// The most triangles a vertex of collapseQuadrics()' input may be in (its fans' sizes are kept in 16 bits).
+constexpr uint32_t kMaxCollapseValence = UINT16_MAX;
+
 /// Collapses edges until the mesh has at most target triangles or no further collapse keeps the quadric error
 /// within max_error; never breaks the link condition, flips or degenerates a triangle (see decimateMesh()). The
 /// result is the same for any thread count. The collapses work on `mesh` itself (no copy of it is made): on return
 /// it holds its positions and triangle corners as the collapses left them (every triangle, removed ones too), and
 /// restoreCollapsedInput() puts it back bit for bit; if this throws, `mesh` is put back before. Preconditions: mesh
-/// is a welded, closed, oriented 2-manifold with more than target triangles; target >= 4; max_error > 0. rings:
+/// is a welded, closed, oriented 2-manifold with more than target triangles; target >= 4; max_error > 0. Throws
+/// std::invalid_argument, having changed nothing, when a vertex is in more than kMaxCollapseValence triangles. rings:
 /// the mesh's own (buildVertexRings()) when the caller has them, for the triangle fans (freed once those are
 /// made); else built here. Throws CancelledError if progress is cancelled.
 QuadricCollapse collapseQuadrics(TriangleMesh& mesh, int64_t target, double max_error, const Progress& progress,

@@ -1,5 +1,7 @@
 #include "core/mesh/vertex_rings.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <vector>
 
@@ -32,6 +34,19 @@ void fillRings(const TriangleMesh& mesh, const uint32_t* first, uint32_t* out, V
 }
 
 }  // namespace
+
+uint32_t largestValence(const VertexRings& rings)
+{
+    if (rings.start.size() < 2) return 0;
+    std::atomic<uint32_t> largest{0};
+    parallelFor(static_cast<int64_t>(rings.start.size() - 1), [&](int64_t first, int64_t last) {
+        uint32_t local = 0;
+        for (auto v = size_t(first); v < size_t(last); ++v) local = std::max(local, rings.start[v + 1] - rings.start[v]);
+        for (uint32_t seen = largest.load(); local > seen && !largest.compare_exchange_weak(seen, local);) {
+        }
+    });
+    return largest.load();
+}
 
 VertexRings buildRingStarts(const TriangleMesh& mesh)
 {

@@ -17,6 +17,9 @@ struct VertexRings {
 /// on the thread count. Preconditions: every index < mesh.vertices.size(); 3 * triangle count < 2^32.
 VertexRings buildVertexRings(const TriangleMesh& mesh);
 
+/// The most corners any one vertex has (its triangles, a repeated vertex once per slot); 0 for no vertices.
+uint32_t largestValence(const VertexRings& rings);
+
 /// buildVertexRings()' start alone (rings.corners empty), for fillRingCorners() or fillRingSuccessors().
 VertexRings buildRingStarts(const TriangleMesh& mesh);
 

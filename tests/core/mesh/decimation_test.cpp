@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "core/segmentation/connected_components.h"
 #include "support/blobby_mask.h"
 #include "support/mask_shapes.h"
+#include "support/mesh_shapes.h"
 #include "support/mesh_distance.h"
 
 namespace {
@@ -327,6 +329,36 @@ TEST(Decimation, CancelledCollapsesLeaveTheInputAsItWas)
     EXPECT_EQ(reports, 4);
     EXPECT_EQ(mesh.vertices, original.vertices);
     EXPECT_EQ(mesh.triangles, original.triangles);
+}
+
+// The edge collapse keeps each vertex's triangle count in 16 bits: a vertex in more triangles than that is refused
+// up front, with the mesh kept and the reason given, and one in exactly as many is collapsed around.
+TEST(Decimation, AVertexInMoreTrianglesThanTheCollapseHandlesKeepsTheMeshAndSaysWhy)
+{
+    const fp::TriangleMesh original = fp::test::uvSphere(10.0, {0, 0, 0}, 2, 70000);  // poles in 70,000 triangles
+    fp::DecimationReport report;
+    const fp::TriangleMesh out = fp::decimateMesh(original, {1000, 5.0, fp::DecimationMethod::Quadric}, report);
+    EXPECT_FALSE(report.target_reached);
+    EXPECT_NE(report.reason.find("more than 65535 triangles"), std::string::npos) << report.reason;
+    EXPECT_EQ(report.output_triangles, report.input_triangles);
+    EXPECT_EQ(out.vertices, original.vertices);
+    EXPECT_EQ(out.triangles, original.triangles);
+    fp::TriangleMesh mesh = original;
+    EXPECT_THROW(fp::collapseQuadrics(mesh, 1000, 5.0, {}), std::invalid_argument);
+    EXPECT_EQ(mesh.vertices, original.vertices);
+    EXPECT_EQ(mesh.triangles, original.triangles);
+}
+
+TEST(Decimation, AVertexInAsManyTrianglesAsTheCollapseHandlesIsCollapsedAround)
+{
+    const fp::TriangleMesh original = fp::test::uvSphere(10.0, {0, 0, 0}, 2, int(fp::kMaxCollapseValence));
+    const auto target = static_cast<int64_t>(original.triangles.size()) - 20;
+    fp::DecimationReport report;
+    const fp::TriangleMesh out = fp::decimateMesh(original, {target, 5.0, fp::DecimationMethod::Quadric}, report);
+    EXPECT_TRUE(report.target_reached) << report.reason;
+    EXPECT_LE(static_cast<int64_t>(out.triangles.size()), target);
+    const fp::MeshCheck check = fp::checkMesh(out);
+    EXPECT_TRUE(check.printable()) << check.problems();
 }
 
 TEST(Decimation, DistanceMeasureSeesAKnownShift)

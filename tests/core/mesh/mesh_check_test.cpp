@@ -14,6 +14,7 @@
 #include "core/mesh/marching_tetrahedra.h"
 #include "core/parallel_for.h"
 #include "support/mask_shapes.h"
+#include "support/mesh_shapes.h"
 
 namespace {
 
@@ -105,6 +106,24 @@ TEST(MeshCheck, ZeroAreaTriangleIsDegenerate)
     auto mesh = tetrahedron();
     mesh.vertices[3] = {0.5f, 0.5f, 0.0f};  // apex pushed onto the base's hypotenuse
     EXPECT_GE(fp::checkMesh(mesh).degenerate_triangles, 1);
+}
+
+// Two poles in 200,000 triangles each (a file can hold a cone's apex like this): each is checked as one fan, in
+// O(d log d) steps. A search through all of a vertex's corners at each step of its fan walk was O(d²): ~2·10¹⁰
+// comparisons here, which never finished within the test's time limit.
+TEST(MeshCheck, AVertexInHundredsOfThousandsOfTrianglesIsCheckedAsOneFan)
+{
+    const fp::TriangleMesh mesh = fp::test::uvSphere(10.0, {0, 0, 0}, 2, 200000);  // a bipyramid
+    const fp::MeshCheck check = fp::checkMesh(mesh);
+    EXPECT_TRUE(check.printable()) << check.problems();
+    EXPECT_EQ(check.nonmanifold_vertices, 0);
+    EXPECT_EQ(check.vertex_count, 200002);
+    // The same poles with one triangle turned: the fan at each of its three vertices breaks, and so do the edges.
+    fp::TriangleMesh broken = mesh;
+    std::swap(broken.triangles[1000][1], broken.triangles[1000][2]);
+    const fp::MeshCheck broken_check = fp::checkMesh(broken);
+    EXPECT_FALSE(broken_check.printable());
+    EXPECT_EQ(broken_check.misoriented_edges, 3);
 }
 
 TEST(MeshCheck, EmptyMeshIsNotPrintable)
