@@ -55,11 +55,11 @@ uintptr_t mapAligned(size_t length)
     return aligned;
 }
 
-// The fresh part [from, length) of a block at `aligned` (from: a multiple of 2 MiB): advised for huge pages, and
-// the part past the block's last whole 2 MiB made resident at once.
-void finishFresh(uintptr_t aligned, size_t from, size_t length)
+// A block of `length` bytes at `aligned` advised for huge pages (its fresh pages: the advice is harmless on pages
+// moved in, which are huge already), and the part past its last whole 2 MiB made resident at once.
+void finishFresh(uintptr_t aligned, size_t length)
 {
-    if (from < length) ::madvise(reinterpret_cast<void*>(aligned + from), length - from, MADV_HUGEPAGE);  // advice
+    ::madvise(reinterpret_cast<void*>(aligned), length, MADV_HUGEPAGE);  // advice
     const size_t whole = length & ~(kHugePage - 1);
     if (whole < length) ::madvise(reinterpret_cast<void*>(aligned + whole), length - whole, MADV_POPULATE_WRITE);
 }
@@ -69,44 +69,55 @@ void finishFresh(uintptr_t aligned, size_t from, size_t length)
 void* mapFresh(size_t length)
 {
     const uintptr_t aligned = mapAligned(length);
-    finishFresh(aligned, 0, length);
+    finishFresh(aligned, length);
     return reinterpret_cast<void*>(aligned);
 }
 
 // A block of `length` bytes for a request that no kept block holds: the kept blocks' whole huge pages, largest
-// block first, are moved (mremap: their page tables, no copy and no clearing) to the front of a fresh 2 MiB-aligned
-// range, whose rest stays fresh. What is left of them is returned to go back to the system, so the process never
-// holds more than it would without reuse. When a block cannot be moved (it spans mappings the kernel keeps apart),
-// the moves stop there: it and the blocks after it go back, and the rest of the range is fresh.
+// block first, are moved (mremap: their page tables, no copy and no clearing) into a fresh 2 MiB-aligned range,
+// spread evenly over its huge pages, whose others stay fresh. Spread, not packed at the front: a loop that splits
+// the array into equal index ranges, one per thread, gives each thread its share of the fresh pages to clear, where
+// the thread with the back half cleared them all while the other waited (the smoothing's neighbour lists on the
+// 300³ phantom: ~15 ms with one core idle). What is left of the kept blocks is returned to go back to the system,
+// so the process never holds more than it would without reuse. When a huge page cannot be moved (it spans
+// mappings the kernel keeps apart), the moves stop there: it and the rest go back, and the slots not filled stay
+// fresh.
 void* gatherKept(size_t length, std::vector<KeptBlock>& kept, std::vector<KeptBlock>& release)
 {
     const uintptr_t aligned = mapAligned(length);
     std::sort(kept.begin(), kept.end(), [](const KeptBlock& a, const KeptBlock& b) {
         return a.length != b.length ? a.length > b.length : a.address < b.address;
     });
-    const size_t slots = length & ~(kHugePage - 1);  // the range's whole huge pages
-    size_t filled = 0;
+    const size_t slots = length / kHugePage;  // the range's whole huge pages
+    size_t available = 0;
+    for (const KeptBlock& block : kept) available += block.length / kHugePage;
+    const size_t moves = std::min(available, slots);
+    // Move j goes to slot ⌊(2j + 1) · slots / (2 · moves)⌋: distinct slots, evenly apart.
+    size_t move = 0;
     for (KeptBlock& block : kept) {
-        const size_t take = std::min(block.length & ~(kHugePage - 1), slots - filled);
-        if (take == 0) continue;
-        void* to = reinterpret_cast<void*>(aligned + filled);
-        if (::mremap(reinterpret_cast<void*>(block.address), take, take, MREMAP_MAYMOVE | MREMAP_FIXED, to) != MAP_FAILED) {
-            filled += take;
-            block.address += take;
-            block.length -= take;
-            continue;
+        bool failed = false;
+        while (move < moves && block.length >= kHugePage) {
+            void* to = reinterpret_cast<void*>(aligned + (2 * move + 1) * slots / (2 * moves) * kHugePage);
+            if (::mremap(reinterpret_cast<void*>(block.address), kHugePage, kHugePage, MREMAP_MAYMOVE | MREMAP_FIXED, to) ==
+                MAP_FAILED) {
+                // A failed move may have unmapped its destination already (the kernel does that first): mapped again.
+                if (::mmap(to, kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED, -1, 0) == MAP_FAILED) {
+                    ::munmap(reinterpret_cast<void*>(aligned), length);
+                    throw std::bad_alloc();
+                }
+                failed = true;
+                break;
+            }
+            ++move;
+            block.address += kHugePage;
+            block.length -= kHugePage;
         }
-        // A failed move may have unmapped its destination already (the kernel does that first): mapped again.
-        if (::mmap(to, take, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED, -1, 0) == MAP_FAILED) {
-            ::munmap(reinterpret_cast<void*>(aligned), length);
-            throw std::bad_alloc();
-        }
-        break;  // the rest of the range stays fresh
+        if (failed) break;  // the other slots stay fresh
     }
     for (const KeptBlock& block : kept)
         if (block.length > 0) release.push_back(block);
     kept.clear();
-    finishFresh(aligned, filled, length);
+    finishFresh(aligned, length);
     return reinterpret_cast<void*>(aligned);
 }
 

@@ -39,7 +39,8 @@ void unmapLargeBlock(void* block, size_t bytes) noexcept;
 /// ~240 MB of them for a peak of 96 MiB, and the kernel's zeroing was 8 % of the process's CPU time. A request
 /// takes the smallest kept block that holds it (what it does not need, from the next 2 MiB on, stays kept; the
 /// part up to there goes back). When none holds it, it is made of the kept blocks' whole huge pages, moved to it
-/// (mremap: page tables only, no copy, no clearing; 28 MB of the 300³ phantom's 142 MB of fresh huge pages), and
+/// (mremap: page tables only, no copy, no clearing; 28 MB of the 300³ phantom's 142 MB of fresh huge pages) and
+/// spread evenly over it, so that each thread of a loop split by index clears its share of the fresh pages, and
 /// fresh memory for the rest; what is left of them goes back, so the blocks alone never hold more than without
 /// reuse. Memory from operator new (blocks under 2 MiB) can still grow while blocks are kept: a stage about to
 /// grow it at its peak calls giveBackKept() first (decimation's walks do). The last one alive gives back what is

@@ -105,8 +105,8 @@ TEST(LargeBlockReuse, AFreedBlockServesTheNextRequestThatFits)
 }
 
 // A request that no kept block holds is made of their whole huge pages, moved (page tables only: their contents
-// come along, nothing is cleared), the largest block first, and fresh memory for the rest; what is left of them
-// goes back, so the process never holds more than without reuse.
+// come along, nothing is cleared), the largest block first, spread evenly over its huge pages, and fresh memory for
+// the rest; what is left of them goes back, so the process never holds more than without reuse.
 TEST(LargeBlockReuse, ARequestNoKeptBlockHoldsTakesTheirHugePagesAndGivesTheRestBack)
 {
     const fp::LargeBlockReuse reuse;
@@ -116,7 +116,7 @@ TEST(LargeBlockReuse, ARequestNoKeptBlockHoldsTakesTheirHugePagesAndGivesTheRest
         fp::LargeVector<uint8_t> larger(7 * kMiB);  // resize leaves the bytes as the pages hold them
         EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 0u) << "a's pages went back";
         EXPECT_EQ(reinterpret_cast<uintptr_t>(larger.data()) % (2 * kMiB), 0u);
-        EXPECT_EQ(larger[0], 2);                // b's pages, moved
+        EXPECT_EQ(larger[0], 2);                // b's pages, moved: all three huge pages of the request
         EXPECT_EQ(larger[6 * kMiB - 1], 2);
         EXPECT_EQ(larger[6 * kMiB], 0);         // past the last whole huge page: fresh
         EXPECT_EQ(larger[7 * kMiB - 1], 0);
@@ -124,13 +124,19 @@ TEST(LargeBlockReuse, ARequestNoKeptBlockHoldsTakesTheirHugePagesAndGivesTheRest
         const fp::LargeVector<uint8_t> c(2 * kMiB, uint8_t{4});  // nothing is kept: fresh
     }
     EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 9 * kMiB);
-    const fp::LargeVector<uint8_t> both(11 * kMiB);  // 10 MiB of whole huge pages: the 7's 6, then c's 2
+    // Five huge pages, four kept (the 7's three, then c's): moved to pages 0, 1, 3 and 4 (move j to ⌊(2j + 1)·5/8⌋),
+    // so that the fresh one is not all in the back half, which one thread of a loop split in two would clear alone.
+    const fp::LargeVector<uint8_t> both(11 * kMiB);
     EXPECT_EQ(fp::LargeBlockReuse::keptBytes(), 0u);
     EXPECT_EQ(both[0], 3);
-    EXPECT_EQ(both[6 * kMiB - 1], 3);
-    EXPECT_EQ(both[6 * kMiB], 4);
-    EXPECT_EQ(both[8 * kMiB - 1], 4);
-    EXPECT_EQ(both[8 * kMiB], 0);  // fresh from here
+    EXPECT_EQ(both[4 * kMiB - 1], 3);
+    EXPECT_EQ(both[4 * kMiB], 0);  // fresh
+    EXPECT_EQ(both[6 * kMiB - 1], 0);
+    EXPECT_EQ(both[6 * kMiB], 3);
+    EXPECT_EQ(both[8 * kMiB - 1], 3);
+    EXPECT_EQ(both[8 * kMiB], 4);
+    EXPECT_EQ(both[10 * kMiB - 1], 4);
+    EXPECT_EQ(both[10 * kMiB], 0);  // past the last whole huge page: fresh
     EXPECT_EQ(both[11 * kMiB - 1], 0);
 }
 

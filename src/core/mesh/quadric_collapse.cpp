@@ -776,11 +776,15 @@ private:
         }, 1);
         std::partial_sum(first_edge.begin(), first_edge.end(), first_edge.begin());
         LargeVector<uint16_t> bucket(first_edge.back());
-        std::vector<size_t> start;  // entries of each key in each block, then where they go
-        assignResident(start, blocks * keys, size_t{0});  // 2.8 MB on the 300³ phantom: 7 ms of faults otherwise
+        // Entries of each key in each block, then where they go (below 2^32: 3 · triangles is). Each block's row is
+        // zeroed by the thread that counts it: 1.4 MB on the 300³ phantom, first touched on all cores, where a serial
+        // zeroing pass before the count left one idle for ~3 ms.
+        assert(first_edge.back() <= UINT32_MAX);
+        LargeVector<uint32_t> start(blocks * keys);
         parallelForPieces(int64_t(blocks), [&](int64_t first, int64_t last) {
             for (auto block = size_t(first); block < size_t(last); ++block) {
                 if (progress.cancelled()) return;  // the caller's report throws
+                std::fill_n(start.begin() + std::ptrdiff_t(block * keys), keys, 0u);
                 size_t edge = first_edge[block];
                 forEachOwnedEdge(block, [&](uint32_t a, uint32_t b, uint32_t) {
                     double order = 0.0;
@@ -808,7 +812,7 @@ private:
         for (size_t block = 0; block < blocks; ++block)
             for (size_t key = 0; key < keys; ++key) {
                 const size_t n = start[block * keys + key];
-                start[block * keys + key] = next[key];
+                start[block * keys + key] = static_cast<uint32_t>(next[key]);
                 next[key] += n;
             }
         m_costed.resize(total);
