@@ -16,7 +16,7 @@
 namespace fp {
 namespace {
 
-constexpr size_t kReadPiece = size_t{4} << 20;  // a thread's piece of a raw read
+constexpr size_t kReadPiece = size_t{2} << 20;  // a piece of a raw read: one huge page of the buffer
 
 // The offset just after `lines` newlines counted from `offset`.
 uint64_t skipLines(std::ifstream& in, const DataFile& data, uint64_t offset)
@@ -38,9 +38,11 @@ uint64_t skipLines(std::ifstream& in, const DataFile& data, uint64_t offset)
     return offset;
 }
 
-// The raw samples, read (pread) into the volume's own buffer on all cores, each thread its own pieces: the first
-// touch of fresh pages and the copy out of the page cache are the read's cost, and on one core they took 6–21 and
-// 3.5 ms for the 300³ phantom's 27 MB here. The calling thread reports progress; every thread stops on cancel.
+// The raw samples, read (pread) into the volume's own buffer on all cores, each thread taking the next piece as it
+// finishes one: the first touch of fresh pages and the copy out of the page cache are the read's cost, and on one
+// core they took 6–21 and 3.5 ms for the 300³ phantom's 27 MB here. A fresh page's first touch costs more or less
+// as the host has it at hand or not, so halves fixed in advance finished up to ~15 ms apart. The calling thread
+// reports progress; every thread stops on cancel.
 LargeVector<uint8_t> readRaw(const DataFile& data, uint64_t offset, uint64_t file_size, size_t size,
                              const Progress& progress)
 {
@@ -57,11 +59,12 @@ LargeVector<uint8_t> readRaw(const DataFile& data, uint64_t offset, uint64_t fil
     } closer{fd};
     LargeVector<uint8_t> bytes(size);  // unset: every byte is read into below
     const auto pieces = static_cast<int64_t>((size + kReadPiece - 1) / kReadPiece);
+    std::atomic<int64_t> next{0}, done_pieces{0};
     std::atomic<size_t> short_at{size};  // the first byte of the first piece that could not be read in whole
-    parallelFor(pieces, [&](int64_t first, int64_t last) {
-        for (int64_t p = first; p < last && !progress.cancelled(); ++p) {
+    parallelFor(std::min<int64_t>(pieces, threadLimit()), [&](int64_t first, int64_t) {
+        for (int64_t p = next++; p < pieces && !progress.cancelled(); p = next++) {
             if (first == 0)  // the calling thread
-                progress.tell(Stage::Read, 0.5 * static_cast<double>(p - first) / static_cast<double>(last - first));
+                progress.tell(Stage::Read, 0.5 * static_cast<double>(done_pieces.load()) / static_cast<double>(pieces));
             const size_t begin = static_cast<size_t>(p) * kReadPiece;
             const size_t length = std::min(kReadPiece, size - begin);
             size_t done = 0;
@@ -78,6 +81,7 @@ LargeVector<uint8_t> readRaw(const DataFile& data, uint64_t offset, uint64_t fil
                 }
                 return;
             }
+            ++done_pieces;
         }
     }, 1);
     progress.report("read", 0.5);  // throws if cancelled

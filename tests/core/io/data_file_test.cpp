@@ -100,13 +100,13 @@ TEST(DataFile, ReportsProgressInTheFirstHalf)
     EXPECT_DOUBLE_EQ(last, 0.5);
 }
 
-// A raw read of several pieces is split over the cores (each thread preads its own pieces into the buffer): every
-// byte lands where it belongs, after the header, for any thread count.
+// A raw read of several pieces is split over the cores (each thread preads the next piece into the buffer as it
+// finishes one): every byte lands where it belongs, after the header, for any thread count.
 TEST(DataFile, ARawReadOfManyPiecesHoldsEveryByteInPlace)
 {
     fp::test::TempDir dir;
     constexpr size_t kHeader = 37;
-    constexpr size_t kBytes = (size_t{9} << 20) + 123;  // three 4 MiB pieces, the last one short
+    constexpr size_t kBytes = (size_t{9} << 20) + 123;  // five 2 MiB pieces, the last one short
     std::vector<uint8_t> file(kHeader + kBytes);
     for (size_t i = 0; i < file.size(); ++i) file[i] = static_cast<uint8_t>((i * 7 + i / 4096) & 0xFF);
     fp::test::writeFile(dir / "big.raw", file);
