@@ -462,7 +462,7 @@ int64_t markCoincidentVertices(std::span<const std::array<float, 3>> positions, 
     // 32 bits of the hash: the partition from the top, the slot from the bottom (they meet only past 2^28
     // vertices per partition); half the memory of 64, and this runs at the safety pass, smoothing's peak.
     LargeVector<uint32_t> hashes(positions.size());
-    parallelFor(count, [&](int64_t begin, int64_t end) {
+    parallelForPieces(count, [&](int64_t begin, int64_t end) {  // fresh memory: first come, first served
         for (int64_t v = begin; v < end; ++v) {
             const uint64_t h = positionHash(positions[v]);
             hashes[v] = static_cast<uint32_t>(h ^ (h >> 32));

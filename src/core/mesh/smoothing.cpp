@@ -45,12 +45,14 @@ struct SweepRings {
         return valence >= kMinFixed && valence <= kMaxFixed ? valence - kMinFixed : kGroups - 1;
     }
     int64_t blocks() const { return static_cast<int64_t>(groups.size() - 1) / int64_t{kGroups}; }
-    /// Calls visit(first, last) for the vertices (as indices) of each block on all cores.
+    /// Calls visit(first, last) for the vertices (as indices) of each block on all cores, in pieces taken first come,
+    /// first served: these passes write fresh memory, whose first touch costs more or less as the host has it at hand;
+    /// with halves fixed in advance a perf timeline of the 300³ phantom showed one thread alone for ~5 ms.
     template <typename Visit>
     void forEachBlock(Visit&& visit) const
     {
         const auto count = static_cast<int64_t>(vertex.size());
-        parallelFor(blocks(), [&](int64_t first, int64_t last) {
+        parallelForPieces(blocks(), [&](int64_t first, int64_t last) {
             for (int64_t block = first; block < last; ++block) visit(block * kBlock, std::min(count, (block + 1) * kBlock));
         }, 1);
     }
@@ -222,7 +224,7 @@ public:
 
     void computeAll()
     {
-        parallelFor(static_cast<int64_t>(m_vertex_normals.size()), [&](int64_t begin, int64_t end) {
+        parallelForPieces(static_cast<int64_t>(m_vertex_normals.size()), [&](int64_t begin, int64_t end) {  // fresh memory
             for (int64_t v = begin; v < end; ++v) updateVertexNormal(static_cast<uint32_t>(v));
         });
     }
@@ -300,7 +302,7 @@ bool unsound(const SurfaceState& state, const OriginalShape& original, uint32_t 
 std::vector<uint32_t> allUnsound(const SurfaceState& state, const OriginalShape& original)
 {
     LargeVector<char> flag(static_cast<size_t>(state.triangleCount()));
-    parallelFor(state.triangleCount(), [&](int64_t begin, int64_t end) {
+    parallelForPieces(state.triangleCount(), [&](int64_t begin, int64_t end) {
         for (int64_t f = begin; f < end; ++f) flag[f] = unsound(state, original, static_cast<uint32_t>(f));
     });
     std::vector<uint32_t> list;
@@ -452,7 +454,7 @@ SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, 
     // mesh.vertices still hold the input: kept as the original, then replaced by the smoothed positions.
     SurfaceState state(mesh, rings);
     OriginalShape original{mesh, rings, LargeVector<Point>(mesh.vertices.size())};
-    parallelFor(static_cast<int64_t>(mesh.vertices.size()), [&](int64_t first, int64_t last) {
+    parallelForPieces(static_cast<int64_t>(mesh.vertices.size()), [&](int64_t first, int64_t last) {  // fresh memory
         std::copy(mesh.vertices.begin() + first, mesh.vertices.begin() + last, original.positions.begin() + first);
     });
     sweep_rings.forEachBlock([&](int64_t first, int64_t last) {
