@@ -186,6 +186,17 @@ private:
     size_t m_resident = 0;  ///< bytes from m_data on
 };
 
+/// v.resize(n), elements unset, for an array about to be written in whole on all cores: storage under 2 MiB (operator
+/// new's, on small pages) is made resident first, in one call (makeResident(): ~0.7 µs a page instead of a fault's
+/// ~8 µs; a 500 k-vertex array of uint32 is 1.9 MB, ~2 ms of faults per thread); huge pages are left to the threads'
+/// first touch, which clears them on all cores.
+template <typename T>
+void resizeForWriting(LargeVector<T>& v, size_t n)
+{
+    if (n * sizeof(T) < HugePageAllocator<T>::kHugePage) reserveResident(v, n);
+    v.resize(n);
+}
+
 /// A LargeVector of n copies of value, its storage made resident first (assignResident()).
 template <typename T>
 LargeVector<T> residentVector(size_t n, const T& value)

@@ -207,6 +207,31 @@ TEST(MakeResident, AssignResidentFillsAsAssignDoes)
     EXPECT_EQ(std::count(zeros.begin(), zeros.end(), uint16_t{0}), 3'000'000);
 }
 
+// resizeForWriting(): an array on small pages (under 2 MiB) is resident in whole once sized, its elements unset; one
+// on huge pages is left to the first touch of whoever fills it, as resize() leaves it.
+TEST(MakeResident, ResizeForWritingMakesSmallPagesResidentAndLeavesHugePagesToTheFirstTouch)
+{
+    FreshPages probe;
+    if (!probe.populateWorks()) GTEST_SKIP() << "this kernel has no MADV_POPULATE_WRITE (Linux 5.14 on)";
+    const auto residentShare = [](const void* data, size_t bytes) {
+        const auto begin = reinterpret_cast<uintptr_t>(data) / 4096 * 4096;
+        const size_t pages = (reinterpret_cast<uintptr_t>(data) + bytes - begin) / 4096;
+        const std::vector<bool> resident = residentPages(reinterpret_cast<const void*>(begin), pages);
+        return double(std::count(resident.begin(), resident.end(), true)) / double(pages);
+    };
+    fp::LargeVector<uint32_t> small;
+    fp::resizeForWriting(small, 400'000);  // 1.6 MB: operator new's
+    ASSERT_EQ(small.size(), 400'000u);
+    EXPECT_EQ(residentShare(small.data() + 1024, (400'000 - 2048) * 4), 1.0);
+    fp::LargeVector<uint32_t> large;
+    fp::resizeForWriting(large, 2'097'152);  // 8 MiB: whole huge pages, fresh
+    ASSERT_EQ(large.size(), 2'097'152u);
+    EXPECT_EQ(residentShare(large.data(), 8 * kMiB), 0.0);
+    std::fill(small.begin(), small.end(), 3u);
+    std::fill(large.begin(), large.end(), 4u);
+    EXPECT_EQ(small.back() + large.back(), 7u);
+}
+
 // A stand-in for a reserved array over fresh pages, to see which pages ResidentAhead makes resident.
 struct ReservedArray {
     using value_type = uint32_t;

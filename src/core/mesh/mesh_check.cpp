@@ -461,7 +461,8 @@ int64_t markCoincidentVertices(std::span<const std::array<float, 3>> positions, 
     assignResident(marked, positions.size(), char{0});
     // 32 bits of the hash: the partition from the top, the slot from the bottom (they meet only past 2^28
     // vertices per partition); half the memory of 64, and this runs at the safety pass, smoothing's peak.
-    LargeVector<uint32_t> hashes(positions.size());
+    LargeVector<uint32_t> hashes;
+    resizeForWriting(hashes, positions.size());
     parallelForPieces(count, [&](int64_t begin, int64_t end) {  // fresh memory: first come, first served
         for (int64_t v = begin; v < end; ++v) {
             const uint64_t h = positionHash(positions[v]);
@@ -491,7 +492,8 @@ int64_t markCoincidentVertices(std::span<const std::array<float, 3>> positions, 
         for (auto& block : at) next += std::exchange(block[p], next);
         first[p + 1] = next;
     }
-    LargeVector<uint32_t> members(positions.size());
+    LargeVector<uint32_t> members;
+    resizeForWriting(members, positions.size());
     parallelFor(blocks, [&](int64_t first_block, int64_t last_block) {
         for (int64_t b = first_block; b < last_block; ++b) {
             std::array<size_t, kPartitions> next = at[static_cast<size_t>(b)];
@@ -508,6 +510,7 @@ int64_t markCoincidentVertices(std::span<const std::array<float, 3>> positions, 
             const size_t in_partition = first[partition + 1] - first[partition];
             size_t size = 16;
             while (size < 2 * in_partition) size *= 2;
+            if (table.capacity() < size) reserveResident(table, size);  // ~1 MB: one call, not a fault per page
             table.assign(size, UINT32_MAX);
             const size_t mask = size - 1;
             for (size_t m = first[partition]; m < first[partition + 1]; ++m) {

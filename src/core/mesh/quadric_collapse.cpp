@@ -645,7 +645,7 @@ private:
             throw std::invalid_argument("collapseQuadrics: a vertex is in more than " + std::to_string(kMaxCollapseValence) +
                                         " triangles");
         m_fan_begin.resize(vertex_count);
-        m_fan_size.resize(vertex_count);
+        resizeForWriting(m_fan_size, vertex_count);  // 1.3 MB on the 300³ phantom: small pages, made resident at once
         parallelFor(static_cast<int64_t>(vertex_count), [&](int64_t first, int64_t last) {
             for (auto v = size_t(first); v < size_t(last); ++v) {
                 m_fan_begin[v] = rings.start[v];
@@ -707,7 +707,12 @@ private:
     // triangle's three vertices can be a few thousand indices apart (two layers of the surface); on the 300³
     // phantom 4096 slots computed 1.59 M planes for 1.26 M triangles, 16384 (~1 MB) each plane once.
     struct PlaneCache {
-        std::vector<Plane> slots = std::vector<Plane>(16384);
+        std::vector<Plane> slots = [] {
+            std::vector<Plane> made;
+            reserveResident(made, 16384);  // ~0.9 MB per thread: one call, not a fault per page
+            made.resize(16384);
+            return made;
+        }();
     };
 
     const Plane& planeOf(uint32_t f, PlaneCache& cache) const
@@ -780,7 +785,8 @@ private:
         // zeroed by the thread that counts it: 1.4 MB on the 300³ phantom, first touched on all cores, where a serial
         // zeroing pass before the count left one idle for ~3 ms.
         assert(first_edge.back() <= UINT32_MAX);
-        LargeVector<uint32_t> start(blocks * keys);
+        LargeVector<uint32_t> start;
+        resizeForWriting(start, blocks * keys);
         parallelForPieces(int64_t(blocks), [&](int64_t first, int64_t last) {
             for (auto block = size_t(first); block < size_t(last); ++block) {
                 if (progress.cancelled()) return;  // the caller's report throws

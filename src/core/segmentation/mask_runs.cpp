@@ -328,8 +328,9 @@ MaskRuns selectLabel(const LabelledRuns& labelled, uint32_t kept)
     const MaskRuns& in = labelled.runs;
     MaskRuns out;
     out.dims = in.dims;
-    out.row_start.assign(in.row_start.size(), 0);
-    out.runs.reserve(labelled.sizes.empty() ? 0 : labelled.sizes[kept] / 4);
+    // Both arrays sized exactly and made resident in one call each (makeResident()), not a page fault per 4 KiB.
+    assignResident(out.row_start, in.row_start.size(), 0u);
+    reserveResident(out.runs, static_cast<size_t>(std::count(labelled.label.begin(), labelled.label.end(), kept)));
     for (int64_t r = 0; r < in.rowCount(); ++r) {
         for (uint32_t i = in.row_start[static_cast<size_t>(r)]; i < in.row_start[static_cast<size_t>(r + 1)]; ++i)
             if (labelled.label[i] == kept) out.runs.push_back(in.runs[i]);
