@@ -16,18 +16,18 @@ constexpr int64_t kBytesPerRow = 8;      // run offsets per row
 constexpr int64_t kTrianglesPerCrossSectionVoxel = 14;
 // A welded marching-tetrahedra mesh has about half as many vertices as triangles: 12 + 6 bytes per triangle.
 constexpr int64_t kMeshBytesPerTriangle = 18;
-// The rest is measured: peak RSS of `fetalprint-cli convert` by stage (VmHWM), threshold 60, on the 300³ phantom
-// (1.26 M triangles, decimated to 1 M: peak 100.5 MB; with --no-decimate: 77.9 MB), the 400³ one (2.24 M, decimated
-// to 1 M: 212.6 MB; with --no-decimate: 141.8 MB) and the 160³ one (0.36 M, not decimated: 27.5 MB). Update these
-// with the stages.
+// The rest is measured: peak RSS of `fetalprint-cli convert` (ru_maxrss), threshold 60, on the 300³ phantom
+// (1.26 M triangles, decimated to 1 M: peak 96.6 MB; with --no-decimate: 78.4 MB), the 400³ one (2.24 M, decimated
+// to 1 M: 208.1 MB; with --no-decimate: 132.9 MB) and the 160³ one (0.36 M, not decimated: 29.6 MB), 2026-12-25.
+// Update these with the stages.
 constexpr int64_t kProcessBytes = 5'000'000;        // the program before it reads: 4.8 MiB
 constexpr int64_t kSurfaceBytesPerRow = 64;         // marching tetrahedra's row extents and layer codes: 6.2 MiB
-constexpr int64_t kSmoothingBytesPerTriangle = 44;  // rings, sweep buffers, safety pass: 98.5 MB for 2.24 M
+constexpr int64_t kSmoothingBytesPerTriangle = 42;  // rings, sweep buffers, safety pass: 87.6 MB for 2.24 M
 // Decimation: the collapser's arrays per input triangle (quadrics, normals, fans, edges by cost) and, per triangle
-// it removes, the log, the merged fans and the re-costed edges waiting; fitted to both phantoms (72.8 MB for
-// 1.26 M → 1 M, 167.3 MB for 2.24 M → 1 M).
-constexpr int64_t kDecimationBytesPerTriangle = 48;
-constexpr int64_t kDecimationBytesPerRemovedTriangle = 49;
+// it removes, the log, the merged fans and the re-costed edges waiting; fitted to both phantoms (68.9 MB for
+// 1.26 M → 1 M, 162.8 MB for 2.24 M → 1 M).
+constexpr int64_t kDecimationBytesPerTriangle = 44;
+constexpr int64_t kDecimationBytesPerRemovedTriangle = 52;
 
 struct Footprint {
     const char* stage;
