@@ -41,8 +41,8 @@ uint64_t skipLines(std::ifstream& in, const DataFile& data, uint64_t offset)
 // The raw samples, read (pread) into the volume's own buffer on all cores, each thread taking the next piece as it
 // finishes one: the first touch of fresh pages and the copy out of the page cache are the read's cost, and on one
 // core they took 6–21 and 3.5 ms for the 300³ phantom's 27 MB here. A fresh page's first touch costs more or less
-// as the host has it at hand or not, so halves fixed in advance finished up to ~15 ms apart. The calling thread
-// reports progress; every thread stops on cancel.
+// as the host has it at hand or not: with halves fixed in advance, a perf timeline of that read showed one thread
+// clearing pages alone for ~20 ms (under perf). The calling thread reports progress; every thread stops on cancel.
 LargeVector<uint8_t> readRaw(const DataFile& data, uint64_t offset, uint64_t file_size, size_t size,
                              const Progress& progress)
 {

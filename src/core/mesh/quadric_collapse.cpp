@@ -781,9 +781,9 @@ private:
         }, 1);
         std::partial_sum(first_edge.begin(), first_edge.end(), first_edge.begin());
         LargeVector<uint16_t> bucket(first_edge.back());
-        // Entries of each key in each block, then where they go (below 2^32: 3 · triangles is). Each block's row is
-        // zeroed by the thread that counts it: 1.4 MB on the 300³ phantom, first touched on all cores, where a serial
-        // zeroing pass before the count left one idle for ~3 ms.
+        // Entries of each key in each block, then where they go (below 2^32: 3 · triangles is). 1.4 MB on the 300³
+        // phantom, made resident in one call (resizeForWriting()); each block's row is zeroed by the thread that
+        // counts it, where a serial zeroing pass before the count left one core idle for ~3 ms.
         assert(first_edge.back() <= UINT32_MAX);
         LargeVector<uint32_t> start;
         resizeForWriting(start, blocks * keys);
