@@ -1,6 +1,8 @@
 #include "core/io/stl.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -190,23 +192,34 @@ TEST(Stl, AWriteThatFailsOnAnyThreadIsAnOutputErrorNamingTheFileAndLeavesNothing
     EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
+// The calling thread reports how many groups are written, from 0 to 1; a cancel stops every thread before its next
+// group, and the file is not left. (The cancel is asked for in the first report: a later one could come only after
+// the other thread had written every group, for the calling thread reports only the groups it writes itself.)
 TEST(Stl, WritingReportsProgressAndHonoursCancellation)
 {
     fp::test::TempDir dir;
     const fp::TriangleMesh mesh = largeMesh();
-    std::atomic<bool> cancel{false};
     std::vector<double> fractions;
-    const fp::Progress progress{[&](std::string_view stage, double fraction) {
-                                    EXPECT_EQ(stage, "write");
-                                    fractions.push_back(fraction);
-                                    if (fractions.size() == 2) cancel = true;
-                                },
-                                &cancel};
-    EXPECT_THROW(fp::writeStl(dir / "a.stl", mesh, fp::stlHeader(""), progress), fp::CancelledError);
-    ASSERT_EQ(fractions.size(), 2u);  // none after the cancel
-    EXPECT_EQ(fractions[0], 0.0);
-    EXPECT_GT(fractions[1], 0.0);  // the groups written so far, by either thread: all of them if the other was quick
-    EXPECT_LE(fractions[1], 1.0);
+    const fp::Progress reporting{[&](std::string_view stage, double fraction) {
+        EXPECT_EQ(stage, "write");
+        fractions.push_back(fraction);
+    }};
+    fp::writeStl(dir / "a.stl", mesh, fp::stlHeader(""), reporting);
+    ASSERT_GE(fractions.size(), 2u);
+    EXPECT_EQ(fractions.front(), 0.0);
+    EXPECT_EQ(fractions.back(), 1.0);
+    EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+    std::filesystem::remove(dir / "a.stl");
+
+    std::atomic<bool> cancel{false};
+    fractions.clear();
+    const fp::Progress cancelling{[&](std::string_view, double fraction) {
+                                      fractions.push_back(fraction);
+                                      cancel = true;
+                                  },
+                                  &cancel};
+    EXPECT_THROW(fp::writeStl(dir / "a.stl", mesh, fp::stlHeader(""), cancelling), fp::CancelledError);
+    EXPECT_EQ(fractions, std::vector<double>{0.0});  // none after the cancel
     EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
