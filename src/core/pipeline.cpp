@@ -266,8 +266,7 @@ void finishPrintMesh(const PipelineOptions& options, const Progress& progress, P
     // Decimation checked the mesh it returned; the fingerprint proves that it is this mesh.
     const MeshCheck& decimated = result.decimation.check;
     const bool reuse = decimated.triangle_count > 0 && decimated.mesh_fingerprint == meshFingerprint(result.mesh);
-    const bool rings_apply = rings.start.size() == result.mesh.vertices.size() + 1 &&
-                             rings.corners.size() == 3 * result.mesh.triangles.size();
+    const bool rings_apply = ringsFitMesh(rings, result.mesh);
     result.check = reuse ? decimated : checkMesh(result.mesh, progress, rings_apply ? &rings : nullptr);
     progress.report(Stage::Check, 1.0);
     clock.finish(Stage::Check);

@@ -6,6 +6,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -118,17 +119,16 @@ TriangleMesh decimateMesh(TriangleMesh mesh, const DecimationOptions& options, D
     if (options.method == DecimationMethod::Meshoptimizer) {
         out = decimateWithMeshoptimizer(mesh, options, report, progress);
     } else {
-        if (rings.start.size() != mesh.vertices.size() + 1 || rings.corners.size() != 3 * mesh.triangles.size())
-            rings = buildVertexRings(mesh);
-        if (largestValence(rings) > kMaxCollapseValence) {
+        // The collapses work on `mesh` itself; the collapser is gone before the check: the check's memory takes
+        // its place.
+        QuadricCollapse collapse;
+        try {
+            collapse = collapseQuadrics(mesh, options.target_triangles, options.max_error, progress, std::move(rings));
+        } catch (const std::invalid_argument&) {  // a vertex in more triangles than it handles; mesh unchanged
             report.reason = "a vertex is in more than " + std::to_string(kMaxCollapseValence) +
                             " triangles, more than the edge collapse handles; the mesh was kept as it was";
             return mesh;
         }
-        // The collapses work on `mesh` itself; the collapser is gone before the check: the check's memory takes
-        // its place.
-        QuadricCollapse collapse =
-            collapseQuadrics(mesh, options.target_triangles, options.max_error, progress, std::move(rings));
         out = std::move(collapse.mesh);
         report.output_triangles = static_cast<int64_t>(out.triangles.size());
         report.partitions = collapse.partitions;

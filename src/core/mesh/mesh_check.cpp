@@ -510,8 +510,7 @@ int64_t markCoincidentVertices(std::span<const std::array<float, 3>> positions, 
             const size_t in_partition = first[partition + 1] - first[partition];
             size_t size = 16;
             while (size < 2 * in_partition) size *= 2;
-            if (table.capacity() < size) reserveResident(table, size);  // ~1 MB: one call, not a fault per page
-            table.assign(size, UINT32_MAX);
+            assignResident(table, size, UINT32_MAX);  // ~1 MB: one call, not a fault per page
             const size_t mask = size - 1;
             for (size_t m = first[partition]; m < first[partition + 1]; ++m) {
                 const uint32_t v = members[m];

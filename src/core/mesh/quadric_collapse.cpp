@@ -639,8 +639,7 @@ private:
     void buildFans(const TriangleMesh& mesh, VertexRings rings)
     {
         const size_t vertex_count = m_positions.size();
-        if (rings.start.size() != vertex_count + 1 || rings.corners.size() != 3 * m_triangles.size())
-            rings = buildVertexRings(mesh);
+        if (!ringsFitMesh(rings, mesh)) rings = buildVertexRings(mesh);
         if (largestValence(rings) > kMaxCollapseValence)
             throw std::invalid_argument("collapseQuadrics: a vertex is in more than " + std::to_string(kMaxCollapseValence) +
                                         " triangles");
@@ -707,12 +706,8 @@ private:
     // triangle's three vertices can be a few thousand indices apart (two layers of the surface); on the 300³
     // phantom 4096 slots computed 1.59 M planes for 1.26 M triangles, 16384 (~1 MB) each plane once.
     struct PlaneCache {
-        std::vector<Plane> slots = [] {
-            std::vector<Plane> made;
-            reserveResident(made, 16384);  // ~0.9 MB per thread: one call, not a fault per page
-            made.resize(16384);
-            return made;
-        }();
+        std::vector<Plane> slots;
+        PlaneCache() { assignResident(slots, 16384, Plane{}); }  // ~0.9 MB per thread: one call, not a fault per page
     };
 
     const Plane& planeOf(uint32_t f, PlaneCache& cache) const

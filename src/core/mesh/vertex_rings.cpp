@@ -35,6 +35,11 @@ void fillRings(const TriangleMesh& mesh, const uint32_t* first, uint32_t* out, V
 
 }  // namespace
 
+bool ringsFitMesh(const VertexRings& rings, const TriangleMesh& mesh)
+{
+    return rings.start.size() == mesh.vertices.size() + 1 && rings.corners.size() == 3 * mesh.triangles.size();
+}
+
 uint32_t largestValence(const VertexRings& rings)
 {
     if (rings.start.size() < 2) return 0;

@@ -17,6 +17,10 @@ struct VertexRings {
 /// on the thread count. Preconditions: every index < mesh.vertices.size(); 3 * triangle count < 2^32.
 VertexRings buildVertexRings(const TriangleMesh& mesh);
 
+/// True when rings has the shape of mesh's own (a start per vertex and one more, a corner per triangle corner):
+/// what a stage checks before it takes rings handed to it instead of building them.
+bool ringsFitMesh(const VertexRings& rings, const TriangleMesh& mesh);
+
 /// The most corners any one vertex has (its triangles, a repeated vertex once per slot); 0 for no vertices.
 uint32_t largestValence(const VertexRings& rings);
 
