@@ -73,14 +73,14 @@ void* mapFresh(size_t length)
     return reinterpret_cast<void*>(aligned);
 }
 
-// A block of `length` bytes for a request that no kept block holds: the kept blocks' whole huge pages, largest
-// block first, are moved (mremap: their page tables, no copy and no clearing) into a fresh 2 MiB-aligned range,
-// spread evenly over its huge pages, whose others stay fresh. Spread, not packed at the front: a loop that splits
-// the array into equal index ranges, one per thread, gives each thread its share of the fresh pages to clear, where
-// the thread with the back half cleared them all while the other waited (smoothing's neighbour lists on the 300³
-// phantom: that thread finished 2–8 ms after the other, 0.5–2 ms with the pages spread). What is left of the kept blocks is returned to go back to the system,
-// so the process never holds more than it would without reuse. When a huge page cannot be moved (it spans
-// mappings the kernel keeps apart), the moves stop there: it and the rest go back, and the slots not filled stay
+// A block of `length` bytes for a request that no kept block holds: the kept blocks' whole huge pages, largest block
+// first, are moved (mremap: their page tables, no copy and no clearing) into a fresh 2 MiB-aligned range, spread evenly
+// over its huge pages, whose others stay fresh. Spread, not packed at the front: a loop that splits the array into
+// equal index ranges, one per thread, gives each thread its share of the fresh pages to clear, where the thread with
+// the back half cleared them all while the other waited (smoothing's neighbour lists on the 300³ phantom: that thread
+// finished 2–8 ms after the other, 0.5–2 ms with the pages spread). What is left of the kept blocks is returned to go
+// back to the system, so the process never holds more than it would without reuse. When a huge page cannot be moved (it
+// spans mappings the kernel keeps apart), the moves stop there: it and the rest go back, and the slots not filled stay
 // fresh.
 void* gatherKept(size_t length, std::vector<KeptBlock>& kept, std::vector<KeptBlock>& release)
 {

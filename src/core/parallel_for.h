@@ -35,12 +35,12 @@ inline int64_t threadsFor(int64_t count, int64_t min_per_thread, int64_t limit)
     return std::clamp<int64_t>(count / std::max<int64_t>(1, min_per_thread), 1, limit);
 }
 
-// The threads onThreads() hands its work to. Starting a thread and joining it cost ~50 µs on this project's VM
-// (a clone, and page faults on its stack, which glibc gives back at each exit), and a conversion runs ~130
-// parallel loops, each waiting on its thread's start (the 300³ phantom: 0.427 → 0.410 s with this pool). A worker waits on a slot of its own, spinning
-// a little first (the next loop mostly comes within microseconds), then asleep on a futex. One caller at a time
-// uses the pool; a loop that finds it in use (another thread's loop, or one started from inside a loop) starts
-// threads of its own, as all loops did before, and so does every loop in a child of fork(). Never destroyed: a
+// The threads onThreads() hands its work to. Starting a thread and joining it cost ~50 µs on this project's VM (a
+// clone, and page faults on its stack, which glibc gives back at each exit), and a conversion runs ~130 parallel loops,
+// each waiting on its thread's start (the 300³ phantom: 0.427 → 0.410 s with this pool). A worker waits on a slot of
+// its own, spinning a little first (the next loop mostly comes within microseconds), then asleep on a futex. One caller
+// at a time uses the pool; a loop that finds it in use (another thread's loop, or one started from inside a loop)
+// starts threads of its own, as all loops did before, and so does every loop in a child of fork(). Never destroyed: a
 // worker may still be asleep in it at exit.
 class WorkerPool {
 public:
