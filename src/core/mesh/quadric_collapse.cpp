@@ -357,13 +357,15 @@ public:
         // Room for its merged fans (~5 entries per triangle removed, and a header per two) before the first compaction.
         pool(kSerialPool).reserve(7 * static_cast<size_t>(std::max<int64_t>(0, alive_before - target)) + 4096);
         uint32_t visited = 0;
-        const auto visit = [&](const EdgeEntry& e) {
+        const auto visit = [&](const EdgeEntry& e, const WaitingEdge* waiting) {
             if ((++visited & 0xFFF) == 0) {
                 m_alive_count = alive_before - serial.removed;
                 progress.report(kStage, doneFraction(target));
             }
             if (m_changed_at[e.a] > e.time || m_changed_at[e.b] > e.time) return;  // stale
-            tryCollapse(serial, e.a, e.b);
+            Candidate c{};
+            if (waiting != nullptr && !dueNow(serial, e, *waiting, c)) return;
+            tryCollapse(serial, e.a, e.b, waiting != nullptr ? &c : nullptr);
         };
         const auto more = [&] { return alive_before - serial.removed > target && alive_before - serial.removed > 4; };
         for (serial.current = 0; serial.current < kBuckets && more(); ++serial.current) {
@@ -371,9 +373,9 @@ public:
             for (size_t g = 0; g < m_groups; ++g) {  // the bucket's set-up edges, group by group
                 const size_t key = g * kBuckets + serial.current;
                 for (size_t i = m_bucket_begin[key]; i < m_bucket_begin[key + 1] && more(); ++i)
-                    visit(setUpEntry(i));
+                    visit(setUpEntry(i), nullptr);
             }
-            serial.later.walk(serial.current, [&](const WaitingEdge& w) { visit(edgeOf(w)); }, more);
+            serial.later.walk(serial.current, [&](const WaitingEdge& w) { visit(edgeOf(w), &w); }, more);
         }
         m_alive_count = alive_before - serial.removed;
         m_worst_cost = std::max(m_worst_cost, serial.worst_cost);
@@ -552,7 +554,7 @@ private:
         // it is, as a share of its quota (Progress::tell(): report() throws on cancel, which a worker must not).
         const bool reporter = &walk == m_walks.data();
         uint32_t visited = 0;
-        const auto visit = [&](const EdgeEntry& e) {
+        const auto visit = [&](const EdgeEntry& e, const WaitingEdge* waiting) {
             if ((++visited & 0xFFF) == 0) {
                 if (progress.cancelled()) walk.cancelled = true;
                 else if (reporter) {
@@ -563,7 +565,9 @@ private:
             }
             assert(e.a >= walk.lo && e.a < walk.hi && !frozen(e.a) && !frozen(e.b));  // its group's edges only
             if (m_changed_at[e.a] > e.time || m_changed_at[e.b] > e.time) return;       // stale
-            tryCollapse(walk, e.a, e.b);
+            Candidate c{};
+            if (waiting != nullptr && !dueNow(walk, e, *waiting, c)) return;
+            tryCollapse(walk, e.a, e.b, waiting != nullptr ? &c : nullptr);
         };
         // Only collapses well within the bound (half the error): where a target needs more, the serial walk
         // takes the rest in the whole mesh's order, so partitions do not spend the bound on their own.
@@ -575,11 +579,13 @@ private:
             const size_t end = m_bucket_begin[key + 1];
             for (size_t i = m_bucket_begin[key]; i < end && more(); ++i) {
                 prefetchSetUpEntries(i, end);
-                visit(setUpEntry(i));
+                visit(setUpEntry(i), nullptr);
             }
-            walk.later.walk(walk.current, [&](const WaitingEdge& w) { visit(edgeOf(w)); }, more);
+            walk.later.walk(walk.current, [&](const WaitingEdge& w) { visit(edgeOf(w), &w); }, more);
         }
-        // What it leaves waiting is freed now, not handed to the serial walk: see recostPartitionEdges().
+        // What it leaves waiting is freed now, not handed to the serial walk: see recostPartitionEdges(). Its edges
+        // wait in the bucket of their length (see pushEdge()), so left_from may lie before the first bucket where one
+        // of them is due: the serial walk then re-costs them a little early, never late.
         walk.left_from = walk.later.firstWaiting();
         walk.later = LaterEntries();
     }
@@ -968,11 +974,13 @@ private:
         return true;
     }
 
-    void tryCollapse(Walk& walk, uint32_t a, uint32_t b)
+    // costed: the edge's cost when the caller worked it out already (dueNow()).
+    void tryCollapse(Walk& walk, uint32_t a, uint32_t b, const Candidate* costed)
     {
         Candidate c{};
+        if (costed != nullptr) c = *costed;
         const bool ok = m_fan_size[a] + m_fan_size[b] <= kMaxFan + 4 && linkConditionHolds(a, b) &&
-                        cost(a, b, c) && shapesHold(a, b, c.position);
+                        (costed != nullptr || cost(a, b, c)) && shapesHold(a, b, c.position);
         if (!ok) {
             m_flags[a] |= kBlocked;  // worth another try once something around them changes
             m_flags[b] |= kBlocked;
@@ -1090,17 +1098,44 @@ private:
         for (const RingVertex& u : ring) m_flags[u.vertex] &= ~kSeen;
     }
 
-    // A partition walk leaves the edges at frozen vertices to the serial walk.
+    // A re-costed edge waits first in the bucket of its length term alone (or the current one): its order is its cost
+    // plus kLengthWeight · length², the same double added to a cost >= 0, so it can belong to no bucket before that. Its
+    // cost is worked out when that bucket's turn comes, for an edge still live (ends unchanged: the cost it had when
+    // pushed), and it moves on to its own bucket if that lies further (dueNow()). On the 300³ phantom's default
+    // conversion the walks pushed ~930 k edges and reached ~33 k of them: most turn stale before their bucket comes (a
+    // neighbour collapsed) or wait in buckets past where the walk stops. Costing each when pushed made 1.06 M calls
+    // of cost() in the walks, this 0.27 M; decimation took ~25 ms less.
+    // A partition walk leaves the edges at frozen vertices to the serial walk, costed now.
     void pushEdge(Walk& walk, uint32_t u, const RingVertex& v)
     {
         const uint32_t a = std::min(u, v.vertex), b = std::max(u, v.vertex);
-        Candidate c{};
-        if (!cost(a, b, c)) return;
-        const size_t bucket = bucketOf(c.order);
         const WaitingEdge entry{v.corner, walk.time};
         assert(edgeOf(entry).a == a && edgeOf(entry).b == b);
-        if (walk.partitioned && (frozen(a) || frozen(b))) walk.deferred.push_back({bucket, entry});
-        else walk.later.push(std::max(bucket, walk.current), entry);
+        if (walk.partitioned && (frozen(a) || frozen(b))) {
+            Candidate c{};
+            if (cost(a, b, c)) walk.deferred.push_back({bucketOf(c.order), entry});
+            return;
+        }
+        const Vec3 edge = sub(position(b), position(a));
+        const double length_term = kLengthWeight * dot(edge, edge);
+        if (!(length_term >= 0.0)) return;  // not a number: cost() refuses such an edge
+        const uint32_t bucket = bucketOf(length_term);
+#ifndef NDEBUG
+        Candidate c{};
+        assert(!cost(a, b, c) || bucketOf(c.order) >= bucket);  // never later than its own bucket
+#endif
+        walk.later.push(std::max<size_t>(bucket, walk.current), entry);
+    }
+
+    // Whether a live waiting edge is to be tried in the bucket being walked: its cost, in c, puts it there. One past the
+    // error bound is dropped (never collapsed); one that costs more waits on in its own bucket.
+    bool dueNow(Walk& walk, const EdgeEntry& e, const WaitingEdge& waiting, Candidate& c)
+    {
+        if (!cost(e.a, e.b, c)) return false;
+        const size_t bucket = bucketOf(c.order);
+        if (bucket <= walk.current) return true;
+        walk.later.push(bucket, waiting);
+        return false;
     }
 
     // The merged vertex's edges get new costs; so do those of neighbours whose collapse was refused before (the
