@@ -451,12 +451,11 @@ SmoothingReport smoothMesh(TriangleMesh& mesh, const SmoothingOptions& options, 
     b = LargeVector<Float4>();
     sweep_rings.neighbours = LargeVector<uint32_t>();
     fillRingCorners(mesh, rings);
-    // mesh.vertices still hold the input: kept as the original, then replaced by the smoothed positions.
+    // mesh.vertices still hold the input: moved to the original (no copy), and a new array takes the smoothed
+    // positions.
     SurfaceState state(mesh, rings);
-    OriginalShape original{mesh, rings, LargeVector<Point>(mesh.vertices.size())};
-    parallelForPieces(static_cast<int64_t>(mesh.vertices.size()), [&](int64_t first, int64_t last) {  // fresh memory
-        std::copy(mesh.vertices.begin() + first, mesh.vertices.begin() + last, original.positions.begin() + first);
-    });
+    OriginalShape original{mesh, rings, std::move(mesh.vertices)};
+    mesh.vertices = LargeVector<Point>(original.positions.size());  // every element written below
     sweep_rings.forEachBlock([&](int64_t first, int64_t last) {
         for (int64_t i = first; i < last; ++i)
             for (int k = 0; k < 3; ++k) mesh.vertices[sweep_rings.vertex[size_t(i)]][k] = a[size_t(i)][k];
