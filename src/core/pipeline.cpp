@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <future>
+#include <optional>
 
 #include "core/error.h"
 #include "core/huge_page_allocator.h"
@@ -103,7 +104,7 @@ void checkContrast(const Volume& volume, int darkest, int brightest)
 }
 
 // The darkest and brightest intensity present. Precondition: the histogram counts at least one voxel.
-std::pair<int, int> intensityRange(const Histogram& histogram)
+std::pair<int, int> histogramRange(const Histogram& histogram)
 {
     int darkest = 0;
     while (darkest < 255 && histogram[darkest] == 0) ++darkest;
@@ -134,6 +135,24 @@ bool sameSegmentationInputs(const PipelineOptions& a, const PipelineOptions& b)
 
 namespace {
 
+// The volume's histogram, worked out when first needed (or the caller's): with a threshold given, only the
+// messages that refuse a whole-volume print need it, and the intensity range comes from a faster pass.
+class LazyHistogram {
+public:
+    LazyHistogram(const Volume& volume, const Histogram* known) : m_volume(volume), m_known(known) {}
+    const Histogram& get()
+    {
+        if (m_known != nullptr) return *m_known;
+        if (!m_value) m_value = computeHistogram(m_volume);
+        return *m_value;
+    }
+
+private:
+    const Volume& m_volume;
+    const Histogram* m_known;
+    std::optional<Histogram> m_value;
+};
+
 // segmentPrintMask() on a volume whose shape has been checked.
 // release_voxels: see segmentLargestComponent() (the crop path reads the voxels to the end).
 SegmentationResult segmentCheckedVolume(const Volume& volume, const PipelineOptions& options, const Progress& progress,
@@ -146,22 +165,23 @@ SegmentationResult segmentCheckedVolume(const Volume& volume, const PipelineOpti
     if ((volume.dims[0] + 2) * (volume.dims[1] + 2) * (volume.dims[2] + 2) > int64_t{UINT32_MAX})
         throw Error("", "volume", "more than 4 billion voxels; crop or downsample the volume first");
     progress.report(Stage::Threshold, 0.0);
-    const Histogram histogram = known_histogram != nullptr ? *known_histogram : computeHistogram(volume);
-    const auto [darkest, brightest] = intensityRange(histogram);
+    LazyHistogram histogram(volume, known_histogram);
+    const auto [darkest, brightest] = known_histogram != nullptr || !options.threshold ? histogramRange(histogram.get())
+                                                                                      : intensityRange(volume);
     checkContrast(volume, darkest, brightest);
     if (options.threshold) {
         if (*options.threshold < 0 || *options.threshold > 255)
             throw Error("", "threshold", "must be 0..255, got " + std::to_string(*options.threshold));
         result.threshold = static_cast<uint8_t>(*options.threshold);
     } else {
-        result.threshold = suggestThreshold(histogram);
+        result.threshold = suggestThreshold(histogram.get());
         result.threshold_was_suggested = true;
     }
     if (result.threshold > brightest)
         throw Error("", "threshold",
                     "no voxel is at or above the threshold " + std::to_string(result.threshold) +
                         "; choose a lower threshold (the brightest voxel is " + std::to_string(brightest) + ")");
-    if (result.threshold <= darkest) refuseWholeVolume(result.threshold, darkest, histogram, false);
+    if (result.threshold <= darkest) refuseWholeVolume(result.threshold, darkest, histogram.get(), false);
     if (options.crop || !options.scissors.empty()) {
         // A region to cut: the threshold mask is made whole first, cut, then labelled.
         result.mask = thresholdVolume(volume, result.threshold, progress);
@@ -181,7 +201,7 @@ SegmentationResult segmentCheckedVolume(const Volume& volume, const PipelineOpti
         if (options.fill_cavities) result.cavity_voxels_filled = fillCavities(result.mask, progress);
         clock.finish(Stage::Cavities);
         if (result.components.kept_voxels + result.cavity_voxels_filled == volume.voxelCount())
-            refuseWholeVolume(result.threshold, darkest, histogram, true);
+            refuseWholeVolume(result.threshold, darkest, histogram.get(), true);
         return result;
     }
     LargestComponentMask segmented = segmentLargestComponent(volume, result.threshold, options.connectivity,
@@ -197,7 +217,7 @@ SegmentationResult segmentCheckedVolume(const Volume& volume, const PipelineOpti
     result.timings.push_back({Stage::Components, segmented.components_seconds});
     result.timings.push_back({Stage::Cavities, segmented.cavities_seconds});
     if (result.components.kept_voxels + result.cavity_voxels_filled == volume.voxelCount())
-        refuseWholeVolume(result.threshold, darkest, histogram, true);
+        refuseWholeVolume(result.threshold, darkest, histogram.get(), true);
     return result;
 }
 

@@ -1,6 +1,7 @@
 #include "core/segmentation/threshold.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <mutex>
 #include <utility>
@@ -36,6 +37,31 @@ Histogram computeHistogram(const Volume& volume)
         for (int b = 0; b < 256; ++b) histogram[static_cast<size_t>(b)] += part[static_cast<size_t>(b)];
     }, int64_t{1} << 20);
     return histogram;
+}
+
+std::pair<int, int> intensityRange(const Volume& volume)
+{
+    // A histogram takes ~15 ms of CPU on the 300³ phantom (a count per voxel); the range is a min and a max, in
+    // 64 KiB steps that the compiler vectorises, and most scans hold both 0 and 255 near their start.
+    constexpr int64_t kStep = int64_t{1} << 16;
+    std::atomic<bool> both{false};
+    std::mutex merge;
+    int darkest = 255, brightest = 0;
+    const uint8_t* v = volume.voxels.data();
+    parallelForPieces(static_cast<int64_t>(volume.voxels.size()), [&](int64_t begin, int64_t end) {
+        uint8_t low = 255, high = 0;
+        for (int64_t step = begin; step < end && !both.load(std::memory_order_relaxed); step += kStep) {
+            for (int64_t i = step; i < std::min(end, step + kStep); ++i) {
+                low = std::min(low, v[i]);
+                high = std::max(high, v[i]);
+            }
+            if (low == 0 && high == 255) both.store(true, std::memory_order_relaxed);
+        }
+        const std::lock_guard lock(merge);
+        darkest = std::min<int>(darkest, low);
+        brightest = std::max<int>(brightest, high);
+    }, int64_t{1} << 20);
+    return {darkest, brightest};
 }
 
 uint8_t suggestThreshold(const Histogram& histogram)

@@ -2,6 +2,7 @@
 // Thresholding and histogram-based threshold suggestion.
 #include <array>
 #include <cstdint>
+#include <utility>
 
 #include "core/binary_mask.h"
 #include "core/progress.h"
@@ -13,6 +14,10 @@ using Histogram = std::array<int64_t, 256>;
 
 /// Counts voxels per intensity.
 Histogram computeHistogram(const Volume& volume);
+
+/// The darkest and brightest intensity present ({255, 0} for no voxels), on all cores: what the histogram's ends
+/// say, in a pass that stops once it has seen 0 and 255.
+std::pair<int, int> intensityRange(const Volume& volume);
 
 /// Otsu's threshold over the voxels with intensity > 0 (zero is "outside the scan" in reconstructed ultrasound).
 /// Returns the smallest T such that voxels >= T form the brighter class; 128 when the volume has no contrast.

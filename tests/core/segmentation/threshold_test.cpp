@@ -78,4 +78,47 @@ TEST(Threshold, TheHistogramCountsEveryVoxelOnceForAnyThreadCount)
     fp::setThreadLimit(0);
 }
 
+// The histogram's ends, as the pipeline read them before intensityRange().
+std::pair<int, int> histogramEnds(const std::vector<uint8_t>& values)
+{
+    fp::Histogram histogram{};
+    for (const uint8_t v : values) ++histogram[v];
+    int darkest = 0, brightest = 255;
+    while (darkest < 255 && histogram[static_cast<size_t>(darkest)] == 0) ++darkest;
+    while (brightest > 0 && histogram[static_cast<size_t>(brightest)] == 0) --brightest;
+    return {darkest, brightest};
+}
+
+TEST(Threshold, TheIntensityRangeIsTheHistogramsEndsForAnyThreadCount)
+{
+    // Noise without 0 or 255 (the pass reads every voxel), the extremes only in the last voxels, both at the start
+    // (the pass stops early), 0 first and 255 last, one voxel and none.
+    std::vector<uint8_t> noise(5'000'003);
+    uint32_t state = 777;
+    for (uint8_t& v : noise) {
+        state = state * 1664525u + 1013904223u;
+        v = static_cast<uint8_t>(20 + (state >> 24) % 200);  // 20 .. 219
+    }
+    std::vector<uint8_t> late = noise;
+    late[late.size() - 2] = 3;
+    late.back() = 250;
+    std::vector<uint8_t> early = noise;
+    early[0] = 0;
+    early[1] = 255;
+    early[4'000'000] = 1;
+    std::vector<uint8_t> apart = noise;  // a 0 first does not end the pass: the 255 is last
+    apart[0] = 0;
+    apart.back() = 255;
+    for (const auto* values : {&noise, &late, &early, &apart}) {
+        const fp::Volume volume = volumeOf(*values);
+        for (const int threads : {1, 2, 3}) {
+            fp::setThreadLimit(threads);
+            EXPECT_EQ(fp::intensityRange(volume), histogramEnds(*values)) << threads << " threads";
+        }
+    }
+    fp::setThreadLimit(0);
+    EXPECT_EQ(fp::intensityRange(volumeOf({42})), (std::pair<int, int>{42, 42}));
+    EXPECT_EQ(fp::intensityRange(fp::Volume{}), (std::pair<int, int>{255, 0}));
+}
+
 }  // namespace
