@@ -22,20 +22,27 @@ BlockSums sumBlock(const TriangleMesh& mesh, const FilamentModel& model, size_t 
     const double wall = model.perimeters * model.line_width_mm;
     const double cap = model.top_bottom_layers * model.layer_height_mm;
     BlockSums sums;
+    // The box in float, as the corners are (the same comparisons as in double), widened once at the end.
+    std::array<float, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
     for (size_t f = begin; f < end; ++f) {
         for (const uint32_t v : mesh.triangles[f])
             for (int k = 0; k < 3; ++k) {
-                sums.lo[k] = std::min(sums.lo[k], double(mesh.vertices[v][k]));
-                sums.hi[k] = std::max(sums.hi[k], double(mesh.vertices[v][k]));
+                lo[k] = std::min(lo[k], mesh.vertices[v][k]);
+                hi[k] = std::max(hi[k], mesh.vertices[v][k]);
             }
         const TriangleGeometry g = triangleGeometry(mesh, f);
         const auto& n = g.normal;
         const double twice = g.twice_area;
         sums.volume6 += g.volume6;
         if (!(twice > 0.0)) continue;
-        const double nz = std::abs(n[2]) / twice;
         sums.area += 0.5 * twice;
-        sums.shell += 0.5 * twice * std::max(wall * std::sqrt(std::max(0.0, 1.0 - nz * nz)), cap * nz);
+        // A wall's share grows with the normal's horizontal part, a cap's with its vertical one: the triangle's area
+        // times sin and cos of its tilt, without dividing by the area.
+        sums.shell += 0.5 * std::max(wall * std::sqrt(n[0] * n[0] + n[1] * n[1]), cap * std::abs(n[2]));
+    }
+    for (int k = 0; k < 3; ++k) {
+        sums.lo[k] = lo[k];
+        sums.hi[k] = hi[k];
     }
     return sums;
 }
