@@ -102,7 +102,7 @@ SweepRings buildSweepRings(const TriangleMesh& mesh, const VertexRings& rings)
     // Straight from the corners, in the slots' order (through each corner's triangle, those reads jumped across
     // the mesh: this pass took 16–24 ms so on the 300³ phantom).
     out.neighbours.resize(rings.start.back());
-    fillRingSuccessors(mesh, first_neighbour, slot_of, out.neighbours);
+    fillRingSuccessors(mesh, first_neighbour, slot_of, out.neighbours, rings);
     return out;
 }
 

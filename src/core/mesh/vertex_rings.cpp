@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cassert>
+#include <mutex>
 #include <vector>
 
 #include "core/parallel_for.h"
@@ -13,11 +14,15 @@ static_assert(sizeof(std::array<uint32_t, 3>) == 3 * sizeof(uint32_t), "triangle
 
 namespace {
 
+// The vertices of one thread's range, as buildRingStarts() and fillRings() split them.
+constexpr int64_t kVerticesPerThread = 1 << 16;
+
 // For each corner c at a vertex v, in ascending order, out[first[v] + i] = value(c) for its i-th (first: each
 // vertex's offset in out, rings.start for the rings' own order). Each thread owns a range of vertices and scans
-// every corner: no atomics, and the same result for any split.
+// the corners, all of them or the span `spans` gives for its range: no atomics, and the same result for any split.
 template <typename Value>
-void fillRings(const TriangleMesh& mesh, const uint32_t* first, uint32_t* out, Value&& value)
+void fillRings(const TriangleMesh& mesh, const std::vector<VertexRings::CornerSpan>& spans, const uint32_t* first,
+               uint32_t* out, Value&& value)
 {
     const auto vertex_count = static_cast<int64_t>(mesh.vertices.size());
     const auto corner_count = static_cast<uint32_t>(mesh.triangles.size() * 3);
@@ -25,12 +30,15 @@ void fillRings(const TriangleMesh& mesh, const uint32_t* first, uint32_t* out, V
     parallelFor(vertex_count, [&](int64_t begin, int64_t end) {
         const auto lo = static_cast<uint32_t>(begin);
         const auto span = static_cast<uint32_t>(end - begin);
+        uint32_t from = 0, to = corner_count;
+        for (const VertexRings::CornerSpan& s : spans)
+            if (s.first_vertex == lo && s.end_vertex == static_cast<uint32_t>(end)) from = s.first_corner, to = s.end_corner;
         std::vector<uint32_t> fill;
         reserveResident(fill, span);
         fill.assign(first + begin, first + end);
-        for (uint32_t c = 0; c < corner_count; ++c)
+        for (uint32_t c = from; c < to; ++c)
             if (index[c] - lo < span) out[fill[index[c] - lo]++] = value(index, c);
-    }, 1 << 16);
+    }, kVerticesPerThread);
 }
 
 }  // namespace
@@ -62,13 +70,22 @@ VertexRings buildRingStarts(const TriangleMesh& mesh)
     VertexRings rings;
     assignResident(rings.start, static_cast<size_t>(vertex_count) + 1, 0u);
     // Each thread owns a range of vertices and scans every corner: no atomics, and the same result for any split.
+    // Where its corners lie is noted for the fill (fillRings()).
     uint32_t* count = rings.start.data() + 1;
+    std::mutex spans_lock;
     parallelFor(vertex_count, [&](int64_t begin, int64_t end) {
         const auto lo = static_cast<uint32_t>(begin);
         const auto span = static_cast<uint32_t>(end - begin);
+        uint32_t first = corner_count, end_corner = 0;  // none yet: an empty span
         for (uint32_t c = 0; c < corner_count; ++c)
-            if (index[c] - lo < span) ++count[index[c]];
-    }, 1 << 16);
+            if (index[c] - lo < span) {
+                ++count[index[c]];
+                first = std::min(first, c);
+                end_corner = c + 1;
+            }
+        const std::lock_guard<std::mutex> lock(spans_lock);
+        rings.spans.push_back({lo, static_cast<uint32_t>(end), std::min(first, end_corner), end_corner});
+    }, kVerticesPerThread);
     for (int64_t v = 0; v < vertex_count; ++v) rings.start[v + 1] += rings.start[v];
     return rings;
 }
@@ -84,16 +101,16 @@ void fillRingCorners(const TriangleMesh& mesh, VertexRings& rings)
 {
     assert(rings.start.size() == mesh.vertices.size() + 1 && rings.start.back() == mesh.triangles.size() * 3);
     rings.corners.resize(mesh.triangles.size() * 3);
-    fillRings(mesh, rings.start.data(), rings.corners.data(), [](const uint32_t*, uint32_t c) { return c; });
+    fillRings(mesh, rings.spans, rings.start.data(), rings.corners.data(), [](const uint32_t*, uint32_t c) { return c; });
 }
 
 void fillRingSuccessors(const TriangleMesh& mesh, const LargeVector<uint32_t>& first, const LargeVector<uint32_t>& map,
-                        LargeVector<uint32_t>& out)
+                        LargeVector<uint32_t>& out, const VertexRings& rings)
 {
     assert(first.size() >= mesh.vertices.size() && map.size() >= mesh.vertices.size());
     assert(out.size() == mesh.triangles.size() * 3);
     const uint32_t* to = map.data();
-    fillRings(mesh, first.data(), out.data(),
+    fillRings(mesh, rings.spans, first.data(), out.data(),
               [to](const uint32_t* index, uint32_t c) { return to[index[c % 3 == 2 ? c - 2 : c + 1]]; });
 }
 

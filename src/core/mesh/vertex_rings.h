@@ -1,6 +1,8 @@
 #pragma once
 // Vertex → corner incidence (CSR) of an indexed triangle mesh, built once and shared by smoothing and checks.
 #include <cstdint>
+#include <vector>
+
 #include "core/huge_page_allocator.h"
 #include "core/mesh/triangle_mesh.h"
 
@@ -11,6 +13,14 @@ namespace fp {
 struct VertexRings {
     LargeVector<uint32_t> start;    ///< vertex count + 1 offsets
     LargeVector<uint32_t> corners;  ///< 3 * triangle count entries
+    /// Where each thread's range of vertices has its corners, as buildRingStarts() split the vertices: filling the
+    /// rings of a range then reads only that part of the triangles (a surface numbered layer by layer has a
+    /// range's corners in about its share of them). Empty when unknown.
+    struct CornerSpan {
+        uint32_t first_vertex, end_vertex;  ///< the range
+        uint32_t first_corner, end_corner;  ///< every corner of its vertices lies in [first_corner, end_corner)
+    };
+    std::vector<CornerSpan> spans;
 };
 
 /// Builds the rings in two passes (count, prefix sum, fill), both over all cores; the result does not depend
@@ -30,8 +40,9 @@ VertexRings buildRingStarts(const TriangleMesh& mesh);
 /// For each vertex v, the vertex w that follows it in each of its corners' triangles, in the rings' order, as
 /// map[w], at out[first[v]] on (first: where each vertex's go, e.g. rings.start). Smoothing's sweeps read their
 /// neighbours so, in an order of their own, without going through the triangles. out holds 3 · triangle count.
+/// rings: the spans of buildRingStarts() for this mesh (or none).
 void fillRingSuccessors(const TriangleMesh& mesh, const LargeVector<uint32_t>& first, const LargeVector<uint32_t>& map,
-                        LargeVector<uint32_t>& out);
+                        LargeVector<uint32_t>& out, const VertexRings& rings);
 
 /// Fills rings.corners again from rings.start, for a caller that freed the corners while it did not need them
 /// (smoothing's sweeps); the result equals buildVertexRings()'s. Precondition: start was built for this mesh.

@@ -4,6 +4,8 @@
 
 #include <random>
 
+#include "core/parallel_for.h"
+
 namespace {
 
 std::vector<uint32_t> list(const fp::LargeVector<uint32_t>& values) { return {values.begin(), values.end()}; }
@@ -85,12 +87,41 @@ TEST(VertexRings, SuccessorsAreEachCornersNextVertexInRingOrder)
         at += starts.start[v + 1] - starts.start[v];
     }
     fp::LargeVector<uint32_t> successors(rings.corners.size());
-    fp::fillRingSuccessors(mesh, first, map, successors);
+    fp::fillRingSuccessors(mesh, first, map, successors, starts);
     for (uint32_t v = 0; v < n; ++v)
         for (uint32_t i = 0; i < rings.start[v + 1] - rings.start[v]; ++i) {
             const uint32_t c = rings.corners[rings.start[v] + i];
             ASSERT_EQ(successors[first[v] + i], map[mesh.triangles[c / 3][(c % 3 + 1) % 3]]) << "vertex " << v;
         }
+}
+
+// A strip numbered along its length, as a surface from marching tetrahedra is layer by layer: each thread's range of
+// vertices has its corners in part of the triangles, and the fill reads only that part.
+TEST(VertexRings, FillsEachRangeFromTheCornersItsVerticesHave)
+{
+    fp::TriangleMesh mesh;
+    const uint32_t n = 300000;
+    mesh.vertices.assign(n, {0.0f, 0.0f, 0.0f});
+    for (uint32_t i = 0; i + 2 < n; ++i) mesh.triangles.push_back(i % 2 == 0 ? std::array<uint32_t, 3>{i, i + 1, i + 2} : std::array<uint32_t, 3>{i + 1, i, i + 2});
+    const fp::VertexRings reference = referenceRings(mesh);
+    for (const int threads : {1, 2, 3}) {
+        fp::setThreadLimit(threads);
+        const fp::VertexRings rings = fp::buildVertexRings(mesh);
+        EXPECT_EQ(list(rings.corners), list(reference.corners)) << threads << " threads";
+        ASSERT_EQ(rings.spans.size(), static_cast<size_t>(threads));
+        for (const auto& span : rings.spans) {  // each a part only, where there are several
+            if (threads > 1) {
+                EXPECT_LT(span.end_corner - span.first_corner, rings.corners.size()) << threads << " threads";
+            }
+        }
+        // Spans of another split are not used: filled on another thread count, the rings are still the same.
+        fp::VertexRings refill = rings;
+        refill.corners = fp::LargeVector<uint32_t>();
+        fp::setThreadLimit(threads == 1 ? 2 : 1);
+        fp::fillRingCorners(mesh, refill);
+        EXPECT_EQ(list(refill.corners), list(reference.corners)) << threads << " threads, refilled on another count";
+    }
+    fp::setThreadLimit(0);
 }
 
 TEST(VertexRings, EmptyMeshHasEmptyRings)
