@@ -240,10 +240,28 @@ public:
     {
     }
 
+    /// Every vertex's sum. A triangle is in three vertices' rings, mostly of vertices numbered close together, so
+    /// each thread keeps the normals it worked out last by triangle index (the same values: computed once, not
+    /// three times).
     void computeAll()
     {
         parallelForPieces(static_cast<int64_t>(m_vertex_normals.size()), [&](int64_t begin, int64_t end) {  // fresh memory
-            for (int64_t v = begin; v < end; ++v) updateVertexNormal(static_cast<uint32_t>(v));
+            struct Slot {
+                uint32_t triangle = UINT32_MAX;
+                Vec3 normal{};
+            };
+            std::vector<Slot> cache;
+            assignResident(cache, kNormalCacheSlots, Slot{});
+            for (int64_t v = begin; v < end; ++v) {
+                Vec3 sum{0, 0, 0};
+                for (uint32_t k = m_rings.start[size_t(v)]; k < m_rings.start[size_t(v) + 1]; ++k) {
+                    const uint32_t f = m_rings.corners[k] / 3;
+                    Slot& slot = cache[f % kNormalCacheSlots];
+                    if (slot.triangle != f) slot = {f, triangleNormal(m_mesh, m_mesh.vertices.data(), f)};
+                    for (int a = 0; a < 3; ++a) sum[a] += slot.normal[a];
+                }
+                m_vertex_normals[size_t(v)] = {static_cast<float>(sum[0]), static_cast<float>(sum[1]), static_cast<float>(sum[2])};
+            }
         });
     }
 
@@ -279,6 +297,7 @@ private:
         sortUnique(out);
     }
 
+    static constexpr size_t kNormalCacheSlots = 8192;  ///< 256 KiB a thread
     const TriangleMesh& m_mesh;
     const VertexRings& m_rings;
     LargeVector<std::array<float, 3>> m_vertex_normals;  // summed in double, kept in float: the stage's peak memory
