@@ -362,10 +362,7 @@ public:
                 m_alive_count = alive_before - serial.removed;
                 progress.report(kStage, doneFraction(target));
             }
-            if (m_changed_at[e.a] > e.time || m_changed_at[e.b] > e.time) return;  // stale
-            Candidate c{};
-            if (waiting != nullptr && !dueNow(serial, e, *waiting, c)) return;
-            tryCollapse(serial, e.a, e.b, waiting != nullptr ? &c : nullptr);
+            tryEntry(serial, e, waiting);
         };
         const auto more = [&] { return alive_before - serial.removed > target && alive_before - serial.removed > 4; };
         for (serial.current = 0; serial.current < kBuckets && more(); ++serial.current) {
@@ -564,10 +561,7 @@ private:
                 }
             }
             assert(e.a >= walk.lo && e.a < walk.hi && !frozen(e.a) && !frozen(e.b));  // its group's edges only
-            if (m_changed_at[e.a] > e.time || m_changed_at[e.b] > e.time) return;       // stale
-            Candidate c{};
-            if (waiting != nullptr && !dueNow(walk, e, *waiting, c)) return;
-            tryCollapse(walk, e.a, e.b, waiting != nullptr ? &c : nullptr);
+            tryEntry(walk, e, waiting);
         };
         // Only collapses well within the bound (half the error): where a target needs more, the serial walk
         // takes the rest in the whole mesh's order, so partitions do not spend the bound on their own.
@@ -972,6 +966,16 @@ private:
             }
         }
         return true;
+    }
+
+    // A walk's entry: a set-up edge (waiting: null), or one re-costed after a collapse, which is costed now and tried
+    // only when due in the bucket being walked (dueNow()). Stale ones are passed over.
+    void tryEntry(Walk& walk, const EdgeEntry& e, const WaitingEdge* waiting)
+    {
+        if (m_changed_at[e.a] > e.time || m_changed_at[e.b] > e.time) return;  // stale
+        Candidate c{};
+        if (waiting != nullptr && !dueNow(walk, e, *waiting, c)) return;
+        tryCollapse(walk, e.a, e.b, waiting != nullptr ? &c : nullptr);
     }
 
     // costed: the edge's cost when the caller worked it out already (dueNow()).

@@ -106,6 +106,12 @@ SweepRings buildSweepRings(const TriangleMesh& mesh, const VertexRings& rings)
     return out;
 }
 
+// A position moved toward its neighbours' mean: self + factor (sum · inverse − self), inverse = 1 / valence.
+inline Float4 movedToward(const Float4& self, const Float4& sum, float inverse, float factor)
+{
+    return self + factor * (sum * inverse - self);
+}
+
 // Slot i of a sweep: out = in + factor (mean of neighbours − in), the neighbours summed in ring order.
 inline void umbrellaSlot(uint32_t i, const uint32_t* neighbours, uint32_t valence, const Float4* in, Float4* out,
                          float factor)
@@ -116,8 +122,7 @@ inline void umbrellaSlot(uint32_t i, const uint32_t* neighbours, uint32_t valenc
     }
     Float4 sum = {0, 0, 0, 0};
     for (uint32_t k = 0; k < valence; ++k) sum += in[neighbours[k]];
-    const float inv = 1.0f / static_cast<float>(valence);
-    out[i] = in[i] + factor * (sum * inv - in[i]);
+    out[i] = movedToward(in[i], sum, 1.0f / static_cast<float>(valence), factor);
 }
 
 // Slots [first, first + count) of a group of this valence: the loop above with a constant trip count, the same sums
@@ -140,7 +145,7 @@ void umbrellaGroup(uint32_t first, uint32_t count, const uint32_t* neighbours, c
                 sum += in[static_cast<uint32_t>(pair >> 32)];
             }
             if constexpr (kValence % 2 == 1) sum += in[neighbours[kValence - 1]];
-            out[i] = in[i] + factor * (sum * inv - in[i]);
+            out[i] = movedToward(in[i], sum, inv, factor);
         }
     }
 }
@@ -196,15 +201,23 @@ Vec3 triangleNormal(const TriangleMesh& mesh, const Point* positions, uint32_t f
     return normalOf(positions[t[0]], positions[t[1]], positions[t[2]]);
 }
 
-// The normals of v's triangles summed in ring order (in double), kept in float: a vertex normal of the safety pass.
-Point summedNormal(const TriangleMesh& mesh, const Point* positions, const VertexRings& rings, uint32_t v)
+// The normals of v's triangles (normalOf(f)) summed in ring order (in double), kept in float: a vertex normal of
+// the safety pass.
+template <typename NormalOf>
+Point summedNormal(const VertexRings& rings, uint32_t v, NormalOf&& normalOf)
 {
     Vec3 sum{0, 0, 0};
     for (uint32_t k = rings.start[v]; k < rings.start[v + 1]; ++k) {
-        const Vec3 n = triangleNormal(mesh, positions, rings.corners[k] / 3);
+        const Vec3 n = normalOf(rings.corners[k] / 3);
         for (int a = 0; a < 3; ++a) sum[a] += n[a];
     }
     return {static_cast<float>(sum[0]), static_cast<float>(sum[1]), static_cast<float>(sum[2])};
+}
+
+// The same with each triangle's normal at these positions.
+Point summedNormal(const TriangleMesh& mesh, const Point* positions, const VertexRings& rings, uint32_t v)
+{
+    return summedNormal(rings, v, [&](uint32_t f) { return triangleNormal(mesh, positions, f); });
 }
 
 // The summed normals of the triangles that share a vertex with f (f counted once per shared vertex), from
@@ -252,16 +265,13 @@ public:
             };
             std::vector<Slot> cache;
             assignResident(cache, kNormalCacheSlots, Slot{});
-            for (int64_t v = begin; v < end; ++v) {
-                Vec3 sum{0, 0, 0};
-                for (uint32_t k = m_rings.start[size_t(v)]; k < m_rings.start[size_t(v) + 1]; ++k) {
-                    const uint32_t f = m_rings.corners[k] / 3;
-                    Slot& slot = cache[f % kNormalCacheSlots];
-                    if (slot.triangle != f) slot = {f, triangleNormal(m_mesh, m_mesh.vertices.data(), f)};
-                    for (int a = 0; a < 3; ++a) sum[a] += slot.normal[a];
-                }
-                m_vertex_normals[size_t(v)] = {static_cast<float>(sum[0]), static_cast<float>(sum[1]), static_cast<float>(sum[2])};
-            }
+            const auto cachedNormal = [&](uint32_t f) {
+                Slot& slot = cache[f % kNormalCacheSlots];
+                if (slot.triangle != f) slot = {f, triangleNormal(m_mesh, m_mesh.vertices.data(), f)};
+                return slot.normal;
+            };
+            for (int64_t v = begin; v < end; ++v)
+                m_vertex_normals[size_t(v)] = summedNormal(m_rings, static_cast<uint32_t>(v), cachedNormal);
         });
     }
 
